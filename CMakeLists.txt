@@ -1,0 +1,42 @@
+cmake_minimum_required(VERSION 3.18)
+project(mjnav VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(nlohmann_json REQUIRED)
+find_package(mujoco REQUIRED)
+find_package(assimp REQUIRED)
+# libzip's CMake config needs the zipcmp tools installed; its pkg-config file does not.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)
+find_package(meshoptimizer REQUIRED)
+find_package(CLI11 REQUIRED)
+find_library(STB_LIBRARY stb REQUIRED)
+
+# The folders in dependency order (DESIGN.md section 1): each links only to those above it.
+add_subdirectory(core)
+add_subdirectory(scenes)
+add_subdirectory(cli)
+
+option(MJNAV_BUILD_TESTS "Build the Catch2 test executables" ON)
+if(MJNAV_BUILD_TESTS)
+  enable_testing()
+  find_package(Catch2 2 REQUIRED)
+  include(Catch)
+  add_subdirectory(tests)
+endif()

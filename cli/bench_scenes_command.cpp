@@ -1,0 +1,99 @@
+// mjnav bench-scenes: time generating, compiling and gridding default houses, and compare the
+// exact grid against the brute-force ray-fan grid measured in the same run.
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+
+#include <unistd.h>
+
+#include "cli/commands.h"
+#include "core/error.h"
+#include "core/rng.h"
+#include "scenes/catalog.h"
+#include "scenes/model_library.h"
+#include "scenes/mujoco_model.h"
+#include "scenes/nav_grid.h"
+#include "scenes/ray_probe.h"
+#include "scenes/scene_folder.h"
+
+namespace fs = std::filesystem;
+
+namespace mjnav::cli {
+namespace {
+
+struct BenchScenesOptions {
+  int houses = 5;
+  uint64_t seed = 0;
+  std::string catalog = "sweethome3d";
+};
+
+double Seconds(std::chrono::steady_clock::time_point since) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
+}
+
+void RunBenchScenes(const BenchScenesOptions& opt) {
+  auto catalog = scenes::OpenCatalog(opt.catalog);
+  scenes::GeneratorParams params;
+  scenes::ModelOptions models;
+  models.cache_dir = scenes::DefaultCacheDir();
+  fs::path tmp = fs::temp_directory_path() / ("mjnav-bench-scenes-" + std::to_string(::getpid()));
+  fs::create_directories(tmp);
+
+  // Warm the processed-model cache with the same houses, untimed.
+  std::printf("warming the model cache with %d houses...\n", opt.houses);
+  for (int k = 0; k < opt.houses; ++k)
+    scenes::GenerateSceneFolder(params, *catalog, models, ChildRng(opt.seed, k)(), "warm", tmp);
+
+  double total = 0, worst = 0, ours = 0, rays = 0;
+  long long nodes = 0;
+  for (int k = 0; k < opt.houses; ++k) {
+    auto t0 = std::chrono::steady_clock::now();
+    auto scene = scenes::GenerateSceneFolder(params, *catalog, models, ChildRng(opt.seed, k)(),
+                                             "house", tmp);
+    double t = Seconds(t0);
+    total += t;
+    worst = std::max(worst, t);
+    nodes += scene.graph.num_nodes();
+
+    // The grid alone, both ways, on the compiled model.
+    scenes::ModelPtr model = scenes::LoadMjcf(tmp / "house" / scenes::kSceneXml);
+    auto t1 = std::chrono::steady_clock::now();
+    NavGraph graph = scenes::ComputeNavGraph(model.get(), params.grid, "house");
+    ours += Seconds(t1);
+    scenes::DataPtr data = scenes::MakeData(model.get());
+    const GridParams& g = params.grid;
+    scenes::Rect b = scene.spec.Bounds();
+    Eigen::Vector2d origin(g.cell * std::floor(b.x0 / g.cell), g.cell * std::floor(b.y0 / g.cell));
+    int ni = static_cast<int>(std::ceil((b.x1 - origin.x()) / g.cell)) + 1;
+    int nj = static_cast<int>(std::ceil((b.y1 - origin.y()) / g.cell)) + 1;
+    auto t2 = std::chrono::steady_clock::now();
+    scenes::RayFanLattice(model.get(), data.get(), g, origin, ni, nj);
+    rays += Seconds(t2);
+    std::printf("house %d: %.3f s (%d attempts, %d nodes)\n", k, t, scene.attempts, graph.num_nodes());
+  }
+  fs::remove_all(tmp);
+  std::printf("mean nodes per house: %.0f\n", static_cast<double>(nodes) / opt.houses);
+  std::printf("grid: exact triangle clearance %.4f s/house, ray fans (32 dirs x 6 heights, nodes only) %.4f s/house\n",
+              ours / opt.houses, rays / opt.houses);
+  std::printf("house_s=%.3f worst_house_s=%.3f target_s=2 grid_s=%.4f rayfan_grid_s=%.4f ratio=%.1f\n",
+              total / opt.houses, worst, ours / opt.houses, rays / opt.houses, rays / ours);
+}
+
+}  // namespace
+
+void SetupBenchScenesCommand(CLI::App& app) {
+  auto opt = std::make_shared<BenchScenesOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "bench-scenes",
+      "Time generating + compiling + gridding default houses (model cache warm), and the exact "
+      "grid against a ray-fan grid in the same run");
+  cmd->add_option("--houses", opt->houses, "houses to time")->check(CLI::Range(1, 1000))->capture_default_str();
+  cmd->add_option("--seed", opt->seed, "seed of the houses")->capture_default_str();
+  cmd->add_option("--catalog", opt->catalog, "catalog to build from")->capture_default_str();
+  cmd->callback([opt] { RunBenchScenes(*opt); });
+}
+
+}  // namespace mjnav::cli

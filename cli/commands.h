@@ -1,0 +1,15 @@
+#pragma once
+// One Setup function per subcommand file; main() only wires them.
+
+#include <CLI/CLI.hpp>
+
+namespace mjnav::cli {
+
+void SetupCatalogCommand(CLI::App& app);
+void SetupScenesGenerateCommand(CLI::App& scenes);
+void SetupScenesImportCommand(CLI::App& scenes);
+void SetupScenesInfoCommand(CLI::App& scenes);
+void SetupScenesMapCommand(CLI::App& scenes);
+void SetupBenchScenesCommand(CLI::App& app);
+
+}  // namespace mjnav::cli

@@ -1,0 +1,100 @@
+// mjnav scenes generate: furnished houses or single rooms as scene folders.
+
+#include <cstdio>
+#include <memory>
+
+#include "cli/commands.h"
+#include "cli/grid_options.h"
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "core/progress.h"
+#include "core/rng.h"
+#include "scenes/catalog.h"
+#include "scenes/model_library.h"
+#include "scenes/scene_folder.h"
+
+namespace mjnav::cli {
+namespace {
+
+struct GenerateOptions {
+  std::string out;
+  int count = 1;
+  uint64_t seed = 0;
+  std::string kind = "house";
+  std::string rooms = "3:8";
+  std::string catalog = "sweethome3d";
+  GridFlags grid;
+  int triangle_budget = 1500;
+  bool no_cache = false;
+};
+
+void ParseRooms(const std::string& text, int& lo, int& hi) {
+  int a = 0, b = 0;
+  char extra = 0;
+  MJNAV_CHECK(std::sscanf(text.c_str(), "%d:%d%c", &a, &b, &extra) == 2,
+              "--rooms " << text << ": expected MIN:MAX, e.g. 3:8");
+  MJNAV_CHECK(3 <= a && a <= b && b <= 8, "--rooms " << text << ": need 3 <= MIN <= MAX <= 8");
+  lo = a;
+  hi = b;
+}
+
+void RunGenerate(const GenerateOptions& opt) {
+  scenes::GeneratorParams params;
+  params.kind = opt.kind;
+  ParseRooms(opt.rooms, params.min_rooms, params.max_rooms);
+  params.grid = opt.grid.ToParams();
+  params.triangle_budget = opt.triangle_budget;
+  params.Validate();
+  EnsureWritableDir(opt.out, "--out");
+  auto catalog = scenes::OpenCatalog(opt.catalog);
+  scenes::ModelOptions models;
+  models.triangle_budget = opt.triangle_budget;
+  if (!opt.no_cache) models.cache_dir = scenes::DefaultCacheDir();
+
+  ProgressBar bar("generating " + opt.kind, opt.count, "scenes");
+  for (int k = 0; k < opt.count; ++k) {
+    char name[64];
+    std::snprintf(name, sizeof name, "%s_%04d", opt.kind.c_str(), k);
+    uint64_t scene_seed = ChildRng(opt.seed, static_cast<uint64_t>(k))();
+    auto scene = scenes::GenerateSceneFolder(params, *catalog, models, scene_seed, name, opt.out);
+    bar.Add();
+    std::fprintf(stdout, "%s/%s: %zu rooms, %zu objects, %d navigable nodes, %d states\n",
+                 opt.out.c_str(), name, scene.spec.rooms.size(), scene.spec.objects.size(),
+                 scene.graph.num_nodes(), scene.graph.num_states());
+  }
+  bar.Finish();
+}
+
+}  // namespace
+
+void SetupScenesGenerateCommand(CLI::App& scenes) {
+  auto opt = std::make_shared<GenerateOptions>();
+  CLI::App* cmd = scenes.add_subcommand(
+      "generate",
+      "Generate furnished houses (or single rooms) as scene folders: scene.json, scene.xml with "
+      "meshes/, navgraph.json and map.png");
+  cmd->add_option("--out", opt->out, "folder that receives one sub-folder per scene")->required();
+  cmd->add_option("--count", opt->count, "number of scenes")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
+  cmd->add_option("--seed", opt->seed, "seed for every random choice; same seed, same bytes")
+      ->capture_default_str();
+  cmd->add_option("--kind", opt->kind, "house (3-8 rooms), or one room: kitchen, living_room, bedroom, bathroom")
+      ->check(CLI::IsMember({"house", "kitchen", "living_room", "bedroom", "bathroom"}))
+      ->capture_default_str();
+  cmd->add_option("--rooms", opt->rooms, "MIN:MAX rooms per house, within 3:8")->capture_default_str();
+  cmd->add_option("--catalog", opt->catalog,
+                  "sweethome3d, primitives, a .sh3f file, a folder of .sh3f files, or a mesh "
+                  "folder with manifest.json")
+      ->capture_default_str();
+  AddGridFlags(*cmd, opt->grid);
+  cmd->add_option("--triangle-budget", opt->triangle_budget,
+                  "triangles per furniture model after simplification (meshoptimizer)")
+      ->check(CLI::Range(12, 1000000))
+      ->capture_default_str();
+  cmd->add_flag("--no-cache", opt->no_cache,
+                "do not read or write the processed-model cache ($MJNAV_CACHE_DIR or ~/.cache/mjnav)");
+  cmd->callback([opt] { RunGenerate(*opt); });
+}
+
+}  // namespace mjnav::cli

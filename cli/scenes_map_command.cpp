@@ -1,0 +1,39 @@
+// mjnav scenes map: the top-down picture of a scene.
+
+#include <cstdio>
+#include <memory>
+
+#include "cli/commands.h"
+#include "scenes/mujoco_model.h"
+#include "scenes/scene_folder.h"
+#include "scenes/scene_map.h"
+
+namespace mjnav::cli {
+namespace {
+
+struct MapOptions {
+  std::string scene;
+  std::string out = "map.png";
+  double ppm = 48;
+};
+
+void RunMap(const MapOptions& opt) {
+  scenes::LoadedScene s = scenes::LoadSceneFolder(opt.scene);
+  scenes::ModelPtr model = scenes::LoadMjcf(std::filesystem::path(opt.scene) / scenes::kSceneXml);
+  scenes::DrawSceneMap(s.spec, s.graph, model.get(), opt.ppm).WritePng(opt.out);
+  std::printf("%s\n", opt.out.c_str());
+}
+
+}  // namespace
+
+void SetupScenesMapCommand(CLI::App& scenes) {
+  auto opt = std::make_shared<MapOptions>();
+  CLI::App* cmd = scenes.add_subcommand(
+      "map", "Draw a top-down map: walls, furniture coloured by category with labels, navigable nodes, the exit");
+  cmd->add_option("SCENE_DIR", opt->scene, "a scene folder")->required();
+  cmd->add_option("--out", opt->out, "PNG file to write")->capture_default_str();
+  cmd->add_option("--pixels-per-metre", opt->ppm, "map scale")->check(CLI::Range(4.0, 400.0))->capture_default_str();
+  cmd->callback([opt] { RunMap(*opt); });
+}
+
+}  // namespace mjnav::cli

@@ -1,0 +1,12 @@
+add_library(mjnav_core
+  atomic_file.cpp
+  canvas.cpp
+  error.cpp
+  json_io.cpp
+  nav_graph.cpp
+  progress.cpp
+)
+add_library(mjnav::core ALIAS mjnav_core)
+target_include_directories(mjnav_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(mjnav_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE ${STB_LIBRARY})
+target_compile_definitions(mjnav_core PUBLIC MJNAV_VERSION="${PROJECT_VERSION}")

@@ -1,0 +1,93 @@
+#include "core/atomic_file.h"
+
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <system_error>
+
+#include "core/error.h"
+
+namespace fs = std::filesystem;
+
+namespace mjnav {
+namespace {
+
+std::string UniqueSuffix() { return ".tmp-" + std::to_string(::getpid()); }
+
+}  // namespace
+
+void WriteFileAtomic(const fs::path& path, std::string_view bytes) {
+  fs::path temp = path;
+  temp += UniqueSuffix();
+  {
+    std::FILE* f = std::fopen(temp.c_str(), "wb");
+    MJNAV_CHECK(f != nullptr, path.string() << ": cannot write: " << std::strerror(errno));
+    size_t written = std::fwrite(bytes.data(), 1, bytes.size(), f);
+    bool ok = written == bytes.size() && std::fflush(f) == 0;
+    ok = (std::fclose(f) == 0) && ok;
+    if (!ok) {
+      std::remove(temp.c_str());
+      MJNAV_FAIL(path.string() << ": write failed: " << std::strerror(errno));
+    }
+  }
+  std::error_code ec;
+  fs::rename(temp, path, ec);
+  if (ec) {
+    std::remove(temp.c_str());
+    MJNAV_FAIL(path.string() << ": cannot rename into place: " << ec.message());
+  }
+}
+
+std::string ReadFile(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  MJNAV_CHECK(in.good(), path.string() << ": cannot open: " << std::strerror(errno));
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  MJNAV_CHECK(!in.bad(), path.string() << ": read failed");
+  return bytes;
+}
+
+void EnsureWritableDir(const fs::path& dir, const std::string& what) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  MJNAV_CHECK(!ec, what << " " << dir.string() << ": cannot create directory: " << ec.message());
+  MJNAV_CHECK(fs::is_directory(dir), what << " " << dir.string() << ": not a directory");
+  MJNAV_CHECK(::access(dir.c_str(), W_OK | X_OK) == 0,
+              what << " " << dir.string() << ": not writable: " << std::strerror(errno));
+}
+
+StagingDir::StagingDir(fs::path final_path) : final_(std::move(final_path)) {
+  staging_ = final_;
+  staging_ += ".partial" + UniqueSuffix();
+  std::error_code ec;
+  fs::remove_all(staging_, ec);
+  fs::create_directories(staging_, ec);
+  MJNAV_CHECK(!ec, staging_.string() << ": cannot create directory: " << ec.message());
+}
+
+StagingDir::~StagingDir() {
+  if (!committed_) {
+    std::error_code ec;
+    fs::remove_all(staging_, ec);
+  }
+}
+
+void StagingDir::Commit() {
+  std::error_code ec;
+  if (fs::exists(final_)) {
+    fs::path old = final_;
+    old += ".old" + UniqueSuffix();
+    fs::rename(final_, old, ec);
+    MJNAV_CHECK(!ec, final_.string() << ": cannot replace: " << ec.message());
+    fs::rename(staging_, final_, ec);
+    fs::remove_all(old);
+  } else {
+    fs::rename(staging_, final_, ec);
+  }
+  MJNAV_CHECK(!ec, final_.string() << ": cannot move into place: " << ec.message());
+  committed_ = true;
+}
+
+}  // namespace mjnav

@@ -1,0 +1,41 @@
+#pragma once
+// Writes that never leave a half-written file or folder that looks valid.
+
+#include <filesystem>
+#include <string>
+#include <string_view>
+
+namespace mjnav {
+
+/// Writes `bytes` to `path` through a temporary file in the same folder and a rename.
+void WriteFileAtomic(const std::filesystem::path& path, std::string_view bytes);
+
+/// Reads a whole file; the error names the file.
+std::string ReadFile(const std::filesystem::path& path);
+
+/// Creates `dir` (and its parents) and checks that files can be written in it.
+/// `what` names the flag or field in the error, e.g. "--out".
+void EnsureWritableDir(const std::filesystem::path& dir, const std::string& what);
+
+/// A folder built under a temporary name beside its final place and renamed into place by
+/// Commit(); destroyed without Commit() it is removed, so an interrupted job leaves nothing
+/// that looks complete.
+class StagingDir {
+ public:
+  explicit StagingDir(std::filesystem::path final_path);
+  ~StagingDir();
+  StagingDir(const StagingDir&) = delete;
+  StagingDir& operator=(const StagingDir&) = delete;
+
+  /// Where to write the files while staging.
+  const std::filesystem::path& path() const { return staging_; }
+  /// Replaces `final_path` (if present) by the staged folder.
+  void Commit();
+
+ private:
+  std::filesystem::path final_;
+  std::filesystem::path staging_;
+  bool committed_ = false;
+};
+
+}  // namespace mjnav

@@ -1,0 +1,35 @@
+#pragma once
+// One error type for the whole project, and the checks that throw it.
+
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+namespace mjnav {
+
+/// Every error a user can cause. The message names the file, the field and the problem;
+/// `main` prints it on one line and exits non-zero.
+class Error : public std::runtime_error {
+ public:
+  explicit Error(const std::string& message) : std::runtime_error(message) {}
+};
+
+namespace internal {
+[[noreturn]] void ThrowError(const std::string& message);
+}  // namespace internal
+
+}  // namespace mjnav
+
+/// Throws mjnav::Error with a streamed message: MJNAV_FAIL("scene.json: rooms[2]: " << why).
+#define MJNAV_FAIL(stream_expr)                                  \
+  do {                                                           \
+    std::ostringstream mjnav_fail_stream_;                       \
+    mjnav_fail_stream_ << stream_expr;                           \
+    ::mjnav::internal::ThrowError(mjnav_fail_stream_.str());     \
+  } while (false)
+
+/// Throws mjnav::Error with the streamed message when `cond` is false.
+#define MJNAV_CHECK(cond, stream_expr) \
+  do {                                 \
+    if (!(cond)) MJNAV_FAIL(stream_expr); \
+  } while (false)

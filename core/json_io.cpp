@@ -1,0 +1,100 @@
+#include "core/json_io.h"
+
+#include <cmath>
+
+#include "core/atomic_file.h"
+#include "core/error.h"
+
+namespace mjnav {
+
+Json ReadJsonFile(const std::filesystem::path& path) {
+  std::string text = ReadFile(path);
+  try {
+    return Json::parse(text);
+  } catch (const Json::parse_error& e) {
+    MJNAV_FAIL(path.string() << ": not valid JSON at byte " << e.byte);
+  }
+}
+
+void WriteJsonFile(const std::filesystem::path& path, const Json& j) {
+  WriteFileAtomic(path, j.dump(1) + "\n");
+}
+
+JsonField::JsonField(const Json& value, std::string file, std::string path)
+    : value_(value), file_(std::move(file)), path_(std::move(path)) {}
+
+void JsonField::Fail(const std::string& problem) const {
+  MJNAV_FAIL(file_ << ": " << (path_.empty() ? "(top level)" : path_) << ": " << problem);
+}
+
+JsonField JsonField::operator[](const std::string& key) const {
+  std::string child = path_.empty() ? key : path_ + "." + key;
+  if (!value_.is_object()) Fail("must be an object");
+  auto it = value_.find(key);
+  if (it == value_.end()) JsonField(value_, file_, child).Fail("missing");
+  return JsonField(*it, file_, child);
+}
+
+JsonField JsonField::operator[](size_t index) const {
+  if (!value_.is_array()) Fail("must be an array");
+  std::string child = path_ + "[" + std::to_string(index) + "]";
+  if (index >= value_.size()) JsonField(value_, file_, child).Fail("missing");
+  return JsonField(value_[index], file_, child);
+}
+
+bool JsonField::Has(const std::string& key) const {
+  return value_.is_object() && value_.contains(key);
+}
+
+size_t JsonField::Size() const {
+  if (!value_.is_array()) Fail("must be an array");
+  return value_.size();
+}
+
+double JsonField::Number() const {
+  if (!value_.is_number()) Fail("must be a number");
+  double v = value_.get<double>();
+  if (!std::isfinite(v)) Fail("must be finite");
+  return v;
+}
+
+double JsonField::PositiveNumber() const {
+  double v = Number();
+  if (!(v > 0)) Fail("must be positive, got " + value_.dump());
+  return v;
+}
+
+double JsonField::NonNegativeNumber() const {
+  double v = Number();
+  if (v < 0) Fail("must not be negative, got " + value_.dump());
+  return v;
+}
+
+int JsonField::Int() const {
+  if (!value_.is_number_integer()) Fail("must be an integer");
+  return value_.get<int>();
+}
+
+std::string JsonField::String() const {
+  if (!value_.is_string()) Fail("must be a string");
+  return value_.get<std::string>();
+}
+
+bool JsonField::Bool() const {
+  if (!value_.is_boolean()) Fail("must be true or false");
+  return value_.get<bool>();
+}
+
+void JsonField::AllowOnly(std::initializer_list<const char*> allowed) const {
+  if (!value_.is_object()) Fail("must be an object");
+  for (const auto& item : value_.items()) {
+    bool known = false;
+    for (const char* name : allowed) known = known || item.key() == name;
+    if (!known) {
+      std::string child = path_.empty() ? item.key() : path_ + "." + item.key();
+      JsonField(item.value(), file_, child).Fail("unknown field");
+    }
+  }
+}
+
+}  // namespace mjnav

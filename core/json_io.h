@@ -1,0 +1,55 @@
+#pragma once
+// Reading JSON files with errors that name the file and the field, and writing them
+// deterministically.
+
+#include <filesystem>
+#include <initializer_list>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace mjnav {
+
+using Json = nlohmann::json;
+
+/// Parses a JSON file; a syntax error names the file and the byte offset.
+Json ReadJsonFile(const std::filesystem::path& path);
+
+/// Writes `j` pretty-printed (keys sorted, so the same value gives the same bytes), atomically.
+void WriteJsonFile(const std::filesystem::path& path, const Json& j);
+
+/// A view of one value inside a parsed JSON document that knows where it is, so every
+/// problem is reported as "FILE: objects[3].size: must be positive".
+class JsonField {
+ public:
+  JsonField(const Json& value, std::string file, std::string path = "");
+
+  /// A required member of an object.
+  JsonField operator[](const std::string& key) const;
+  /// An element of an array.
+  JsonField operator[](size_t index) const;
+  bool Has(const std::string& key) const;
+  /// Number of elements of an array (fails if not an array).
+  size_t Size() const;
+
+  double Number() const;
+  double PositiveNumber() const;
+  double NonNegativeNumber() const;
+  int Int() const;
+  std::string String() const;
+  bool Bool() const;
+  const Json& raw() const { return value_; }
+  const std::string& path() const { return path_; }
+
+  /// Fails if the object has a member not in `allowed`.
+  void AllowOnly(std::initializer_list<const char*> allowed) const;
+  /// Throws mjnav::Error "FILE: PATH: problem".
+  [[noreturn]] void Fail(const std::string& problem) const;
+
+ private:
+  const Json& value_;
+  std::string file_;
+  std::string path_;
+};
+
+}  // namespace mjnav

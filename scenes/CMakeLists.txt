@@ -1,0 +1,27 @@
+add_library(mjnav_scenes
+  catalog.cpp
+  category.cpp
+  geom_names.cpp
+  house_generator.cpp
+  java_properties.cpp
+  mesh.cpp
+  mesh_folder_catalog.cpp
+  mesh_import.cpp
+  mesh_scene_import.cpp
+  mjcf_writer.cpp
+  model_library.cpp
+  mujoco_model.cpp
+  nav_grid.cpp
+  obstacle_field.cpp
+  primitive_catalog.cpp
+  ray_probe.cpp
+  scene_folder.cpp
+  scene_map.cpp
+  scene_spec.cpp
+  sweethome_catalog.cpp
+  zip_archive.cpp
+)
+add_library(mjnav::scenes ALIAS mjnav_scenes)
+target_link_libraries(mjnav_scenes
+  PUBLIC mjnav::core mujoco::mujoco
+  PRIVATE assimp::assimp PkgConfig::LIBZIP meshoptimizer::meshoptimizer)

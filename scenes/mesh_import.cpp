@@ -1,0 +1,202 @@
+#include "scenes/mesh_import.h"
+
+#include <algorithm>
+#include <cstring>
+#include <map>
+#include <memory>
+
+#include <assimp/IOStream.hpp>
+#include <assimp/IOSystem.hpp>
+#include <assimp/Importer.hpp>
+#include <assimp/material.h>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+#include <meshoptimizer.h>
+
+#include "core/error.h"
+#include "scenes/zip_archive.h"
+
+namespace mjnav::scenes {
+namespace {
+
+// An assimp stream over bytes it owns.
+class BytesStream : public Assimp::IOStream {
+ public:
+  explicit BytesStream(std::string bytes) : bytes_(std::move(bytes)) {}
+  size_t Read(void* buffer, size_t size, size_t count) override {
+    if (size == 0) return 0;
+    size_t n = std::min(count, (bytes_.size() - pos_) / size);
+    std::memcpy(buffer, bytes_.data() + pos_, n * size);
+    pos_ += n * size;
+    return n;
+  }
+  size_t Write(const void*, size_t, size_t) override { return 0; }
+  aiReturn Seek(size_t offset, aiOrigin origin) override {
+    size_t base = origin == aiOrigin_SET ? 0 : origin == aiOrigin_CUR ? pos_ : bytes_.size();
+    size_t target = origin == aiOrigin_END ? base - offset : base + offset;
+    if (target > bytes_.size()) return aiReturn_FAILURE;
+    pos_ = target;
+    return aiReturn_SUCCESS;
+  }
+  size_t Tell() const override { return pos_; }
+  size_t FileSize() const override { return bytes_.size(); }
+  void Flush() override {}
+
+ private:
+  std::string bytes_;
+  size_t pos_ = 0;
+};
+
+// Lets assimp open the model's companion files (MTL) inside the same archive, and nothing
+// outside it.
+class ArchiveIoSystem : public Assimp::IOSystem {
+ public:
+  ArchiveIoSystem(const ZipArchive& zip, size_t max_bytes) : zip_(zip), max_bytes_(max_bytes) {}
+  bool Exists(const char* file) const override {
+    std::string entry = Resolve(file);
+    return !entry.empty() && zip_.Has(entry);
+  }
+  char getOsSeparator() const override { return '/'; }
+  Assimp::IOStream* Open(const char* file, const char* mode) override {
+    if (std::strchr(mode, 'w') || std::strchr(mode, 'a')) return nullptr;
+    std::string entry = Resolve(file);
+    if (entry.empty() || !zip_.Has(entry)) return nullptr;
+    return new BytesStream(zip_.Read(entry, max_bytes_));
+  }
+  void Close(Assimp::IOStream* stream) override { delete stream; }
+
+ private:
+  // assimp joins the model's folder and the referenced name; collapse "./" and refuse escapes.
+  std::string Resolve(const char* file) const {
+    std::string p = file;
+    while (p.rfind("./", 0) == 0) p.erase(0, 2);
+    for (size_t at; (at = p.find("/./")) != std::string::npos;) p.erase(at, 2);
+    try {
+      return SafeArchivePath(p, zip_.path().string());
+    } catch (const Error&) {
+      return "";
+    }
+  }
+  const ZipArchive& zip_;
+  size_t max_bytes_;
+};
+
+Mesh ConvertScene(const aiScene* scene, const std::string& name, const MeshLimits& limits) {
+  // Group triangles by material, in material order.
+  std::map<unsigned, MeshPart> by_material;
+  long long triangles = 0;
+  for (unsigned m = 0; m < scene->mNumMeshes; ++m)
+    if (scene->mMeshes[m]->mPrimitiveTypes & aiPrimitiveType_TRIANGLE)
+      triangles += scene->mMeshes[m]->mNumFaces;
+  MJNAV_CHECK(triangles <= limits.max_triangles,
+              name << ": " << triangles << " triangles, over the limit of "
+                   << limits.max_triangles << "; refusing to load it");
+  for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
+    const aiMesh* mesh = scene->mMeshes[m];
+    MeshPart& part = by_material[mesh->mMaterialIndex];
+    if (part.vertices.empty() && part.indices.empty() && mesh->mMaterialIndex < scene->mNumMaterials) {
+      const aiMaterial* mat = scene->mMaterials[mesh->mMaterialIndex];
+      aiString mat_name;
+      if (mat->Get(AI_MATKEY_NAME, mat_name) == AI_SUCCESS) part.material = mat_name.C_Str();
+      aiColor4D diffuse;
+      if (mat->Get(AI_MATKEY_COLOR_DIFFUSE, diffuse) == AI_SUCCESS)
+        part.color = {diffuse.r, diffuse.g, diffuse.b, 1.f};
+      float opacity = 1.f;
+      if (mat->Get(AI_MATKEY_OPACITY, opacity) == AI_SUCCESS)
+        part.color[3] = std::clamp(opacity, 0.05f, 1.f);
+    }
+    uint32_t base = static_cast<uint32_t>(part.vertices.size());
+    for (unsigned v = 0; v < mesh->mNumVertices; ++v)
+      part.vertices.emplace_back(mesh->mVertices[v].x, mesh->mVertices[v].y, mesh->mVertices[v].z);
+    for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
+      const aiFace& face = mesh->mFaces[f];
+      if (face.mNumIndices != 3) continue;
+      part.indices.insert(part.indices.end(), {base + face.mIndices[0], base + face.mIndices[1],
+                                               base + face.mIndices[2]});
+    }
+  }
+  Mesh out;
+  for (auto& [index, part] : by_material) out.parts.push_back(std::move(part));
+  out.RemoveDegenerate();
+  MJNAV_CHECK(out.num_triangles() > 0, name << ": has no triangles");
+  return out;
+}
+
+Mesh ReadWithAssimp(Assimp::Importer& importer, const std::string& path, const std::string& name,
+                    const MeshLimits& limits) {
+  importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
+  const unsigned flags = aiProcess_Triangulate | aiProcess_SortByPType |
+                         aiProcess_JoinIdenticalVertices | aiProcess_PreTransformVertices;
+  const aiScene* scene = importer.ReadFile(path, flags);
+  if (scene == nullptr || scene->mRootNode == nullptr) {
+    std::string why = importer.GetErrorString();
+    // Files with only lines or points end up with no meshes at all.
+    if (why.find("mesh") != std::string::npos || why.find("primitive") != std::string::npos)
+      MJNAV_FAIL(name << ": has no triangles (" << why << ")");
+    MJNAV_FAIL(name << ": cannot be loaded: " << why);
+  }
+  return ConvertScene(scene, name, limits);
+}
+
+}  // namespace
+
+Mesh LoadMeshFile(const std::filesystem::path& path, const MeshLimits& limits) {
+  std::error_code ec;
+  auto size = std::filesystem::file_size(path, ec);
+  MJNAV_CHECK(!ec, path.string() << ": cannot read mesh: " << ec.message());
+  MJNAV_CHECK(size <= limits.max_file_bytes, path.string() << ": " << size
+                                                       << " bytes, over the limit of "
+                                                       << limits.max_file_bytes);
+  Assimp::Importer importer;
+  return ReadWithAssimp(importer, path.string(), path.string(), limits);
+}
+
+Mesh LoadMeshFromArchive(const ZipArchive& zip, const std::string& entry,
+                         const MeshLimits& limits) {
+  std::string name = zip.path().string() + ": " + entry;
+  long long size = zip.EntrySize(entry);
+  MJNAV_CHECK(size >= 0, name << ": no such entry in the archive");
+  MJNAV_CHECK(static_cast<size_t>(size) <= limits.max_file_bytes,
+              name << ": " << size << " bytes, over the limit of " << limits.max_file_bytes);
+  Assimp::Importer importer;
+  importer.SetIOHandler(new ArchiveIoSystem(zip, limits.max_file_bytes));  // importer owns it
+  return ReadWithAssimp(importer, entry, name, limits);
+}
+
+void SimplifyMesh(Mesh& mesh, int triangle_budget) {
+  const int total = mesh.num_triangles();
+  if (total <= triangle_budget) return;
+  for (MeshPart& part : mesh.parts) {
+    const size_t target_triangles =
+        std::max<size_t>(4, static_cast<size_t>(1.0 * triangle_budget * part.num_triangles() / total));
+    if (static_cast<size_t>(part.num_triangles()) <= target_triangles) continue;
+    // Weld by position only, so UV and normal seams do not lock the simplifier.
+    std::vector<unsigned> remap(part.vertices.size());
+    size_t unique = meshopt_generateVertexRemap(remap.data(), part.indices.data(), part.indices.size(),
+                                                part.vertices.data(), part.vertices.size(),
+                                                sizeof(Eigen::Vector3f));
+    std::vector<Eigen::Vector3f> vertices(unique);
+    meshopt_remapVertexBuffer(vertices.data(), part.vertices.data(), part.vertices.size(),
+                              sizeof(Eigen::Vector3f), remap.data());
+    std::vector<uint32_t> indices(part.indices.size());
+    meshopt_remapIndexBuffer(indices.data(), part.indices.data(), part.indices.size(), remap.data());
+
+    const size_t target_index_count = target_triangles * 3;
+    std::vector<uint32_t> simplified(indices.size());
+    size_t count = meshopt_simplify(simplified.data(), indices.data(), indices.size(),
+                                    &vertices[0].x(), vertices.size(), sizeof(Eigen::Vector3f),
+                                    target_index_count, 0.02f, 0, nullptr);
+    if (count > target_index_count * 3 / 2) {
+      count = meshopt_simplifySloppy(simplified.data(), indices.data(), indices.size(),
+                                     &vertices[0].x(), vertices.size(), sizeof(Eigen::Vector3f),
+                                     target_index_count, 0.05f, nullptr);
+    }
+    if (count == 0) continue;  // keep the original rather than lose the part
+    simplified.resize(count);
+    part.vertices = std::move(vertices);
+    part.indices = std::move(simplified);
+  }
+  mesh.RemoveDegenerate();
+}
+
+}  // namespace mjnav::scenes

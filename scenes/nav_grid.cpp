@@ -1,0 +1,47 @@
+#include "scenes/nav_grid.h"
+
+#include <cmath>
+
+#include "core/error.h"
+#include "scenes/mujoco_model.h"
+#include "scenes/obstacle_field.h"
+
+namespace mjnav::scenes {
+
+NavGraph ComputeNavGraph(const mjModel* model, const GridParams& params,
+                         const std::string& scene_name) {
+  params.Validate();
+  DataPtr data = MakeData(model);
+  ObstacleField field(model, data.get(), params.step_height, params.agent_height, params.cell,
+                      params.agent_radius);
+  const Rect& b = field.bounds();
+  const double cell = params.cell;
+  const Eigen::Vector2d origin(cell * std::floor(b.x0 / cell), cell * std::floor(b.y0 / cell));
+  const int ni = static_cast<int>(std::ceil((b.x1 - origin.x()) / cell)) + 1;
+  const int nj = static_cast<int>(std::ceil((b.y1 - origin.y()) / cell)) + 1;
+  MJNAV_CHECK(static_cast<long long>(ni) * nj <= 50'000'000LL,
+              scene_name << ": scene is too large for a grid of " << cell << " m");
+
+  std::vector<uint8_t> free(static_cast<size_t>(ni) * nj, 0);
+  const mjtNum down[3] = {0, 0, -1};
+  for (int j = 0; j < nj; ++j)
+    for (int i = 0; i < ni; ++i) {
+      Eigen::Vector2d p = origin + cell * Eigen::Vector2d(i, j);
+      if (!field.PointClear(p, params.agent_radius)) continue;
+      const mjtNum start[3] = {p.x(), p.y(), params.step_height};
+      int geom = -1;
+      mjtNum dist = mj_ray(model, data.get(), start, down, nullptr, 1, -1, &geom);
+      if (dist >= 0 && dist <= params.step_height + 0.15) free[static_cast<size_t>(j) * ni + i] = 1;
+    }
+  NavGraph graph = BuildLatticeGraph(
+      params, origin, ni, nj, free,
+      [&](const Eigen::Vector2d& a, const Eigen::Vector2d& c) {
+        return field.SegmentClear(a, c, params.agent_radius);
+      });
+  MJNAV_CHECK(graph.num_nodes() > 0,
+              scene_name << ": no navigable node (no floor point has " << params.agent_radius
+                         << " m of clearance; try a smaller --agent-radius or --cell)");
+  return graph;
+}
+
+}  // namespace mjnav::scenes

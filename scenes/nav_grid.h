@@ -1,0 +1,18 @@
+#pragma once
+// The navigation grid of a compiled scene (DESIGN.md section 3).
+
+#include <mujoco/mujoco.h>
+
+#include "core/nav_graph.h"
+
+namespace mjnav::scenes {
+
+/// Lattice points of pitch `cell` over the scene's bounds are navigable when there is floor
+/// under them (a downward mj_ray finds a surface within the step height of z = 0) and a
+/// vertical cylinder of the agent's radius, from the step height to the agent's height,
+/// touches no triangle of any geom. A move is open when the disk swept along it touches
+/// nothing. Only the largest connected component is kept. Throws if nothing is navigable.
+NavGraph ComputeNavGraph(const mjModel* model, const GridParams& params,
+                         const std::string& scene_name);
+
+}  // namespace mjnav::scenes

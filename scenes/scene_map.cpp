@@ -1,0 +1,99 @@
+#include "scenes/scene_map.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "scenes/category.h"
+#include "scenes/geom_names.h"
+#include "scenes/mujoco_model.h"
+#include "scenes/obstacle_field.h"
+
+namespace mjnav::scenes {
+
+Rgb CategoryColor(const std::string& category) {
+  static const std::map<std::string, Rgb> kColors = {
+      {"Table", {230, 159, 0}},   {"Exit", {213, 94, 0}},     {"Couch", {0, 114, 178}},
+      {"Refrigerator", {86, 180, 233}}, {"Sink", {0, 158, 115}}, {"Microwave", {204, 121, 167}},
+      {"TV", {90, 60, 160}},      {"Bed", {240, 228, 66}},    {"Chair", {170, 110, 40}},
+      {"Toilet", {120, 200, 190}}, {"Bathtub", {150, 210, 240}}, {"Cabinet", {140, 100, 70}},
+      {"Stove", {200, 60, 60}},   {"Desk", {160, 130, 90}},   {"Plant", {60, 160, 60}}};
+  auto it = kColors.find(category);
+  return it == kColors.end() ? Rgb{128, 128, 128} : it->second;
+}
+
+Canvas DrawSceneMap(const SceneSpec& spec, const NavGraph& graph, const mjModel* model,
+                    double ppm) {
+  DataPtr data = MakeData(model);
+  const GridParams& grid = spec.grid;
+  ObstacleField field(model, data.get(), grid.step_height, grid.agent_height, 0.5, 0.0);
+  Rect b = field.bounds();
+  const double margin = 0.6;
+  // Keep big imported scenes to a readable picture.
+  ppm = std::min(ppm, 2400.0 / std::max(b.width(), b.depth()));
+  const int header = 34;
+  const int w = static_cast<int>(std::ceil((b.width() + 2 * margin) * ppm));
+  const int h = static_cast<int>(std::ceil((b.depth() + 2 * margin) * ppm)) + header;
+  Canvas canvas(w, h, {250, 250, 250});
+  auto px = [&](double x, double y) {
+    return Eigen::Vector2d((x - b.x0 + margin) * ppm, header + (b.y1 + margin - y) * ppm);
+  };
+  auto to255 = [](const Rgba& c) {
+    return Rgb{static_cast<uint8_t>(std::lround(c[0] * 255)), static_cast<uint8_t>(std::lround(c[1] * 255)),
+               static_cast<uint8_t>(std::lround(c[2] * 255))};
+  };
+  for (const Room& r : spec.rooms) {
+    Eigen::Vector2d a = px(r.rect.x0, r.rect.y0), c = px(r.rect.x1, r.rect.y1);
+    canvas.FillRect(a.x(), c.y(), c.x(), a.y(), to255(r.floor_color));
+  }
+  // Everything the agent can bump into, coloured by what it belongs to.
+  std::vector<int> object_of_geom(model->ngeom, -1);
+  for (int g = 0; g < model->ngeom; ++g) {
+    const char* name = mj_id2name(model, mjOBJ_GEOM, g);
+    object_of_geom[g] = name ? ObjectIdOfGeom(name) : -1;
+  }
+  for (const ObstacleField::Polygon& p : field.polygons()) {
+    int obj = object_of_geom[p.geom];
+    Rgb color = obj >= 0 && obj < static_cast<int>(spec.objects.size())
+                    ? CategoryColor(spec.objects[obj].category)
+                    : Rgb{70, 70, 75};
+    std::vector<Eigen::Vector2d> pts;
+    for (const auto& q : p.points) pts.push_back(px(q.x(), q.y()));
+    // Vertical faces cut by the band are segments: outline every polygon as well.
+    if (pts.size() >= 3) canvas.FillPolygon(pts, color);
+    for (size_t k = 0; k + 1 < pts.size() || (pts.size() > 2 && k < pts.size()); ++k)
+      canvas.Line(pts[k], pts[(k + 1) % pts.size()], 1.5, color);
+  }
+  for (const Wall& wall : spec.walls) {
+    Eigen::Vector2d d = (wall.b - wall.a).normalized();
+    Eigen::Vector2d n(-d.y() * wall.thickness / 2, d.x() * wall.thickness / 2);
+    std::vector<Eigen::Vector2d> pts;
+    for (Eigen::Vector2d q : {Eigen::Vector2d(wall.a + n), Eigen::Vector2d(wall.b + n), Eigen::Vector2d(wall.b - n), Eigen::Vector2d(wall.a - n)})
+      pts.push_back(px(q.x(), q.y()));
+    canvas.FillPolygon(pts, {70, 70, 75});
+  }
+  for (int n = 0; n < graph.num_nodes(); ++n) {
+    Eigen::Vector2d p = graph.NodePosition(n);
+    canvas.FillCircle(px(p.x(), p.y()), std::max(1.5, ppm * 0.04), {40, 90, 200});
+  }
+  for (const SceneObject& o : spec.objects) {
+    Rect f = o.Footprint();
+    Eigen::Vector2d c = px((f.x0 + f.x1) / 2, (f.y0 + f.y1) / 2);
+    if (o.support >= 0) c.y() -= 12;  // keep the label of what it stands on readable
+    std::string label = o.category == "Exit" ? "EXIT" : o.category;
+    int tw = Canvas::TextWidth(label);
+    if (o.category == "Exit") canvas.FillCircle(c, ppm * 0.18, CategoryColor("Exit"));
+    canvas.FillRect(c.x() - tw / 2.0 - 2, c.y() - 5, c.x() + tw / 2.0 + 2, c.y() + 6, {255, 255, 255});
+    canvas.Text(c.x() - tw / 2.0, c.y() - 4, label, {0, 0, 0});
+  }
+  std::string title = spec.name + "  (" + spec.kind + ", " + std::to_string(spec.rooms.size()) +
+                      " rooms, " + std::to_string(graph.num_nodes()) + " navigable nodes, cell " +
+                      std::to_string(grid.cell).substr(0, 4) + " m)";
+  canvas.Text(8, 8, title, {0, 0, 0}, Canvas::TextWidth(title, 2) + 16 <= w ? 2 : 1);
+  // Scale bar: 1 m, bottom right.
+  canvas.FillRect(w - 8 - ppm, h - 14, w - 8, h - 10, {0, 0, 0});
+  canvas.Text(w - 8 - ppm, h - 24, "1 m", {0, 0, 0});
+  return canvas;
+}
+
+}  // namespace mjnav::scenes

@@ -1,0 +1,251 @@
+#include "scenes/scene_spec.h"
+
+#include <cmath>
+
+#include "core/error.h"
+#include "scenes/category.h"
+
+namespace mjnav::scenes {
+namespace {
+
+Json ColorJson(const Rgba& c) { return {c[0], c[1], c[2], c[3]}; }
+
+Rgba ReadColor(const JsonField& f) {
+  if (f.Size() != 4) f.Fail("must be [r, g, b, a]");
+  Rgba c;
+  for (int k = 0; k < 4; ++k) {
+    double v = f[k].Number();
+    if (v < 0 || v > 1) f[k].Fail("colour components must be in [0, 1]");
+    c[k] = static_cast<float>(v);
+  }
+  return c;
+}
+
+Eigen::Vector2d ReadVec2(const JsonField& f) {
+  if (f.Size() != 2) f.Fail("must be [x, y]");
+  return {f[0].Number(), f[1].Number()};
+}
+
+Eigen::Vector3d ReadVec3(const JsonField& f) {
+  if (f.Size() != 3) f.Fail("must have 3 numbers");
+  return {f[0].Number(), f[1].Number(), f[2].Number()};
+}
+
+Rect ReadRect(const JsonField& f) {
+  if (f.Size() != 4) f.Fail("must be [x0, y0, x1, y1]");
+  Rect r{f[0].Number(), f[1].Number(), f[2].Number(), f[3].Number()};
+  if (!(r.x1 > r.x0 && r.y1 > r.y0)) f.Fail("must have x1 > x0 and y1 > y0");
+  return r;
+}
+
+bool IsRoomType(const std::string& t) {
+  return t == "kitchen" || t == "living_room" || t == "bedroom" || t == "bathroom" ||
+         t == "hallway";
+}
+
+}  // namespace
+
+Rect SceneObject::Footprint() const {
+  int quarter = static_cast<int>(std::lround(yaw_deg / 90.0));
+  bool swapped = (quarter % 2 + 2) % 2 == 1;
+  double w = swapped ? size.y() : size.x();
+  double d = swapped ? size.x() : size.y();
+  return {position.x() - w / 2, position.y() - d / 2, position.x() + w / 2, position.y() + d / 2};
+}
+
+Rect SceneSpec::Bounds() const {
+  bool any = false;
+  Rect b;
+  auto grow = [&](double x, double y) {
+    if (!any) b = {x, y, x, y};
+    b.x0 = std::min(b.x0, x);
+    b.y0 = std::min(b.y0, y);
+    b.x1 = std::max(b.x1, x);
+    b.y1 = std::max(b.y1, y);
+    any = true;
+  };
+  for (const Room& r : rooms) {
+    grow(r.rect.x0, r.rect.y0);
+    grow(r.rect.x1, r.rect.y1);
+  }
+  for (const Wall& w : walls) {
+    grow(w.a.x(), w.a.y());
+    grow(w.b.x(), w.b.y());
+  }
+  for (const SceneObject& o : objects) {
+    Rect f = o.Footprint();
+    grow(f.x0, f.y0);
+    grow(f.x1, f.y1);
+  }
+  return b;
+}
+
+Json SceneSpec::ToJson() const {
+  Json j;
+  j["format"] = "mjnav-scene";
+  j["version"] = 1;
+  j["name"] = name;
+  j["kind"] = kind;
+  j["seed"] = seed;
+  j["catalog"] = catalog;
+  j["triangle_budget"] = triangle_budget;
+  j["grid"] = grid.ToJson();
+  j["wall_height"] = wall_height;
+  j["rooms"] = Json::array();
+  for (const Room& r : rooms)
+    j["rooms"].push_back({{"id", r.id},
+                          {"type", r.type},
+                          {"rect", {r.rect.x0, r.rect.y0, r.rect.x1, r.rect.y1}},
+                          {"floor_color", ColorJson(r.floor_color)},
+                          {"wall_color", ColorJson(r.wall_color)}});
+  j["walls"] = Json::array();
+  for (const Wall& w : walls)
+    j["walls"].push_back({{"a", {w.a.x(), w.a.y()}},
+                          {"b", {w.b.x(), w.b.y()}},
+                          {"thickness", w.thickness},
+                          {"height", w.height},
+                          {"room", w.room},
+                          {"color", ColorJson(w.color)}});
+  j["doors"] = Json::array();
+  for (const Door& d : doors)
+    j["doors"].push_back({{"center", {d.center.x(), d.center.y()}},
+                          {"along_x", d.along_x},
+                          {"width", d.width},
+                          {"height", d.height},
+                          {"rooms", {d.rooms[0], d.rooms[1]}},
+                          {"exterior", d.exterior}});
+  j["objects"] = Json::array();
+  for (const SceneObject& o : objects)
+    j["objects"].push_back({{"id", o.id},
+                            {"category", o.category},
+                            {"catalog_id", o.catalog_id},
+                            {"name", o.name},
+                            {"room", o.room},
+                            {"position", {o.position.x(), o.position.y(), o.position.z()}},
+                            {"yaw_deg", o.yaw_deg},
+                            {"size", {o.size.x(), o.size.y(), o.size.z()}},
+                            {"support", o.support},
+                            {"creator", o.creator},
+                            {"license", o.license}});
+  if (has_import)
+    j["import"] = {{"file", import.file},
+                   {"up", import.up},
+                   {"scale", import.scale},
+                   {"floor_z", import.floor_z}};
+  return j;
+}
+
+SceneSpec SceneSpec::FromJson(const Json& doc, const std::string& file) {
+  JsonField root(doc, file);
+  root.AllowOnly({"format", "version", "name", "kind", "seed", "catalog", "triangle_budget",
+                  "grid", "wall_height", "rooms", "walls", "doors", "objects", "import"});
+  if (root["format"].String() != "mjnav-scene") root["format"].Fail("must be \"mjnav-scene\"");
+  if (root["version"].Int() != 1) root["version"].Fail("unsupported version (this mjnav reads 1)");
+  SceneSpec s;
+  s.name = root["name"].String();
+  s.kind = root["kind"].String();
+  if (s.kind != "house" && s.kind != "imported" && !IsRoomType(s.kind))
+    root["kind"].Fail("unknown kind '" + s.kind + "'");
+  if (!root["seed"].raw().is_number_unsigned() && !root["seed"].raw().is_number_integer())
+    root["seed"].Fail("must be a non-negative integer");
+  s.seed = root["seed"].raw().get<uint64_t>();
+  s.catalog = root["catalog"].String();
+  s.triangle_budget = root["triangle_budget"].Int();
+  if (s.triangle_budget < 12) root["triangle_budget"].Fail("must be at least 12");
+  s.grid = GridParams::FromJson(root["grid"]);
+  s.wall_height = root["wall_height"].PositiveNumber();
+
+  JsonField rooms = root["rooms"];
+  for (size_t k = 0; k < rooms.Size(); ++k) {
+    JsonField f = rooms[k];
+    f.AllowOnly({"id", "type", "rect", "floor_color", "wall_color"});
+    Room r;
+    r.id = f["id"].Int();
+    if (r.id != static_cast<int>(k)) f["id"].Fail("must equal the room's index " + std::to_string(k));
+    r.type = f["type"].String();
+    if (!IsRoomType(r.type)) f["type"].Fail("unknown room type '" + r.type + "'");
+    r.rect = ReadRect(f["rect"]);
+    r.floor_color = ReadColor(f["floor_color"]);
+    r.wall_color = ReadColor(f["wall_color"]);
+    s.rooms.push_back(r);
+  }
+  const int num_rooms = static_cast<int>(s.rooms.size());
+  auto check_room = [&](const JsonField& f, bool allow_outside) {
+    int room = f.Int();
+    if (room < (allow_outside ? -1 : 0) || room >= num_rooms)
+      f.Fail("room " + std::to_string(room) + " does not exist");
+    return room;
+  };
+  JsonField walls = root["walls"];
+  for (size_t k = 0; k < walls.Size(); ++k) {
+    JsonField f = walls[k];
+    f.AllowOnly({"a", "b", "thickness", "height", "room", "color"});
+    Wall w;
+    w.a = ReadVec2(f["a"]);
+    w.b = ReadVec2(f["b"]);
+    if ((w.a - w.b).norm() < 1e-6) f["b"].Fail("wall has zero length");
+    w.thickness = f["thickness"].PositiveNumber();
+    w.height = f["height"].PositiveNumber();
+    w.room = check_room(f["room"], true);
+    w.color = ReadColor(f["color"]);
+    s.walls.push_back(w);
+  }
+  JsonField doors = root["doors"];
+  for (size_t k = 0; k < doors.Size(); ++k) {
+    JsonField f = doors[k];
+    f.AllowOnly({"center", "along_x", "width", "height", "rooms", "exterior"});
+    Door d;
+    d.center = ReadVec2(f["center"]);
+    d.along_x = f["along_x"].Bool();
+    d.width = f["width"].PositiveNumber();
+    d.height = f["height"].PositiveNumber();
+    if (f["rooms"].Size() != 2) f["rooms"].Fail("must name 2 rooms");
+    d.rooms[0] = check_room(f["rooms"][0], false);
+    d.rooms[1] = check_room(f["rooms"][1], true);
+    d.exterior = f["exterior"].Bool();
+    s.doors.push_back(d);
+  }
+  JsonField objects = root["objects"];
+  for (size_t k = 0; k < objects.Size(); ++k) {
+    JsonField f = objects[k];
+    f.AllowOnly({"id", "category", "catalog_id", "name", "room", "position", "yaw_deg", "size",
+                 "support", "creator", "license"});
+    SceneObject o;
+    o.id = f["id"].Int();
+    if (o.id != static_cast<int>(k)) f["id"].Fail("must equal the object's index " + std::to_string(k));
+    o.category = f["category"].String();
+    if (!IsCategory(o.category)) f["category"].Fail("unknown category '" + o.category + "'");
+    o.catalog_id = f["catalog_id"].String();
+    o.name = f["name"].String();
+    o.room = check_room(f["room"], true);
+    o.position = ReadVec3(f["position"]);
+    o.yaw_deg = f["yaw_deg"].Number();
+    if (std::fabs(std::remainder(o.yaw_deg, 90.0)) > 1e-9) f["yaw_deg"].Fail("must be a multiple of 90");
+    JsonField size = f["size"];
+    if (size.Size() != 3) size.Fail("must be [width, depth, height]");
+    o.size = {size[0].PositiveNumber(), size[1].PositiveNumber(), size[2].PositiveNumber()};
+    o.support = f["support"].Int();
+    if (o.support < -1 || o.support >= static_cast<int>(k))
+      f["support"].Fail("must be -1 or an earlier object's id");
+    o.creator = f["creator"].String();
+    o.license = f["license"].String();
+    s.objects.push_back(o);
+  }
+  if (root.Has("import")) {
+    JsonField f = root["import"];
+    f.AllowOnly({"file", "up", "scale", "floor_z"});
+    s.has_import = true;
+    s.import.file = f["file"].String();
+    s.import.up = f["up"].String();
+    if (s.import.up != "y" && s.import.up != "z") f["up"].Fail("must be \"y\" or \"z\"");
+    s.import.scale = f["scale"].PositiveNumber();
+    s.import.floor_z = f["floor_z"].Number();
+  }
+  return s;
+}
+
+SceneSpec ReadSceneSpec(const std::filesystem::path& file) {
+  return SceneSpec::FromJson(ReadJsonFile(file), file.string());
+}
+
+}  // namespace mjnav::scenes

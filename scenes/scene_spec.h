@@ -1,0 +1,108 @@
+#pragma once
+// SceneSpec: everything a scene is made of, as written to scene.json. The MJCF, the meshes
+// and the navigation grid are all derived from it (plus the catalog it names).
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/json_io.h"
+#include "core/nav_graph.h"
+#include "scenes/mesh.h"
+
+namespace mjnav::scenes {
+
+/// Axis-aligned rectangle in the floor plane, metres.
+struct Rect {
+  double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  double width() const { return x1 - x0; }
+  double depth() const { return y1 - y0; }
+  double area() const { return width() * depth(); }
+  bool Contains(double x, double y, double margin = 0) const {
+    return x >= x0 + margin && x <= x1 - margin && y >= y0 + margin && y <= y1 - margin;
+  }
+  bool Overlaps(const Rect& o, double gap = 0) const {
+    return x0 < o.x1 + gap && o.x0 < x1 + gap && y0 < o.y1 + gap && o.y0 < y1 + gap;
+  }
+};
+
+struct Room {
+  int id = 0;
+  std::string type;  ///< kitchen, living_room, bedroom, bathroom, hallway
+  Rect rect;
+  Rgba floor_color = {0.8f, 0.8f, 0.8f, 1.f};
+  Rgba wall_color = {0.9f, 0.9f, 0.9f, 1.f};
+};
+
+/// One wall box: a straight segment with thickness and height, coloured by the room it faces.
+struct Wall {
+  Eigen::Vector2d a = Eigen::Vector2d::Zero();  ///< centreline start
+  Eigen::Vector2d b = Eigen::Vector2d::Zero();  ///< centreline end
+  double thickness = 0.05;
+  double height = 2.5;
+  int room = -1;  ///< room it faces, -1 for the outside
+  Rgba color = {0.9f, 0.9f, 0.9f, 1.f};
+};
+
+/// A door opening in a wall; `rooms[1]` is -1 for the exterior door.
+struct Door {
+  Eigen::Vector2d center = Eigen::Vector2d::Zero();
+  bool along_x = true;  ///< the wall runs along x (the opening spans x)
+  double width = 1.0;
+  double height = 2.1;
+  int rooms[2] = {-1, -1};
+  bool exterior = false;
+};
+
+struct SceneObject {
+  int id = 0;
+  std::string category;
+  std::string catalog_id;
+  std::string name;
+  int room = -1;
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  ///< centre of the base, m
+  double yaw_deg = 0;                                   ///< the model's front (+y) turned by yaw
+  Eigen::Vector3d size = Eigen::Vector3d::Ones();       ///< width, depth, height before yaw, m
+  int support = -1;                                     ///< object it stands on, or -1
+  std::string creator;
+  std::string license;
+
+  /// Axis-aligned footprint (yaw is a multiple of 90 degrees).
+  Rect Footprint() const;
+};
+
+/// Where a scene's geometry came from when it was imported from one mesh.
+struct ImportedMesh {
+  std::string file;        ///< source path as given
+  std::string up = "z";    ///< "y" or "z"
+  double scale = 1.0;
+  double floor_z = 0.0;    ///< detected floor height in the source, after up and scale
+};
+
+struct SceneSpec {
+  std::string name;
+  std::string kind = "house";  ///< house, kitchen, living_room, bedroom, bathroom, imported
+  uint64_t seed = 0;
+  std::string catalog = "sweethome3d";
+  int triangle_budget = 1500;
+  GridParams grid;
+  double wall_height = 2.5;
+  std::vector<Room> rooms;
+  std::vector<Wall> walls;
+  std::vector<Door> doors;
+  std::vector<SceneObject> objects;
+  bool has_import = false;
+  ImportedMesh import;
+
+  /// Bounds of all rooms, walls and objects in the floor plane.
+  Rect Bounds() const;
+  Json ToJson() const;
+  /// Reads and validates scene.json; every problem names `file` and the field.
+  static SceneSpec FromJson(const Json& j, const std::string& file);
+};
+
+SceneSpec ReadSceneSpec(const std::filesystem::path& file);
+
+}  // namespace mjnav::scenes
