@@ -64,7 +64,7 @@ const std::vector<Primitive>& Primitives() {
        {{-.5f, -.5f, 0, .5f, .5f, .2f, kWhite}, {-.5f, -.5f, .2f, -.4f, .5f, 1, kWhite},
         {.4f, -.5f, .2f, .5f, .5f, 1, kWhite}, {-.4f, -.5f, .2f, .4f, -.45f, 1, kWhite},
         {-.4f, .45f, .2f, .4f, .5f, 1, kWhite}}},
-      {"cabinet", "Cabinet", 0.8, 0.45, 0.85,
+      {"cabinet", "Cabinet", 1.2, 0.5, 0.8,
        {{-.5f, -.5f, 0, .5f, .5f, 1, kWood}, {-.05f, .5f, .7f, .05f, .55f, .8f, kSteel}}},
       {"stove", "Stove", 0.6, 0.6, 0.9,
        {{-.5f, -.5f, 0, .5f, .5f, .95f, kWhite}, {-.4f, -.4f, .95f, .4f, .4f, 1, kDark}}},

@@ -1,0 +1,34 @@
+# One Catch2 executable per library, registered with ctest (tags: [gl], [torch], [slow]).
+function(mjnav_add_test_executable name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE Catch2::Catch2)
+  catch_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                       PROPERTIES ENVIRONMENT "MJNAV_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+endfunction()
+
+mjnav_add_test_executable(core_tests
+  test_main.cpp
+  core/atomic_file_test.cpp
+  core/canvas_test.cpp
+  core/json_io_test.cpp
+  core/nav_graph_test.cpp
+  core/rng_test.cpp
+)
+target_link_libraries(core_tests PRIVATE mjnav::core)
+
+mjnav_add_test_executable(scenes_tests
+  test_main.cpp
+  scenes/catalog_test.cpp
+  scenes/category_test.cpp
+  scenes/generator_test.cpp
+  scenes/java_properties_test.cpp
+  scenes/mesh_import_test.cpp
+  scenes/mesh_scene_import_test.cpp
+  scenes/nav_grid_test.cpp
+  scenes/scene_spec_test.cpp
+  scenes/zip_security_test.cpp
+)
+target_link_libraries(scenes_tests PRIVATE mjnav::scenes mjnav::core PkgConfig::LIBZIP)
+
+# The command line: bad flags fail with one clear line and a non-zero exit.
+add_subdirectory(cli)

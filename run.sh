@@ -1,0 +1,71 @@
+#!/usr/bin/env bash
+# mjnav's one entry point: ./run.sh build | test | demo
+# Works as root on a fresh Debian 12 machine: installs what is missing, then builds.
+set -euo pipefail
+cd "$(dirname "$0")"
+
+PACKAGES=(
+  cmake ninja-build g++ ccache pkg-config
+  libmujoco-dev libqhull-dev libassimp-dev libzip-dev libmeshoptimizer-dev libeigen3-dev
+  nlohmann-json3-dev libcli11-dev catch2 libstb-dev
+  sweethome3d-furniture
+)
+JOBS="${MJNAV_JOBS:-2}"
+
+say() { printf '\n==> %s\n' "$*"; }
+
+install_packages() {
+  local missing=()
+  for p in "${PACKAGES[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  done
+  if [ ${#missing[@]} -eq 0 ]; then
+    say "All ${#PACKAGES[@]} Debian packages are installed"
+    return
+  fi
+  say "Installing missing Debian packages: ${missing[*]}"
+  local sudo=""
+  [ "$(id -u)" -eq 0 ] || sudo="sudo"
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+}
+
+build() {
+  install_packages
+  say "Configuring (CMake, Ninja, Release) in build/"
+  cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release > build.log 2>&1 || { cat build.log; exit 1; }
+  say "Building with $JOBS jobs"
+  cmake --build build -j "$JOBS"
+  say "Built build/bin/mjnav"
+}
+
+run_tests() {
+  build
+  say "Running the tests (ctest)"
+  ctest --test-dir build --output-on-failure -j "$JOBS"
+}
+
+demo() {
+  build
+  local out=results/latest
+  say "Demo: generating 4 default houses with their maps into $out/scenes"
+  rm -rf "$out/scenes"
+  mkdir -p "$out"
+  build/bin/mjnav scenes generate --out "$out/scenes" --count 4 --seed 0
+  for scene in "$out"/scenes/*/; do
+    build/bin/mjnav scenes info "$scene"
+  done
+  say "Done. Open $out/scenes/*/map.png for the maps, and any scene.xml with MuJoCo's simulate"
+}
+
+case "${1:-}" in
+  build) build ;;
+  test) run_tests ;;
+  demo) demo ;;
+  *)
+    echo "usage: ./run.sh build | test | demo" >&2
+    echo "  build  install missing Debian packages (apt-get), configure and build (Release)" >&2
+    echo "  test   build, then run every test through ctest" >&2
+    echo "  demo   build, then run the default job (houses and maps into results/latest/)" >&2
+    exit 2 ;;
+esac

@@ -1,0 +1,66 @@
+#include "core/atomic_file.h"
+
+#include <catch2/catch.hpp>
+
+#include "core/error.h"
+
+namespace fs = std::filesystem;
+using namespace mjnav;
+
+namespace {
+fs::path Fresh(const std::string& name) {
+  fs::path p = fs::temp_directory_path() / ("mjnav_test_" + name);
+  fs::remove_all(p);
+  return p;
+}
+}  // namespace
+
+TEST_CASE("atomic writes leave the file or nothing", "[core]") {
+  fs::path dir = Fresh("atomic");
+  fs::create_directories(dir);
+  WriteFileAtomic(dir / "a.txt", "hello");
+  CHECK(ReadFile(dir / "a.txt") == "hello");
+  WriteFileAtomic(dir / "a.txt", "again");
+  CHECK(ReadFile(dir / "a.txt") == "again");
+  REQUIRE_THROWS_WITH(WriteFileAtomic(dir / "missing" / "b.txt", "x"), Catch::Contains("cannot write"));
+  int files = 0;
+  for (auto& e : fs::directory_iterator(dir)) files += e.is_regular_file();
+  CHECK(files == 1);  // no temporary left behind
+  fs::remove_all(dir);
+}
+
+TEST_CASE("a staging folder appears only on commit", "[core]") {
+  fs::path final_dir = Fresh("staged");
+  {
+    StagingDir staging(final_dir);
+    WriteFileAtomic(staging.path() / "x", "1");
+    CHECK_FALSE(fs::exists(final_dir));
+  }  // interrupted: nothing remains
+  CHECK_FALSE(fs::exists(final_dir));
+  int leftovers = 0;
+  for (auto& e : fs::directory_iterator(final_dir.parent_path()))
+    leftovers += e.path().filename().string().rfind("mjnav_test_staged", 0) == 0;
+  CHECK(leftovers == 0);
+  {
+    StagingDir staging(final_dir);
+    WriteFileAtomic(staging.path() / "x", "2");
+    staging.Commit();
+  }
+  CHECK(ReadFile(final_dir / "x") == "2");
+  {
+    StagingDir staging(final_dir);  // replacing an existing folder
+    WriteFileAtomic(staging.path() / "y", "3");
+    staging.Commit();
+  }
+  CHECK(fs::exists(final_dir / "y"));
+  CHECK_FALSE(fs::exists(final_dir / "x"));
+  fs::remove_all(final_dir);
+}
+
+TEST_CASE("an unwritable output folder is refused with the flag named", "[core]") {
+  fs::path file = Fresh("plainfile");
+  WriteFileAtomic(file, "not a folder");
+  REQUIRE_THROWS_WITH(EnsureWritableDir(file / "sub", "--out"),
+                      Catch::StartsWith("--out " + (file / "sub").string() + ": cannot create directory"));
+  fs::remove(file);
+}
