@@ -36,7 +36,7 @@ inline void AddGridFlags(CLI::App& cmd, GridFlags& flags) {
       ->check(CLI::Range(0.05, 1.0))
       ->capture_default_str();
   cmd.add_option("--camera-height", flags.camera_height, "camera height above the floor, metres")
-      ->check(CLI::Range(0.2, 2.5))
+      ->check(CLI::Range(0.2, 2.0))
       ->capture_default_str();
 }
 

@@ -21,6 +21,13 @@ std::vector<const CatalogEntry*> Catalog::OfCategory(const std::string& category
   return out;
 }
 
+std::string FileFingerprint(const std::string& path) {
+  std::error_code ec;
+  auto size = fs::file_size(path, ec);
+  auto time = fs::last_write_time(path, ec).time_since_epoch().count();
+  return path + ":" + std::to_string(size) + ":" + std::to_string(time);
+}
+
 fs::path SweetHomeFurnitureDir() { return "/usr/share/sweethome3d/furniture"; }
 
 namespace {

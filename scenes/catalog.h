@@ -49,6 +49,9 @@ class Catalog {
   std::vector<CatalogEntry> entries_;
 };
 
+/// "path:size:mtime" of a file: changes whenever the file does (for Catalog::Fingerprint).
+std::string FileFingerprint(const std::string& path);
+
 /// Where Debian's sweethome3d-furniture package puts its catalogs.
 std::filesystem::path SweetHomeFurnitureDir();
 

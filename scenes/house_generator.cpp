@@ -117,12 +117,6 @@ Rgba Hsv(double h, double s, double v) {
   return {q3(r), q3(g), q3(b), 1.f};
 }
 
-double RectDistance(const Rect& r, const Eigen::Vector2d& p) {
-  double dx = std::max({r.x0 - p.x(), 0.0, p.x() - r.x1});
-  double dy = std::max({r.y0 - p.y(), 0.0, p.y() - r.y1});
-  return std::hypot(dx, dy);
-}
-
 // ---------------------------------------------------------------------------------------
 // Stage 1: structure.
 
@@ -440,7 +434,7 @@ class RoomPlacer {
       for (int i = 0; i < nx; ++i) {
         Eigen::Vector2d p = center(i, j);
         bool ok = interior_.Contains(p.x(), p.y(), radius_);
-        for (const Rect& b : blocks) ok = ok && RectDistance(b, p) >= radius_;
+        for (const Rect& b : blocks) ok = ok && b.Distance(p) >= radius_;
         open[static_cast<size_t>(j) * nx + i] = ok;
       }
     auto cell_of = [&](const Eigen::Vector2d& p) {
@@ -476,7 +470,7 @@ class RoomPlacer {
     for (const Rect& t : targets) {
       bool near = false;
       for (int c = 0; c < nx * ny && !near; ++c)
-        near = seen[c] && RectDistance(t, center(c % nx, c / nx)) <= kReachDistance;
+        near = seen[c] && t.Distance(center(c % nx, c / nx)) <= kReachDistance;
       if (!near) return false;
     }
     return reached >= 0.3 * nx * ny;

@@ -58,10 +58,7 @@ class MeshFolderCatalog : public Catalog {
   std::string name() const override { return folder_.string(); }
   Mesh LoadRaw(const CatalogEntry& entry) const override { return LoadMeshFile(entry.source); }
   std::string Fingerprint(const CatalogEntry& entry) const override {
-    std::error_code ec;
-    auto size = fs::file_size(entry.source, ec);
-    auto time = fs::last_write_time(entry.source, ec).time_since_epoch().count();
-    return entry.source + ":" + std::to_string(size) + ":" + std::to_string(time);
+    return FileFingerprint(entry.source);
   }
 
  private:

@@ -40,10 +40,7 @@ std::string CheckSceneOnGrid(const SceneSpec& spec, const NavGraph& graph, int m
     Rect f = o.Footprint();
     bool near = false;
     for (int n = 0; n < graph.num_nodes() && !near; ++n) {
-      Eigen::Vector2d p = graph.NodePosition(n);
-      double dx = std::max({f.x0 - p.x(), 0.0, p.x() - f.x1});
-      double dy = std::max({f.y0 - p.y(), 0.0, p.y() - f.y1});
-      near = std::hypot(dx, dy) <= 1.0;
+      near = f.Distance(graph.NodePosition(n)) <= 1.0;
     }
     if (!near) return "object " + std::to_string(o.id) + " (" + o.category + ") has no navigable node within 1 m";
   }

@@ -2,6 +2,8 @@
 // SceneSpec: everything a scene is made of, as written to scene.json. The MJCF, the meshes
 // and the navigation grid are all derived from it (plus the catalog it names).
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -25,6 +27,12 @@ struct Rect {
   }
   bool Overlaps(const Rect& o, double gap = 0) const {
     return x0 < o.x1 + gap && o.x0 < x1 + gap && y0 < o.y1 + gap && o.y0 < y1 + gap;
+  }
+  /// Distance from a point to the rectangle (0 inside).
+  double Distance(const Eigen::Vector2d& p) const {
+    double dx = std::max({x0 - p.x(), 0.0, p.x() - x1});
+    double dy = std::max({y0 - p.y(), 0.0, p.y() - y1});
+    return std::hypot(dx, dy);
   }
 };
 
