@@ -1,6 +1,7 @@
 // mjnav scenes generate: furnished houses or single rooms as scene folders.
 
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 
 #include "cli/commands.h"
@@ -26,6 +27,7 @@ struct GenerateOptions {
   GridFlags grid;
   int triangle_budget = 1500;
   bool no_cache = false;
+  bool resume = false;
 };
 
 void ParseRooms(const std::string& text, int& lo, int& hi) {
@@ -56,6 +58,12 @@ void RunGenerate(const GenerateOptions& opt) {
     char name[64];
     std::snprintf(name, sizeof name, "%s_%04d", opt.kind.c_str(), k);
     uint64_t scene_seed = ChildRng(opt.seed, static_cast<uint64_t>(k))();
+    // Scene folders appear only when complete, so an existing one is done.
+    if (opt.resume && std::filesystem::exists(std::filesystem::path(opt.out) / name / scenes::kSceneJson)) {
+      bar.Add();
+      std::fprintf(stdout, "%s/%s: already complete, skipped (--resume)\n", opt.out.c_str(), name);
+      continue;
+    }
     auto scene = scenes::GenerateSceneFolder(params, *catalog, models, scene_seed, name, opt.out);
     bar.Add();
     std::fprintf(stdout, "%s/%s: %zu rooms, %zu objects, %d navigable nodes, %d states\n",
@@ -94,6 +102,9 @@ void SetupScenesGenerateCommand(CLI::App& scenes) {
       ->capture_default_str();
   cmd->add_flag("--no-cache", opt->no_cache,
                 "do not read or write the processed-model cache ($MJNAV_CACHE_DIR or ~/.cache/mjnav)");
+  cmd->add_flag("--resume", opt->resume,
+                "keep scene folders that are already complete (an interrupted run leaves none "
+                "half-written) and generate only the missing ones; the result is the same bytes");
   cmd->callback([opt] { RunGenerate(*opt); });
 }
 

@@ -16,3 +16,6 @@ mjnav_cli_failure(unwritable_out "--out ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.t
 mjnav_cli_failure(unknown_catalog "--catalog /nonexistent" catalog list --catalog /nonexistent)
 mjnav_cli_failure(missing_scene "/nonexistent: not a scene folder" scenes info /nonexistent)
 mjnav_cli_failure(unknown_category "--category Spaceship" catalog list --category Spaceship)
+
+add_test(NAME cli.generate_resume_same_bytes
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/generate_resume.sh $<TARGET_FILE:mjnav> ${OUT}/resume)
