@@ -485,11 +485,6 @@ class RoomPlacer {
   std::vector<Eigen::Vector2d> entries_;
 };
 
-Eigen::Vector2d FootprintSize(const Eigen::Vector3d& size, double yaw_deg) {
-  int quarter = static_cast<int>(std::lround(yaw_deg / 90.0));
-  return (quarter % 2 + 2) % 2 ? Eigen::Vector2d(size.y(), size.x()) : Eigen::Vector2d(size.x(), size.y());
-}
-
 // Tries random poses for `o` against a wall or in free space; on success appends it.
 bool PlaceOnFloor(SceneSpec& spec, RoomPlacer& placer, SceneObject o, Placement where, Rng& rng) {
   const Rect& in = placer.interior();
@@ -498,7 +493,7 @@ bool PlaceOnFloor(SceneSpec& spec, RoomPlacer& placer, SceneObject o, Placement 
       int side = UniformInt(rng, 4);
       static constexpr double kYaw[4] = {0, 180, 270, 90};  // front away from the wall
       o.yaw_deg = kYaw[side];
-      Eigen::Vector2d fp = FootprintSize(o.size, o.yaw_deg);
+      Eigen::Vector2d fp = o.FootprintSize();
       const double gap = 0.02;
       if (side < 2) {
         double lo = in.x0 + fp.x() / 2 + gap, hi = in.x1 - fp.x() / 2 - gap;
@@ -513,7 +508,7 @@ bool PlaceOnFloor(SceneSpec& spec, RoomPlacer& placer, SceneObject o, Placement 
       }
     } else {
       o.yaw_deg = 90.0 * UniformInt(rng, 4);
-      Eigen::Vector2d fp = FootprintSize(o.size, o.yaw_deg);
+      Eigen::Vector2d fp = o.FootprintSize();
       double margin = 0.5;
       double xlo = in.x0 + fp.x() / 2 + margin, xhi = in.x1 - fp.x() / 2 - margin;
       double ylo = in.y0 + fp.y() / 2 + margin, yhi = in.y1 - fp.y() / 2 - margin;

@@ -45,12 +45,16 @@ bool IsRoomType(const std::string& t) {
 
 }  // namespace
 
-Rect SceneObject::Footprint() const {
+Eigen::Vector2d SceneObject::FootprintSize() const {
   int quarter = static_cast<int>(std::lround(yaw_deg / 90.0));
   bool swapped = (quarter % 2 + 2) % 2 == 1;
-  double w = swapped ? size.y() : size.x();
-  double d = swapped ? size.x() : size.y();
-  return {position.x() - w / 2, position.y() - d / 2, position.x() + w / 2, position.y() + d / 2};
+  return swapped ? Eigen::Vector2d(size.y(), size.x()) : Eigen::Vector2d(size.x(), size.y());
+}
+
+Rect SceneObject::Footprint() const {
+  Eigen::Vector2d s = FootprintSize();
+  return {position.x() - s.x() / 2, position.y() - s.y() / 2, position.x() + s.x() / 2,
+          position.y() + s.y() / 2};
 }
 
 Rect SceneSpec::Bounds() const {

@@ -77,7 +77,9 @@ struct SceneObject {
   std::string creator;
   std::string license;
 
-  /// Axis-aligned footprint (yaw is a multiple of 90 degrees).
+  /// Width and depth in the floor plane after yaw (a multiple of 90 degrees).
+  Eigen::Vector2d FootprintSize() const;
+  /// Axis-aligned footprint.
   Rect Footprint() const;
 };
 
