@@ -16,6 +16,7 @@
 #include "scenes/model_library.h"
 #include "scenes/mujoco_model.h"
 #include "scenes/nav_grid.h"
+#include "scenes/obstacle_field.h"
 #include "scenes/ray_probe.h"
 #include "scenes/scene_folder.h"
 
@@ -64,13 +65,13 @@ void RunBenchScenes(const BenchScenesOptions& opt) {
     NavGraph graph = scenes::ComputeNavGraph(model.get(), params.grid, "house");
     ours += Seconds(t1);
     scenes::DataPtr data = scenes::MakeData(model.get());
+    // The same lattice as the exact grid's: over the bounds of all geometry.
     const GridParams& g = params.grid;
-    scenes::Rect b = scene.spec.Bounds();
-    Eigen::Vector2d origin(g.cell * std::floor(b.x0 / g.cell), g.cell * std::floor(b.y0 / g.cell));
-    int ni = static_cast<int>(std::ceil((b.x1 - origin.x()) / g.cell)) + 1;
-    int nj = static_cast<int>(std::ceil((b.y1 - origin.y()) / g.cell)) + 1;
+    scenes::ObstacleField field(model.get(), data.get(), g.step_height, g.agent_height, g.cell,
+                                g.agent_radius);
+    scenes::LatticeFrame frame = scenes::LatticeOver(field.bounds(), g.cell);
     auto t2 = std::chrono::steady_clock::now();
-    scenes::RayFanLattice(model.get(), data.get(), g, origin, ni, nj);
+    scenes::RayFanLattice(model.get(), data.get(), params.grid, frame.origin, frame.ni, frame.nj);
     rays += Seconds(t2);
     std::printf("house %d: %.3f s (%d attempts, %d nodes)\n", k, t, scene.attempts, graph.num_nodes());
   }

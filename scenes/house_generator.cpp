@@ -73,6 +73,11 @@ struct Edge {
   Eigen::Vector2d inward = Eigen::Vector2d::Zero();  // towards the room
 };
 
+// Yaw that turns a model's front (+y) along `inward` (an axis direction).
+double YawFacing(const Eigen::Vector2d& inward) {
+  return inward.y() > 0.5 ? 0 : inward.y() < -0.5 ? 180 : inward.x() > 0.5 ? 270 : 90;
+}
+
 std::vector<Edge> EdgesOf(const Rect& r) {
   return {{true, r.y0, r.x0, r.x1, {0, 1}},
           {true, r.y1, r.x0, r.x1, {0, -1}},
@@ -317,8 +322,7 @@ bool PlaceExteriorDoor(SceneSpec& spec, const Rect& footprint, const Catalog& ca
     SceneObject o = MakeObject(spec, *model, room);
     o.position = Eigen::Vector3d(d.center.x(), d.center.y(), 0.0);
     // Front towards the room (inward normal), depth fitted into the wall.
-    Eigen::Vector2d n = edge.inward;
-    o.yaw_deg = n.y() > 0.5 ? 0 : n.y() < -0.5 ? 180 : n.x() > 0.5 ? 270 : 90;
+    o.yaw_deg = YawFacing(edge.inward);
     o.size = Eigen::Vector3d(opening - 0.02, wall_thickness - 0.01, model->size.z());
     spec.objects.push_back(o);
     return true;
@@ -490,9 +494,8 @@ bool PlaceOnFloor(SceneSpec& spec, RoomPlacer& placer, SceneObject o, Placement 
   const Rect& in = placer.interior();
   for (int attempt = 0; attempt < 60; ++attempt) {
     if (where == Placement::kWall) {
-      int side = UniformInt(rng, 4);
-      static constexpr double kYaw[4] = {0, 180, 270, 90};  // front away from the wall
-      o.yaw_deg = kYaw[side];
+      int side = UniformInt(rng, 4);  // EdgesOf order: bottom, top, left, right
+      o.yaw_deg = YawFacing(EdgesOf(in)[side].inward);  // front away from the wall
       Eigen::Vector2d fp = o.FootprintSize();
       const double gap = 0.02;
       if (side < 2) {

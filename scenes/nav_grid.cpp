@@ -8,17 +8,24 @@
 
 namespace mjnav::scenes {
 
+LatticeFrame LatticeOver(const Rect& b, double cell) {
+  LatticeFrame f;
+  f.origin = Eigen::Vector2d(cell * std::floor(b.x0 / cell), cell * std::floor(b.y0 / cell));
+  f.ni = static_cast<int>(std::ceil((b.x1 - f.origin.x()) / cell)) + 1;
+  f.nj = static_cast<int>(std::ceil((b.y1 - f.origin.y()) / cell)) + 1;
+  return f;
+}
+
 NavGraph ComputeNavGraph(const mjModel* model, const GridParams& params,
                          const std::string& scene_name) {
   params.Validate();
   DataPtr data = MakeData(model);
   ObstacleField field(model, data.get(), params.step_height, params.agent_height, params.cell,
                       params.agent_radius);
-  const Rect& b = field.bounds();
   const double cell = params.cell;
-  const Eigen::Vector2d origin(cell * std::floor(b.x0 / cell), cell * std::floor(b.y0 / cell));
-  const int ni = static_cast<int>(std::ceil((b.x1 - origin.x()) / cell)) + 1;
-  const int nj = static_cast<int>(std::ceil((b.y1 - origin.y()) / cell)) + 1;
+  const LatticeFrame frame = LatticeOver(field.bounds(), cell);
+  const Eigen::Vector2d origin = frame.origin;
+  const int ni = frame.ni, nj = frame.nj;
   MJNAV_CHECK(static_cast<long long>(ni) * nj <= 50'000'000LL,
               scene_name << ": scene is too large for a grid of " << cell << " m");
 

@@ -4,8 +4,18 @@
 #include <mujoco/mujoco.h>
 
 #include "core/nav_graph.h"
+#include "scenes/scene_spec.h"
 
 namespace mjnav::scenes {
+
+/// The lattice over `bounds`: points origin + cell * (i, j), i < ni, j < nj, with the origin
+/// on a multiple of the cell so lattices of one cell size line up in world coordinates.
+struct LatticeFrame {
+  Eigen::Vector2d origin = Eigen::Vector2d::Zero();
+  int ni = 0;
+  int nj = 0;
+};
+LatticeFrame LatticeOver(const Rect& bounds, double cell);
 
 /// Lattice points of pitch `cell` over the scene's bounds are navigable when there is floor
 /// under them (a downward mj_ray finds a surface within the step height of z = 0) and a

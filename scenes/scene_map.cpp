@@ -61,8 +61,8 @@ Canvas DrawSceneMap(const SceneSpec& spec, const NavGraph& graph, const mjModel*
     for (const auto& q : p.points) pts.push_back(px(q.x(), q.y()));
     // Vertical faces cut by the band are segments: outline every polygon as well.
     if (pts.size() >= 3) canvas.FillPolygon(pts, color);
-    for (size_t k = 0; k + 1 < pts.size() || (pts.size() > 2 && k < pts.size()); ++k)
-      canvas.Line(pts[k], pts[(k + 1) % pts.size()], 1.5, color);
+    const size_t edges = pts.size() < 2 ? 0 : pts.size() == 2 ? 1 : pts.size();
+    for (size_t k = 0; k < edges; ++k) canvas.Line(pts[k], pts[(k + 1) % pts.size()], 1.5, color);
   }
   for (const Wall& wall : spec.walls) {
     Eigen::Vector2d d = (wall.b - wall.a).normalized();
