@@ -80,6 +80,17 @@ ModelConfig ModelConfig::FromJson(const JsonField& f) {
   return c;
 }
 
+std::string ModelConfig::AgentName() const {
+  std::string name = "NeoNav";
+  if (views == 1) name += "-FrontView";
+  if (!generate) name += "-NoGen";
+  if (generate && prior == "standard") name += "-NoMoP";
+  name += " (";
+  if (in_channels == 3) name += "RGB, ";
+  if (in_channels == 5) name += "RGB-D, ";
+  return name + preset + ")";
+}
+
 std::string ModelConfig::FirstDifference(const ModelConfig& other) const {
   Json a = ToJson(), b = other.ToJson();
   for (auto it = a.begin(); it != a.end(); ++it)

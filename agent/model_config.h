@@ -37,6 +37,9 @@ struct ModelConfig {
   void Validate() const;
   Json ToJson() const;
   static ModelConfig FromJson(const JsonField& f);
+  /// The agent's name in tables: "NeoNav" or its ablation (NeoNav-FrontView, -NoGen, -NoMoP),
+  /// then the input when not depth and the preset, e.g. "NeoNav-NoGen (RGB, cpu)".
+  std::string AgentName() const;
   /// "" when equal, else "FIELD: A here, B there" for the first field that differs.
   std::string FirstDifference(const ModelConfig& other) const;
 };

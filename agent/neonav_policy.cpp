@@ -14,9 +14,10 @@ class NeoNavPolicy : public benchmark::Policy {
  public:
   NeoNavPolicy(const std::filesystem::path& run_dir, const std::vector<std::filesystem::path>& files,
                const std::string& device)
-      : device_(device == "cuda" ? torch::kCUDA : torch::kCPU), name_("neonav:" + run_dir.string()) {
+      : device_(device == "cuda" ? torch::kCUDA : torch::kCPU), name_() {
     LoadedRun run = LoadRun(run_dir, device_);
     config_ = run.config;
+    name_ = config_.AgentName();
     heads_ = run.heads;
     for (const auto& f : files) {
       dataset::Dataset d = dataset::ReadDataset(f);
@@ -39,6 +40,8 @@ class NeoNavPolicy : public benchmark::Policy {
     const int64_t b = int64_t(queries.size()), k = config_.views;
     std::vector<benchmark::ActionProbabilities> out(b);
     if (b == 0) return out;
+    for (const auto& q : queries)
+      MJNAV_CHECK(q.goal_label < 0, name_ << ": semantic goals need a model trained on label goals; this one takes target views");
     std::vector<torch::Tensor> views, targets;
     std::vector<float> prev(b * 7, 0.f);
     for (int64_t i = 0; i < b; ++i) {

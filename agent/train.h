@@ -36,6 +36,7 @@ struct TrainOptions {
   int stage2_epochs = 10;
   double validation_fraction = 0.1;
   bool joint = false;              ///< stage 2 end to end (encoder not frozen)
+  std::string stop_label = "goal-region";  ///< goal-region or target (the paper's), SampleOptions
   uint64_t seed = 0;
   bool resume = false;
 

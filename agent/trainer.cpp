@@ -28,7 +28,7 @@ Json TrainOptions::ToJson() const {
           {"optimizer", optimizer}, {"stage1_lr", stage1_lr}, {"stage2_lr", stage2_lr},
           {"momentum", momentum}, {"batch", batch}, {"stage1_accuracy", stage1_accuracy},
           {"stage1_epochs", stage1_epochs}, {"stage2_epochs", stage2_epochs},
-          {"validation_fraction", validation_fraction}, {"joint", joint}, {"seed", seed}};
+          {"validation_fraction", validation_fraction}, {"joint", joint}, {"stop_label", stop_label}, {"seed", seed}};
 }
 
 void TrainOptions::Validate() const {
@@ -38,6 +38,8 @@ void TrainOptions::Validate() const {
   MJNAV_CHECK(stage1_lr > 0 && stage2_lr > 0, "learning rates must be positive");
   MJNAV_CHECK(batch >= 1, "--batch: " << batch << " is not positive");
   MJNAV_CHECK(stage1_epochs >= 0 && stage2_epochs >= 0, "epoch limits must not be negative");
+  MJNAV_CHECK(stop_label == "goal-region" || stop_label == "target",
+              "--stop-label: '" << stop_label << "' (expected goal-region or target)");
   MJNAV_CHECK(validation_fraction >= 0 && validation_fraction < 1, "validation fraction must be in [0, 1)");
   MJNAV_CHECK(ChannelsOf(modality) == model.in_channels,
               "--modality " << modality << " has " << ChannelsOf(modality) << " channels, the model "
@@ -137,7 +139,9 @@ void Trainer::LoadData() {
     std::vector<int> targets;
     for (const auto& t : split.targets[scene]) targets.push_back(t.state);
     Rng rng = ChildRng(opt_.seed, 1000003 + k);
-    for (const TrainingSample& x : MakeTrainingSamples(d, int(k), targets, {}, rng)) {
+    SampleOptions sampling;
+    sampling.stop_in_goal_region = opt_.stop_label == "goal-region";
+    for (const TrainingSample& x : MakeTrainingSamples(d, int(k), targets, sampling, rng)) {
       std::vector<int> views = NodeViews(d, x.state, d.grid.views);
       views.resize(opt_.model.views);  // FrontView keeps view 0
       for (int& v : views) v += int(total);

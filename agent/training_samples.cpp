@@ -41,9 +41,11 @@ std::vector<TrainingSample> MakeTrainingSamples(const dataset::Dataset& data, in
       x.state = s;
       x.target = g;
       x.next_view.fill(-1);
-      if (s == g) {
+      const bool stop_here = s == g || (options.stop_in_goal_region &&
+                                        benchmark::InGoalRegion(data, s, g, options.stop_radius_m, options.stop_angle_deg));
+      if (stop_here) {
         x.optimal = uint8_t(1u << kStop);
-        x.next_view[kStop] = g;
+        x.next_view[kStop] = s;
       } else {
         for (int a = 0; a < kNumMoves; ++a) {
           int t = data.next[s][a];

@@ -1,7 +1,8 @@
 #pragma once
 // Training samples as in the paper (section 3): for each training target view g and each state
 // s that can reach it, the K views at s's node from s's heading, the set of optimal actions
-// (every first action of a shortest action sequence to g; `stop` at g), the true next front
+// (every first action of a shortest action sequence to g; `stop` at g, or with the goal-region
+// label anywhere in the benchmark's goal region of g, where stopping succeeds), the true next front
 // view for each optimal action, and the previous action on a shortest path into s.
 // No torch here: samples are indices into the scene's states.
 
@@ -32,6 +33,12 @@ std::vector<int> NodeViews(const dataset::Dataset& data, int state, int k);
 
 struct SampleOptions {
   double start_fraction = 0.2;  ///< share of samples with no previous action (episode starts)
+  /// Where `stop` is the label: at the target view only (the paper's, a 1-in-hundreds class),
+  /// or in its whole goal region (within `stop_radius_m` and `stop_angle_deg`, the benchmark's
+  /// defaults), where stopping is what succeeds.
+  bool stop_in_goal_region = true;
+  double stop_radius_m = 1.0;
+  double stop_angle_deg = 90.0;
 };
 
 /// All samples of one scene for the given target states.

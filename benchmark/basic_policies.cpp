@@ -12,6 +12,7 @@ class RandomPolicy : public Policy {
  public:
   std::string name() const override { return "random"; }
   bool stochastic() const override { return true; }
+  bool semantic_goals() const override { return true; }
   std::vector<ActionProbabilities> Act(const std::vector<PolicyQuery>& queries) override {
     ActionProbabilities uniform;
     uniform.fill(1.0f / kNumActions);
@@ -23,6 +24,8 @@ class OraclePolicy : public Policy {
  public:
   explicit OraclePolicy(std::vector<const dataset::Dataset*> scenes) : scenes_(std::move(scenes)) {}
   std::string name() const override { return "oracle"; }
+  /// A semantic task's target is the goal view nearest its start: the oracle walks there.
+  bool semantic_goals() const override { return true; }
   std::vector<ActionProbabilities> Act(const std::vector<PolicyQuery>& queries) override {
     std::vector<ActionProbabilities> out;
     for (const auto& q : queries) {

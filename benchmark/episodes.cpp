@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <map>
 #include <numeric>
+#include <tuple>
 
 #include "benchmark/scene_graph.h"
+#include "benchmark/task_sampler.h"
 #include "core/error.h"
 
 namespace mjnav::benchmark {
@@ -40,15 +42,38 @@ std::vector<int> PreferenceOrder(const ActionProbabilities& p, bool stochastic, 
   return order;
 }
 
+namespace {
+
+/// What the episodes of one goal share: the states of its goal region, and the distances to
+/// its target view (computed once however many tasks share them).
+struct GoalTables {
+  std::vector<char> inside;
+  std::vector<double> geodesic;
+  std::vector<int> actions;
+};
+
+}  // namespace
+
+std::vector<int> CategoryViews(const dataset::Dataset& d, const std::string& category) {
+  std::map<int, std::string> category_of;
+  for (const auto& o : d.objects) category_of[o.id] = o.category;
+  std::vector<int> views;
+  for (const auto& r : d.visibility)
+    if (r.target_candidate && category_of[r.object] == category) views.push_back(r.state);
+  std::sort(views.begin(), views.end());
+  views.erase(std::unique(views.begin(), views.end()), views.end());
+  return views;
+}
+
 std::vector<EpisodeResult> RunEpisodes(const std::vector<const dataset::Dataset*>& scenes,
                                        const std::vector<Task>& tasks, Policy& policy,
-                                       const EpisodeSettings& settings) {
+                                       const EpisodeSettings& settings, ProgressBar* progress) {
   std::vector<EpisodeResult> results(tasks.size());
   std::vector<int> state(tasks.size()), prev(tasks.size(), -1);
   std::vector<Rng> rngs;
   std::vector<size_t> active;
-  // Distances to each target, computed once per (scene, target) however many tasks share it.
-  std::map<std::pair<int, int>, std::pair<std::vector<double>, std::vector<int>>> to_target;
+  std::map<std::tuple<int, int, int>, GoalTables> goals;  // (scene, target, label)
+  std::vector<const GoalTables*> goal_of(tasks.size());
   for (size_t i = 0; i < tasks.size(); ++i) {
     const Task& t = tasks[i];
     MJNAV_CHECK(t.scene >= 0 && t.scene < int(scenes.size()), "task " << i << ": scene " << t.scene << " out of range");
@@ -56,33 +81,45 @@ std::vector<EpisodeResult> RunEpisodes(const std::vector<const dataset::Dataset*
     MJNAV_CHECK(t.start >= 0 && t.start < d.num_states() && t.target >= 0 && t.target < d.num_states(),
                 "task " << i << ": start " << t.start << " or target " << t.target << " is not a state of "
                         << d.scene << " (" << d.num_states() << " states)");
+    auto key = std::make_tuple(t.scene, t.target, t.goal_label);
+    auto it = goals.find(key);
+    if (it == goals.end()) {
+      GoalTables g{std::vector<char>(size_t(d.num_states()), 0), GeodesicTo(d, d.node[t.target]), ActionsTo(d, t.target)};
+      if (t.goal_label >= 0) {
+        std::vector<int> near = ActionsToAny(d, CategoryViews(d, SemanticCategories().at(size_t(t.goal_label))));
+        for (int s = 0; s < d.num_states(); ++s) g.inside[size_t(s)] = near[s] >= 0 && near[s] <= settings.semantic_steps;
+      } else {
+        for (int s = 0; s < d.num_states(); ++s)
+          g.inside[size_t(s)] = InGoalRegion(d, s, t.target, settings.success_distance, settings.success_angle_deg);
+      }
+      it = goals.emplace(key, std::move(g)).first;
+    }
+    goal_of[i] = &it->second;
     results[i].task = t;
     results[i].states = {t.start};
-    auto key = std::make_pair(t.scene, t.target);
-    auto it = to_target.find(key);
-    if (it == to_target.end())
-      it = to_target.emplace(key, std::make_pair(GeodesicTo(d, d.node[t.target]), ActionsTo(d, t.target))).first;
-    results[i].geodesic_m = it->second.first[d.node[t.start]];
-    results[i].shortest_actions = it->second.second[t.start];
+    results[i].geodesic_m = it->second.geodesic[d.node[t.start]];
+    results[i].shortest_actions = it->second.actions[t.start];
     state[i] = t.start;
     rngs.push_back(ChildRng(settings.seed, i));
-    bool inside = InGoalRegion(d, t.start, t.target, settings.success_distance, settings.success_angle_deg);
-    if (!settings.stop && inside) results[i].success = true;
+    const bool inside = it->second.inside[size_t(t.start)];
+    if (!settings.stop && !settings.full_budget && inside) results[i].success = true;
     else active.push_back(i);
   }
   for (int step = 0; step < settings.max_steps && !active.empty(); ++step) {
     std::vector<PolicyQuery> queries;
-    for (size_t i : active) queries.push_back({tasks[i].scene, state[i], tasks[i].target, prev[i]});
+    for (size_t i : active) queries.push_back({tasks[i].scene, state[i], tasks[i].target, prev[i], tasks[i].goal_label});
     std::vector<ActionProbabilities> probs = policy.Act(queries);
     MJNAV_CHECK(probs.size() == queries.size(), policy.name() << ": returned " << probs.size() << " answers for "
                                                               << queries.size() << " queries");
+    const bool allow_stop = settings.stop && !settings.full_budget;
     std::vector<size_t> still;
     for (size_t q = 0; q < active.size(); ++q) {
       const size_t i = active[q];
       const dataset::Dataset& d = *scenes[tasks[i].scene];
+      const std::vector<char>& inside = goal_of[i]->inside;
       EpisodeResult& r = results[i];
       int chosen = kStop, next = state[i];
-      for (int a : PreferenceOrder(probs[q], policy.stochastic(), settings.stop, rngs[i])) {
+      for (int a : PreferenceOrder(probs[q], policy.stochastic(), allow_stop, rngs[i])) {
         if (a == kStop) break;
         int t = d.next[state[i]][a];
         if (t >= 0) {
@@ -95,21 +132,23 @@ std::vector<EpisodeResult> RunEpisodes(const std::vector<const dataset::Dataset*
       r.actions.push_back(chosen);
       prev[i] = chosen;
       if (chosen == kStop) {
-        r.success = InGoalRegion(d, state[i], tasks[i].target, settings.success_distance, settings.success_angle_deg);
+        r.success = inside[size_t(state[i])];
         r.states.push_back(state[i]);
         continue;  // the episode ends either way
       }
       r.path_m += (d.position[next].head<2>() - d.position[state[i]].head<2>()).norm();
       state[i] = next;
       r.states.push_back(next);
-      if (!settings.stop && InGoalRegion(d, next, tasks[i].target, settings.success_distance, settings.success_angle_deg)) {
+      if (!settings.stop && inside[size_t(next)]) {
         r.success = true;
-        continue;
+        if (!settings.full_budget) continue;
       }
       still.push_back(i);
     }
     active = still;
+    if (progress) progress->Update(int64_t(tasks.size() - active.size()));
   }
+  if (progress) progress->Update(int64_t(tasks.size()));
   return results;
 }
 

@@ -3,12 +3,14 @@
 // goal region is within `success_distance` m and `success_angle_deg` of the target view. With
 // stop on, success iff `stop` is issued inside the goal region (a stop outside ends the episode
 // as a failure); with stop off, success on entering it. A move that collides is replaced by the
-// policy's next preferred action (collisions are counted).
+// policy's next preferred action (collisions are counted). A semantic goal (a category label)
+// is reached within `semantic_steps` actions of any target view of an object of the category.
 
 #include <string>
 #include <vector>
 
 #include "benchmark/policy.h"
+#include "core/progress.h"
 #include "core/rng.h"
 #include "dataset/dataset.h"
 
@@ -19,14 +21,17 @@ struct EpisodeSettings {
   double success_distance = 1.0;
   double success_angle_deg = 90.0;
   bool stop = true;
+  int semantic_steps = 5;    ///< semantic goals: the goal region is this many actions from a view
+  bool full_budget = false;  ///< never end early: every episode runs max_steps moves (for curves)
   uint64_t seed = 0;  ///< drives stochastic policies (episode i uses ChildRng(seed, i))
 };
 
 struct Task {
   int scene = 0;
   int start = 0;
-  int target = 0;
-  std::string group;  ///< category or distance bin
+  int target = 0;       ///< target view; for a semantic goal the view of the category nearest the start
+  std::string group;    ///< category or distance bin
+  int goal_label = -1;  ///< semantic goal: index into SemanticCategories(); -1 for a view goal
 };
 
 struct EpisodeResult {
@@ -45,9 +50,14 @@ struct EpisodeResult {
 /// With stop off, `stop` is never chosen.
 std::vector<int> PreferenceOrder(const ActionProbabilities& p, bool stochastic, bool allow_stop, Rng& rng);
 
-/// Runs every task to its end, all active episodes batched into one policy call per step.
+/// The target-view candidates (dataset/visibility.h) of objects of `category`, sorted: the
+/// goal views of the cross-scene categories and of semantic goals.
+std::vector<int> CategoryViews(const dataset::Dataset& data, const std::string& category);
+
+/// Runs every task to its end, all active episodes batched into one policy call per step;
+/// `progress`, when given, counts finished episodes.
 std::vector<EpisodeResult> RunEpisodes(const std::vector<const dataset::Dataset*>& scenes,
                                        const std::vector<Task>& tasks, Policy& policy,
-                                       const EpisodeSettings& settings);
+                                       const EpisodeSettings& settings, ProgressBar* progress = nullptr);
 
 }  // namespace mjnav::benchmark

@@ -15,6 +15,7 @@ struct PolicyQuery {
   int state = 0;        ///< current state; its node's K views from its heading are the input
   int target = 0;       ///< target view (a state of the same scene)
   int prev_action = -1; ///< -1 at the start of an episode
+  int goal_label = -1;  ///< semantic goal (index into SemanticCategories()); -1: the target view
 };
 
 using ActionProbabilities = std::array<float, kNumActions>;
@@ -26,6 +27,8 @@ class Policy {
   /// Stochastic policies have their action drawn from the probabilities; the others take the
   /// most probable one (the next one when it collides).
   virtual bool stochastic() const { return false; }
+  /// Whether the policy can act on semantic goals (a category label instead of a target view).
+  virtual bool semantic_goals() const { return false; }
   /// One probability vector per query, in order.
   virtual std::vector<ActionProbabilities> Act(const std::vector<PolicyQuery>& queries) = 0;
 };

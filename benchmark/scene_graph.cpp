@@ -6,20 +6,29 @@
 
 namespace mjnav::benchmark {
 
-std::vector<int> ActionsTo(const dataset::Dataset& d, int target) {
+std::vector<int> ActionsTo(const dataset::Dataset& d, int target) { return ActionsToAny(d, {target}); }
+
+std::vector<int> ActionsToAny(const dataset::Dataset& d, const std::vector<int>& targets, std::vector<int>* nearest) {
   const int n = d.num_states();
   std::vector<std::vector<int>> into(n);
   for (int s = 0; s < n; ++s)
     for (int t : d.next[s])
       if (t >= 0 && t != s) into[t].push_back(s);
-  std::vector<int> steps(n, -1), queue = {target};
-  steps[target] = 0;
+  std::vector<int> steps(n, -1), source(n, -1), queue;
+  for (int t : targets)
+    if (steps[t] < 0) {
+      steps[t] = 0;
+      source[t] = t;
+      queue.push_back(t);
+    }
   for (size_t head = 0; head < queue.size(); ++head)
     for (int p : into[queue[head]])
       if (steps[p] < 0) {
         steps[p] = steps[queue[head]] + 1;
+        source[p] = source[queue[head]];
         queue.push_back(p);
       }
+  if (nearest) *nearest = std::move(source);
   return steps;
 }
 

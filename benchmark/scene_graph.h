@@ -11,6 +11,11 @@ namespace mjnav::benchmark {
 /// Fewest actions from every state to `target`, -1 where it cannot be reached.
 std::vector<int> ActionsTo(const dataset::Dataset& data, int target);
 
+/// Fewest actions from every state to the nearest of `targets`, -1 where none can be reached;
+/// `nearest`, when given, receives which target that is (the first of `targets` on ties).
+std::vector<int> ActionsToAny(const dataset::Dataset& data, const std::vector<int>& targets,
+                              std::vector<int>* nearest = nullptr);
+
 /// Geodesic metres from every node to `target_node` along translations (edge length = distance
 /// between the node positions), infinity where unreachable.
 std::vector<double> GeodesicTo(const dataset::Dataset& data, int target_node);

@@ -189,29 +189,36 @@ void CheckSplit(const Split& split, const std::string& split_file, const fs::pat
     }
 }
 
-std::vector<const dataset::Dataset*> TestScenes::pointers() const {
+std::vector<const dataset::Dataset*> SplitScenes::pointers() const {
   std::vector<const dataset::Dataset*> p;
   for (const auto& d : data) p.push_back(&d);
   return p;
 }
 
-TestScenes LoadTestScenes(const Split& split, const std::string& split_file, const fs::path& data_dir) {
+SplitScenes LoadSplitScenes(const Split& split, const std::string& split_file, const fs::path& data_dir,
+                            SplitPart part) {
   auto files = dataset::ListDatasetFiles(data_dir);
-  // The checks of CheckSplit, reading each test scene's metadata only once.
-  for (const auto& scene : split.train) {
+  const std::vector<std::string>& wanted = part == SplitPart::kTrain ? split.train : split.test;
+  const std::vector<std::string>& other = part == SplitPart::kTrain ? split.test : split.train;
+  // The checks of CheckSplit, reading each loaded scene's metadata only once.
+  for (const auto& scene : other) {
     CheckPresent(files, split_file, data_dir, scene);
     CheckScene(split, split_file, data_dir, scene, dataset::DatasetReader(files[scene]).meta());
   }
-  for (const auto& scene : split.test) CheckPresent(files, split_file, data_dir, scene);
-  MJNAV_CHECK(!split.test.empty(), split_file << ": no test scenes");
-  TestScenes t;
-  for (const auto& scene : split.test) {
+  for (const auto& scene : wanted) CheckPresent(files, split_file, data_dir, scene);
+  MJNAV_CHECK(!wanted.empty(), split_file << ": no " << (part == SplitPart::kTrain ? "training" : "test") << " scenes");
+  SplitScenes t;
+  for (const auto& scene : wanted) {
     t.names.push_back(scene);
     t.files.push_back(files[scene]);
     t.data.push_back(dataset::ReadDataset(files[scene], false));
     CheckScene(split, split_file, data_dir, scene, t.data.back());
   }
   return t;
+}
+
+SplitScenes LoadTestScenes(const Split& split, const std::string& split_file, const fs::path& data_dir) {
+  return LoadSplitScenes(split, split_file, data_dir, SplitPart::kTest);
 }
 
 }  // namespace mjnav::benchmark

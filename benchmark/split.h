@@ -59,16 +59,20 @@ Split MakeSplit(const std::filesystem::path& data_dir, const SplitParams& params
 void CheckSplit(const Split& split, const std::string& split_file,
                 const std::filesystem::path& data_dir);
 
-/// The metadata (no views) of a split's test scenes, in split order.
-struct TestScenes {
+/// The metadata (no views) of a split's training or test scenes, in split order.
+struct SplitScenes {
   std::vector<std::string> names;
   std::vector<std::filesystem::path> files;
   std::vector<dataset::Dataset> data;
   std::vector<const dataset::Dataset*> pointers() const;
 };
 
-/// CheckSplit, then reads the test scenes; fails naming the split when it has none.
-TestScenes LoadTestScenes(const Split& split, const std::string& split_file,
-                          const std::filesystem::path& data_dir);
+enum class SplitPart { kTrain, kTest };
+
+/// CheckSplit, then reads the scenes of `part`; fails naming the split when it has none.
+SplitScenes LoadSplitScenes(const Split& split, const std::string& split_file,
+                            const std::filesystem::path& data_dir, SplitPart part);
+SplitScenes LoadTestScenes(const Split& split, const std::string& split_file,
+                           const std::filesystem::path& data_dir);
 
 }  // namespace mjnav::benchmark

@@ -1,7 +1,10 @@
 #include "benchmark/task_sampler.h"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
+#include <set>
+#include <tuple>
 
 #include "benchmark/scene_graph.h"
 #include "core/error.h"
@@ -13,33 +16,59 @@ const std::vector<std::string>& CrossSceneCategories() {
   return c;
 }
 
+const std::vector<std::string>& SemanticCategories() {
+  static const std::vector<std::string> c = {"Couch", "Table", "Refrigerator", "Microwave", "TV"};
+  return c;
+}
+
+const std::vector<std::pair<int, int>>& CrossTargetBins() {
+  static const std::vector<std::pair<int, int>> bins = {{2, 3}, {4, 5}, {6, 7}, {11, 13}, {14, 16}};
+  return bins;
+}
+
+std::string BinName(const std::pair<int, int>& bin) {
+  return "[" + std::to_string(bin.first) + "," + std::to_string(bin.second) + "]";
+}
+
 double DistanceRatio(const dataset::Dataset& d, const std::vector<double>& geodesic, int start, int target) {
   double euclid = (d.node_position[d.node[start]] - d.node_position[d.node[target]]).norm();
   if (euclid <= 1e-9 || !std::isfinite(geodesic[d.node[start]])) return 0;
   return geodesic[d.node[start]] / euclid;
 }
 
-std::vector<Task> SampleTasks(const std::vector<const dataset::Dataset*>& scenes,
-                              const std::vector<std::pair<int, int>>& targets, int count,
-                              const std::string& group, const SamplerParams& params, Rng& rng) {
-  MJNAV_CHECK(!targets.empty(), group << ": no target views to sample tasks for");
-  // Starts per target, split into easy and hard by their distance ratio.
+std::vector<Task> SampleTasks(const std::vector<const dataset::Dataset*>& scenes, const std::vector<Goal>& goals,
+                              int count, const std::string& group, const SamplerParams& params, Rng& rng) {
+  MJNAV_CHECK(!goals.empty(), group << ": no goals to sample tasks for");
+  // Starts per goal (with the goal view nearest each), split into easy and hard by their ratio.
   struct Pools {
-    std::vector<int> easy, hard;
+    std::vector<std::pair<int, int>> easy, hard;  // (start, target)
   };
-  std::map<std::pair<int, int>, Pools> pools;
+  std::vector<Pools> pools(goals.size());
+  std::map<std::tuple<int, std::vector<int>, int>, size_t> seen;
   size_t easy_total = 0, hard_total = 0;
-  for (const auto& t : targets) {
-    if (pools.count(t)) continue;
-    const dataset::Dataset& d = *scenes[t.first];
-    std::vector<double> geo = GeodesicTo(d, d.node[t.second]);
-    std::vector<int> steps = ActionsTo(d, t.second);
-    Pools& p = pools[t];
+  for (size_t k = 0; k < goals.size(); ++k) {
+    const Goal& goal = goals[k];
+    auto key = std::make_tuple(goal.scene, goal.views, goal.label);
+    if (seen.count(key)) {
+      pools[k] = pools[seen[key]];
+      continue;
+    }
+    seen[key] = k;
+    MJNAV_CHECK(!goal.views.empty(), group << ": a goal without views");
+    const dataset::Dataset& d = *scenes[size_t(goal.scene)];
+    std::vector<int> nearest;
+    std::vector<int> steps = ActionsToAny(d, goal.views, &nearest);
+    const int outside = goal.label >= 0 ? params.semantic_steps : 0;
+    std::map<int, std::vector<double>> geodesic;  // per target view
+    Pools& p = pools[k];
     for (int s = 0; s < d.num_states(); ++s) {
-      if (steps[s] <= 0) continue;
-      double r = DistanceRatio(d, geo, s, t.second);
+      if (steps[s] <= outside) continue;
+      const int target = nearest[s];
+      auto it = geodesic.find(target);
+      if (it == geodesic.end()) it = geodesic.emplace(target, GeodesicTo(d, d.node[target])).first;
+      double r = DistanceRatio(d, it->second, s, target);
       if (r <= 0) continue;
-      (r <= params.easy_ratio ? p.easy : p.hard).push_back(s);
+      (r <= params.easy_ratio ? p.easy : p.hard).push_back({s, target});
     }
     easy_total += p.easy.size();
     hard_total += p.hard.size();
@@ -48,22 +77,22 @@ std::vector<Task> SampleTasks(const std::vector<const dataset::Dataset*>& scenes
   const int hard_quota = count - easy_quota;
   MJNAV_CHECK((easy_quota == 0 || easy_total > 0) && (hard_quota == 0 || hard_total > 0),
               group << ": found " << easy_total << " start states with a geodesic/euclidean ratio in [1, "
-                    << params.easy_ratio << "] and " << hard_total << " above it over " << targets.size()
-                    << " target views; the suite needs both kinds (" << easy_quota << " and " << hard_quota << " tasks)");
+                    << params.easy_ratio << "] and " << hard_total << " above it over " << goals.size()
+                    << " goals; the suite needs both kinds (" << easy_quota << " and " << hard_quota << " tasks)");
   std::vector<Task> tasks;
   int easy = 0, hard = 0;
   const int max_draws = 1000 * count + 1000;
   for (int draw = 0; draw < max_draws && int(tasks.size()) < count; ++draw) {
-    const auto& t = targets[UniformInt(rng, int(targets.size()))];
-    const Pools& p = pools[t];
+    const size_t g = size_t(UniformInt(rng, int(goals.size())));
+    const Pools& p = pools[g];
     const size_t n = p.easy.size() + p.hard.size();
     if (n == 0) continue;
     size_t k = size_t(UniformInt(rng, int(n)));
     const bool is_easy = k < p.easy.size();
     if (is_easy ? easy >= easy_quota : hard >= hard_quota) continue;  // rejected: quota full
-    int start = is_easy ? p.easy[k] : p.hard[k - p.easy.size()];
+    auto [start, target] = is_easy ? p.easy[k] : p.hard[k - p.easy.size()];
     (is_easy ? easy : hard)++;
-    tasks.push_back({t.first, start, t.second, group});
+    tasks.push_back({goals[g].scene, start, target, group, goals[g].label});
   }
   MJNAV_CHECK(int(tasks.size()) == count, group << ": drew only " << tasks.size() << " of " << count
                                                 << " tasks (" << easy << " easy, " << hard << " hard)");
@@ -74,17 +103,13 @@ std::vector<Task> CrossSceneSuite(const std::vector<const dataset::Dataset*>& sc
   std::vector<Task> all;
   for (size_t c = 0; c < CrossSceneCategories().size(); ++c) {
     const std::string& category = CrossSceneCategories()[c];
-    std::vector<std::pair<int, int>> targets;
-    for (size_t k = 0; k < scenes.size(); ++k) {
-      std::map<int, std::string> category_of;
-      for (const auto& o : scenes[k]->objects) category_of[o.id] = o.category;
-      for (const auto& r : scenes[k]->visibility)
-        if (r.target_candidate && category_of[r.object] == category) targets.push_back({int(k), r.state});
-    }
-    MJNAV_CHECK(!targets.empty(), "cross-scene: category " << category << ": no target-view candidates in the "
-                                                           << scenes.size() << " test scenes");
+    std::vector<Goal> goals;
+    for (size_t k = 0; k < scenes.size(); ++k)
+      for (int view : CategoryViews(*scenes[k], category)) goals.push_back({int(k), {view}, -1});
+    MJNAV_CHECK(!goals.empty(), "cross-scene: category " << category << ": no target-view candidates in the "
+                                                         << scenes.size() << " test scenes");
     Rng rng = ChildRng(params.seed, 7000 + c);
-    auto tasks = SampleTasks(scenes, targets, params.tasks_per_group, category, params, rng);
+    auto tasks = SampleTasks(scenes, goals, params.tasks_per_group, category, params, rng);
     all.insert(all.end(), tasks.begin(), tasks.end());
   }
   return all;
@@ -94,6 +119,80 @@ std::vector<Task> ReversedSuite(const std::vector<const dataset::Dataset*>& scen
   std::vector<Task> tasks = CrossSceneSuite(scenes, params);
   for (Task& t : tasks) std::swap(t.start, t.target);
   return tasks;
+}
+
+int ActionsFromTrained(const dataset::Dataset& d, const std::vector<int>& trained, int view) {
+  std::vector<int> steps = ActionsTo(d, view);
+  int best = -1;
+  for (int t : trained)
+    if (steps[t] >= 0 && (best < 0 || steps[t] < best)) best = steps[t];
+  return best;
+}
+
+std::vector<Task> CrossTargetSuite(const std::vector<const dataset::Dataset*>& scenes,
+                                   const std::vector<std::vector<int>>& trained, const SamplerParams& params) {
+  MJNAV_CHECK(scenes.size() == trained.size(), "cross-target: " << scenes.size() << " training scenes but "
+                                                                << trained.size() << " lists of trained targets");
+  const auto& bins = CrossTargetBins();
+  std::vector<std::vector<std::pair<int, int>>> novel(bins.size());  // (scene, view) per bin
+  int min_found = -1, max_found = -1;
+  size_t candidates = 0;
+  for (size_t k = 0; k < scenes.size(); ++k) {
+    const dataset::Dataset& d = *scenes[k];
+    std::set<int> views, trained_set(trained[k].begin(), trained[k].end());
+    for (const auto& r : d.visibility)
+      if (r.target_candidate && !trained_set.count(r.state)) views.insert(r.state);
+    candidates += views.size();
+    for (int v : views) {
+      const int n = ActionsFromTrained(d, trained[k], v);
+      if (n < 0) continue;
+      min_found = min_found < 0 ? n : std::min(min_found, n);
+      max_found = std::max(max_found, n);
+      for (size_t b = 0; b < bins.size(); ++b)
+        if (n >= bins[b].first && n <= bins[b].second) novel[b].push_back({int(k), v});
+    }
+  }
+  const int per_bin = std::max(1, params.novel_targets / int(bins.size()));
+  std::vector<Task> all;
+  for (size_t b = 0; b < bins.size(); ++b) {
+    MJNAV_CHECK(!novel[b].empty(), "cross-target: bin " << BinName(bins[b]) << ": no novel target view lies "
+                                                        << bins[b].first << " to " << bins[b].second
+                                                        << " actions from a trained target (" << candidates
+                                                        << " novel candidates in " << scenes.size()
+                                                        << " training scenes, at " << min_found << " to " << max_found
+                                                        << " actions)");
+    Rng rng = ChildRng(params.seed, 8000 + b);
+    std::vector<std::pair<int, int>> pool = novel[b];
+    std::vector<Goal> goals;
+    for (int i = 0; i < per_bin && !pool.empty(); ++i) {
+      size_t pick = size_t(UniformInt(rng, int(pool.size())));
+      goals.push_back({pool[pick].first, {pool[pick].second}, -1});
+      pool.erase(pool.begin() + long(pick));
+    }
+    auto tasks = SampleTasks(scenes, goals, params.tasks_per_group, BinName(bins[b]), params, rng);
+    all.insert(all.end(), tasks.begin(), tasks.end());
+  }
+  return all;
+}
+
+std::vector<Task> SemanticSuite(const std::vector<const dataset::Dataset*>& scenes, const SamplerParams& params) {
+  std::vector<Task> all;
+  for (size_t c = 0; c < SemanticCategories().size(); ++c) {
+    const std::string& category = SemanticCategories()[c];
+    std::vector<Goal> goals;
+    for (size_t k = 0; k < scenes.size(); ++k) {
+      std::vector<int> views = CategoryViews(*scenes[k], category);
+      if (!views.empty()) goals.push_back({int(k), views, int(c)});
+    }
+    MJNAV_CHECK(!goals.empty(), "semantic: category " << category << ": no target-view candidates in the "
+                                                      << scenes.size() << " test scenes");
+    Rng rng = ChildRng(params.seed, 9000 + c);
+    SamplerParams uniform = params;
+    uniform.easy_share = 0;  // starts uniform over the states outside the region (as TD-Semantic)
+    auto tasks = SampleTasks(scenes, goals, params.tasks_per_group, category, uniform, rng);
+    all.insert(all.end(), tasks.begin(), tasks.end());
+  }
+  return all;
 }
 
 }  // namespace mjnav::benchmark

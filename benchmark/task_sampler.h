@@ -15,20 +15,29 @@ struct SamplerParams {
   int tasks_per_group = 1000;
   double easy_share = 0.15;   ///< share of tasks with ratio in [1, easy_ratio]
   double easy_ratio = 1.1;
+  int novel_targets = 40;     ///< cross-target: novel target views over all bins
+  int semantic_steps = 5;     ///< semantic goals: starts lie further than this many actions
   uint64_t seed = 0;
+};
+
+/// A goal to sample starts for: one target view, or (label >= 0) the views of a category.
+struct Goal {
+  int scene = 0;
+  std::vector<int> views;
+  int label = -1;  ///< index into SemanticCategories(); -1 for a view goal
 };
 
 /// Geodesic (m) over euclidean (m) distance from `start` to `target`'s position; 0 when they
 /// share a node (no ratio).
 double DistanceRatio(const dataset::Dataset& d, const std::vector<double>& geodesic_to_target, int start, int target);
 
-/// `count` tasks towards targets drawn uniformly from `targets` (scene, state) and starts drawn
-/// uniformly from the states that reach the target from another node, accepted while their
-/// kind (easy or not) still has room in its quota. Fails when a kind has no candidate at all,
-/// saying how many of each kind it found.
-std::vector<Task> SampleTasks(const std::vector<const dataset::Dataset*>& scenes,
-                              const std::vector<std::pair<int, int>>& targets, int count,
-                              const std::string& group, const SamplerParams& params, Rng& rng);
+/// `count` tasks towards goals drawn uniformly from `goals` and starts drawn uniformly from
+/// the states that reach the goal from another node (for a semantic goal: from further than
+/// `semantic_steps` actions), accepted while their kind (easy or not) still has room in its
+/// quota. A task's target is the goal view nearest its start. Fails when a kind has no
+/// candidate at all, saying how many of each kind it found.
+std::vector<Task> SampleTasks(const std::vector<const dataset::Dataset*>& scenes, const std::vector<Goal>& goals,
+                              int count, const std::string& group, const SamplerParams& params, Rng& rng);
 
 /// The cross-scene suite: target-view candidates of the test scenes grouped by the paper's
 /// five categories; `scene` indices refer to `split.test`, in order.
@@ -40,7 +49,31 @@ std::vector<Task> CrossSceneSuite(const std::vector<const dataset::Dataset*>& te
 std::vector<Task> ReversedSuite(const std::vector<const dataset::Dataset*>& test_scenes,
                                 const SamplerParams& params);
 
+/// Fewest actions from the nearest of `trained` target views to `view` (-1: none reaches it).
+int ActionsFromTrained(const dataset::Dataset& d, const std::vector<int>& trained, int view);
+
+/// The cross-target suite (paper section 4): novel target views of the training scenes (target-
+/// view candidates that are not trained targets), binned by the fewest actions from the nearest
+/// trained target of their scene; `params.novel_targets` of them spread evenly over the bins,
+/// drawn at random. `trained[k]` are the trained target states of `train_scenes[k]`. Fails
+/// naming a bin without novel targets and the distances it found.
+std::vector<Task> CrossTargetSuite(const std::vector<const dataset::Dataset*>& train_scenes,
+                                   const std::vector<std::vector<int>>& trained, const SamplerParams& params);
+
+/// Semantic-label goals (paper section 4): for each of SemanticCategories(), tasks in the test
+/// scenes whose goal is any view of an object of that category; starts drawn uniformly from
+/// the states further than `semantic_steps` actions from every view (no easy-share quota: the
+/// nearest of several views is rarely straight ahead).
+std::vector<Task> SemanticSuite(const std::vector<const dataset::Dataset*>& test_scenes, const SamplerParams& params);
+
 /// The paper's cross-scene categories.
 const std::vector<std::string>& CrossSceneCategories();
+
+/// The semantic-goal labels (DESIGN.md section 6), in one-hot order.
+const std::vector<std::string>& SemanticCategories();
+
+/// The cross-target bins, in actions from the nearest trained target: [2,3] ... [14,16].
+const std::vector<std::pair<int, int>>& CrossTargetBins();
+std::string BinName(const std::pair<int, int>& bin);
 
 }  // namespace mjnav::benchmark

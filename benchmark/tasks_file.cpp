@@ -1,18 +1,30 @@
 #include "benchmark/tasks_file.h"
 
+#include <algorithm>
 #include <map>
+
+#include "benchmark/task_sampler.h"
 
 namespace mjnav::benchmark {
 
 Json TasksJson(const std::vector<Task>& tasks, const std::vector<std::string>& names,
                const std::vector<const dataset::Dataset*>& scenes, const std::string& suite) {
   Json list = Json::array();
-  for (const auto& t : tasks)
-    list.push_back({{"scene", names[t.scene]}, {"group", t.group}, {"start", t.start}, {"target", t.target},
-                    {"start_name", scenes[t.scene]->name[t.start]}, {"target_name", scenes[t.scene]->name[t.target]}});
+  for (const auto& t : tasks) {
+    Json task = {{"scene", names[t.scene]}, {"group", t.group}, {"start", t.start}, {"target", t.target},
+                 {"start_name", scenes[t.scene]->name[t.start]}, {"target_name", scenes[t.scene]->name[t.target]}};
+    if (t.goal_label >= 0) task["goal"] = SemanticCategories()[size_t(t.goal_label)];
+    list.push_back(task);
+  }
   Json hashes = Json::object();
   for (size_t k = 0; k < names.size(); ++k) hashes[names[k]] = scenes[k]->scene_hash;
   return {{"format", "mjnav-tasks"}, {"suite", suite}, {"scene_hash", hashes}, {"tasks", list}};
+}
+
+std::string TasksFileSuite(const std::string& file) {
+  Json j = ReadJsonFile(file);
+  JsonField root(j, file);
+  return root.Has("suite") ? root["suite"].String() : "cross-scene";
 }
 
 std::vector<Task> ReadTasksFile(const std::string& file, const std::vector<std::string>& names,
@@ -27,7 +39,7 @@ std::vector<Task> ReadTasksFile(const std::string& file, const std::vector<std::
   for (size_t i = 0; i < list.Size(); ++i) {
     JsonField t = list[i];
     std::string scene = t["scene"].String();
-    if (!index.count(scene)) t["scene"].Fail("'" + scene + "' is not a test scene of the split");
+    if (!index.count(scene)) t["scene"].Fail("'" + scene + "' is not one of the split's scenes for this suite");
     const dataset::Dataset& d = *scenes[index[scene]];
     if (hashes[scene].String() != d.scene_hash)
       hashes[scene].Fail("is " + hashes[scene].String() + ", the data's " + d.scene + " has " + d.scene_hash +
@@ -36,7 +48,14 @@ std::vector<Task> ReadTasksFile(const std::string& file, const std::vector<std::
     const std::string states = " is out of range (" + std::to_string(d.num_states()) + " states)";
     if (start < 0 || start >= d.num_states()) t["start"].Fail(std::to_string(start) + states);
     if (target < 0 || target >= d.num_states()) t["target"].Fail(std::to_string(target) + states);
-    tasks.push_back({index[scene], start, target, t["group"].String()});
+    int label = -1;
+    if (t.Has("goal")) {
+      const auto& labels = SemanticCategories();
+      auto it = std::find(labels.begin(), labels.end(), t["goal"].String());
+      if (it == labels.end()) t["goal"].Fail("'" + t["goal"].String() + "' is not a semantic goal label");
+      label = int(it - labels.begin());
+    }
+    tasks.push_back({index[scene], start, target, t["group"].String(), label});
   }
   return tasks;
 }

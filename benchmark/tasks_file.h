@@ -14,6 +14,9 @@ namespace mjnav::benchmark {
 Json TasksJson(const std::vector<Task>& tasks, const std::vector<std::string>& scene_names,
                const std::vector<const dataset::Dataset*>& scenes, const std::string& suite);
 
+/// The suite a tasks.json was made for (cross-scene when it does not say).
+std::string TasksFileSuite(const std::string& file);
+
 /// Reads `file`; every scene must be one of `scene_names` with the same dataset hash and every
 /// state in range, else the error names the file and the field.
 std::vector<Task> ReadTasksFile(const std::string& file, const std::vector<std::string>& scene_names,

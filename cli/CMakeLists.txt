@@ -2,6 +2,7 @@ add_executable(mjnav
   main.cpp
   neo_command.cpp
   bench_command.cpp
+  report_command.cpp
   bench_env_command.cpp
   bench_render_command.cpp
   bench_train_command.cpp

@@ -1,9 +1,9 @@
-// mjnav bench: agents on a task suite of a split's test scenes; results.json, tasks.json and
-// the tables in the paper's layout.
+// mjnav bench: agents on a task suite of a split's scenes; results.json, tasks.json, the
+// tables in the paper's layout, the success curves and trajectory maps.
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
-#include <algorithm>
 #include <map>
 #include <memory>
 #include <sstream>
@@ -19,7 +19,10 @@
 #include "core/error.h"
 #include "core/json_io.h"
 #include "core/progress.h"
+#include "results/curves.h"
+#include "results/svg_plot.h"
 #include "results/tables.h"
+#include "results/trajectory_map.h"
 
 namespace mjnav::cli {
 namespace {
@@ -31,39 +34,27 @@ struct BenchFlags {
   std::vector<std::string> agents;
   benchmark::SamplerParams sampler;
   benchmark::EpisodeSettings episodes;
+  int threshold_steps = 40;
+  int maps = 5;
 };
 
-Json EpisodeJson(const benchmark::EpisodeResult& e, const std::vector<std::string>& scene_names,
-                 const std::vector<const dataset::Dataset*>& scenes) {
-  const auto& d = *scenes[e.task.scene];
-  return {{"scene", scene_names[e.task.scene]}, {"group", e.task.group}, {"start", e.task.start},
-          {"target", e.task.target}, {"start_name", d.name[e.task.start]}, {"target_name", d.name[e.task.target]},
-          {"actions", e.actions}, {"states", e.states}, {"success", e.success}, {"collisions", e.collisions},
-          {"path_m", e.path_m}, {"geodesic_m", e.geodesic_m}, {"shortest_actions", e.shortest_actions}};
-}
+/// An agent as given to --agent: random, oracle, or NeoNav runs (one per training seed).
+struct AgentSpec {
+  std::string label;
+  std::vector<std::string> runs;  // empty for random and oracle
+};
 
-void RunBench(BenchFlags f) {
-  MJNAV_CHECK(!f.agents.empty(), "--agent: give at least one (random, oracle, neonav:RUN_DIR[,RUN_DIR...])");
-  f.episodes.stop = f.stop == "on";
-  f.episodes.seed = f.sampler.seed;
-  benchmark::Split split = benchmark::ReadSplit(f.split);
-  const benchmark::TestScenes test = benchmark::LoadTestScenes(split, f.split, f.data);
-  const std::vector<const dataset::Dataset*> scenes = test.pointers();
-
-  // Parse every agent before running any.
-  struct Spec {
-    std::string label;
-    std::vector<std::string> runs;  // neonav run folders; empty for random and oracle
-  };
-  std::vector<Spec> specs;
-  for (const auto& a : f.agents) {
+std::vector<AgentSpec> ParseAgents(const std::vector<std::string>& agents) {
+  MJNAV_CHECK(!agents.empty(), "--agent: give at least one (random, oracle, neonav:RUN_DIR[,RUN_DIR...])");
+  std::vector<AgentSpec> specs;
+  for (const auto& a : agents) {
     if (a == "random" || a == "oracle") {
       specs.push_back({a, {}});
       continue;
     }
     MJNAV_CHECK(a.rfind("neonav:", 0) == 0 && a.size() > 7,
                 "--agent " << a << ": expected random, oracle or neonav:RUN_DIR[,RUN_DIR...]");
-    Spec s{a, {}};
+    AgentSpec s{a, {}};
     std::stringstream in(a.substr(7));
     for (std::string run; std::getline(in, run, ',');) {
       MJNAV_CHECK(fs::exists(fs::path(run) / "checkpoint.pt"), "--agent " << a << ": " << run << ": no checkpoint.pt");
@@ -71,51 +62,192 @@ void RunBench(BenchFlags f) {
     }
     specs.push_back(s);
   }
+  return specs;
+}
 
-  std::vector<benchmark::Task> tasks =
-      !f.tasks_file.empty()   ? benchmark::ReadTasksFile(f.tasks_file, split.test, scenes)
-      : f.suite == "reversed" ? benchmark::ReversedSuite(scenes, f.sampler)
-                              : benchmark::CrossSceneSuite(scenes, f.sampler);
+std::unique_ptr<benchmark::Policy> MakePolicy(const AgentSpec& spec, const std::string& run,
+                                              const benchmark::SplitScenes& scenes) {
+  if (spec.label == "random") return benchmark::MakeRandomPolicy();
+  if (spec.label == "oracle") return benchmark::MakeOraclePolicy(scenes.pointers());
+  return agent::LoadNeoNavPolicy(run, scenes.files);
+}
+
+std::vector<benchmark::Task> MakeSuite(const std::string& suite, const benchmark::Split& split,
+                                       const benchmark::SplitScenes& scenes, const benchmark::SamplerParams& params) {
+  if (suite == "reversed") return benchmark::ReversedSuite(scenes.pointers(), params);
+  if (suite == "semantic") return benchmark::SemanticSuite(scenes.pointers(), params);
+  if (suite == "cross-target") {
+    std::vector<std::vector<int>> trained;
+    for (const auto& name : scenes.names) {
+      trained.emplace_back();
+      auto it = split.targets.find(name);
+      if (it != split.targets.end())
+        for (const auto& t : it->second) trained.back().push_back(t.state);
+    }
+    return benchmark::CrossTargetSuite(scenes.pointers(), trained, params);
+  }
+  return benchmark::CrossSceneSuite(scenes.pointers(), params);
+}
+
+std::string SuiteTitle(const std::string& suite) {
+  if (suite == "reversed") return "Reversed cross-scene";
+  if (suite == "cross-target") return "Cross-target (novel targets in training scenes, by actions from the nearest trained target)";
+  if (suite == "semantic") return "Semantic goals (a category label; success within the semantic step radius of its views)";
+  return "Cross-scene";
+}
+
+Json EpisodeJson(const benchmark::EpisodeResult& e, const benchmark::SplitScenes& scenes) {
+  const auto& d = scenes.data[size_t(e.task.scene)];
+  Json j = {{"scene", scenes.names[size_t(e.task.scene)]}, {"group", e.task.group}, {"start", e.task.start},
+            {"target", e.task.target}, {"start_name", d.name[e.task.start]}, {"target_name", d.name[e.task.target]},
+            {"actions", e.actions}, {"states", e.states}, {"success", e.success}, {"collisions", e.collisions},
+            {"path_m", e.path_m}, {"geodesic_m", e.geodesic_m}, {"shortest_actions", e.shortest_actions}};
+  if (e.task.goal_label >= 0) j["goal"] = benchmark::SemanticCategories()[size_t(e.task.goal_label)];
+  return j;
+}
+
+/// What every agent's runs gave: per run, the suite's episodes and the full-budget ones.
+struct AgentEpisodes {
+  std::string agent;
+  std::vector<std::string> runs;
+  std::vector<std::vector<benchmark::EpisodeResult>> episodes, full_budget;
+};
+
+void WriteCurves(const BenchFlags& f, const benchmark::SplitScenes& scenes, const std::vector<AgentEpisodes>& agents) {
+  std::vector<double> budgets;
+  for (int t = 1; t <= f.episodes.max_steps; ++t) budgets.push_back(t);
+  std::vector<results::Curve> by_budget, by_threshold;
+  std::vector<double> thresholds;
+  for (int k = 1; k <= 12; ++k) thresholds.push_back(0.25 * k);
+  for (const auto& a : agents) {
+    std::vector<std::vector<double>> runs;
+    for (const auto& e : a.episodes) runs.push_back(results::SuccessByBudget(e, f.episodes.max_steps));
+    by_budget.push_back(results::CurveOverRuns(a.agent, budgets, runs));
+    runs.clear();
+    for (const auto& e : a.full_budget)
+      runs.push_back(results::SuccessByThreshold(scenes.pointers(), e, thresholds, f.episodes.success_angle_deg));
+    if (!runs.empty()) by_threshold.push_back(results::CurveOverRuns(a.agent, thresholds, runs));
+  }
+  const fs::path out(f.out);
+  WriteFileAtomic(out / "curve_steps.csv", results::CurvesCsv(by_budget, "max_steps"));
+  WriteFileAtomic(out / "curve_steps.svg",
+                  results::LinePlotSvg(by_budget, {SuiteTitle(f.suite).substr(0, 40) + ", stop " + f.stop +
+                                                       ": success over the step budget",
+                                                   "step budget (actions)", "success rate (%)"}));
+  if (by_threshold.empty()) return;
+  const std::string title = "Stop off, " + std::to_string(f.threshold_steps) + " steps: success over the distance threshold";
+  WriteFileAtomic(out / "curve_threshold.csv", results::CurvesCsv(by_threshold, "threshold_m"));
+  WriteFileAtomic(out / "curve_threshold.svg", results::LinePlotSvg(by_threshold, {title, "distance-to-goal threshold (m)",
+                                                                                   "success rate (%)"}));
+}
+
+/// Maps of the first task of each group (up to --maps) with every agent's first run.
+void WriteMaps(const BenchFlags& f, const benchmark::SplitScenes& scenes, const std::vector<benchmark::Task>& tasks,
+               const std::vector<AgentEpisodes>& agents) {
+  std::vector<size_t> picked;
+  std::vector<std::string> groups;
+  for (size_t i = 0; i < tasks.size() && int(picked.size()) < f.maps; ++i)
+    if (std::find(groups.begin(), groups.end(), tasks[i].group) == groups.end()) {
+      groups.push_back(tasks[i].group);
+      picked.push_back(i);
+    }
+  if (picked.empty()) return;
+  fs::create_directories(fs::path(f.out) / "maps");
+  for (size_t i : picked) {
+    const benchmark::Task& t = tasks[i];
+    std::vector<results::AgentPath> paths;
+    for (const auto& a : agents) paths.push_back({a.agent, a.episodes[0][i].states, a.episodes[0][i].success});
+    results::MapLabels labels;
+    labels.title = scenes.names[size_t(t.scene)] + ", task " + std::to_string(i) + " (" + t.group + ")";
+    if (t.goal_label >= 0) {
+      labels.goal = "nearest view of a " + benchmark::SemanticCategories()[size_t(t.goal_label)];
+      labels.goal_radius = 0;
+    } else {
+      labels.goal = "target view (goal region dashed)";
+      labels.goal_radius = f.episodes.success_distance;
+    }
+    char name[64];
+    std::snprintf(name, sizeof name, "task_%05zu.svg", i);
+    WriteFileAtomic(fs::path(f.out) / "maps" / name,
+                    results::TrajectoryMapSvg(scenes.data[size_t(t.scene)], t, paths, labels));
+  }
+}
+
+void RunBench(BenchFlags f) {
+  std::vector<AgentSpec> specs = ParseAgents(f.agents);
+  f.episodes.stop = f.stop == "on";
+  f.episodes.seed = f.sampler.seed;
+  f.episodes.semantic_steps = f.sampler.semantic_steps;
+  if (!f.tasks_file.empty()) f.suite = benchmark::TasksFileSuite(f.tasks_file);
+  const benchmark::Split split = benchmark::ReadSplit(f.split);
+  const benchmark::SplitScenes scenes = benchmark::LoadSplitScenes(
+      split, f.split, f.data, f.suite == "cross-target" ? benchmark::SplitPart::kTrain : benchmark::SplitPart::kTest);
+  const std::vector<benchmark::Task> tasks = !f.tasks_file.empty()
+                                                 ? benchmark::ReadTasksFile(f.tasks_file, scenes.names, scenes.pointers())
+                                                 : MakeSuite(f.suite, split, scenes, f.sampler);
+  const bool semantic = f.suite == "semantic";
   EnsureWritableDir(f.out, "--out");
-  WriteJsonFile(fs::path(f.out) / "tasks.json", benchmark::TasksJson(tasks, split.test, scenes, f.suite));
+  WriteJsonFile(fs::path(f.out) / "tasks.json", benchmark::TasksJson(tasks, scenes.names, scenes.pointers(), f.suite));
+
+  // The full-budget episodes for the distance-threshold curve: stop off, --threshold-steps.
+  benchmark::EpisodeSettings full = f.episodes;
+  full.stop = false;
+  full.full_budget = true;
+  full.max_steps = f.threshold_steps;
 
   std::vector<results::AgentScores> table;
+  std::vector<AgentEpisodes> agents;
   Json results = {{"suite", f.suite}, {"stop", f.episodes.stop}, {"max_steps", f.episodes.max_steps},
                   {"success_distance", f.episodes.success_distance}, {"success_angle_deg", f.episodes.success_angle_deg},
-                  {"seed", f.sampler.seed}, {"agents", Json::array()}};
+                  {"semantic_steps", f.episodes.semantic_steps}, {"seed", f.sampler.seed}, {"agents", Json::array()}};
   for (const auto& spec : specs) {
     results::AgentScores scores{spec.label, {}};
-    std::vector<std::string> runs = spec.runs.empty() ? std::vector<std::string>{""} : spec.runs;
-    for (const auto& run : runs) {
-      std::unique_ptr<benchmark::Policy> policy =
-          spec.label == "random" ? benchmark::MakeRandomPolicy()
-          : spec.label == "oracle" ? benchmark::MakeOraclePolicy(scenes)
-                                   : agent::LoadNeoNavPolicy(run, test.files);
-      ProgressBar bar(policy->name(), 1, "suites");
-      auto episodes = benchmark::RunEpisodes(scenes, tasks, *policy, f.episodes);
-      bar.Add();
-      bar.Finish();
-      scores.runs.push_back(results::ScoreByGroup(episodes));
+    AgentEpisodes mine{spec.label, spec.runs.empty() ? std::vector<std::string>{""} : spec.runs, {}, {}};
+    for (const auto& run : mine.runs) {
+      std::unique_ptr<benchmark::Policy> policy = MakePolicy(spec, run, scenes);
+      // Rows are named by what the runs are (NeoNav or an ablation); seeds of one agent agree.
+      MJNAV_CHECK(run == mine.runs[0] || policy->name() == mine.agent,
+                  "--agent " << spec.label << ": " << run << " is " << policy->name() << ", " << mine.runs[0] << " is "
+                             << mine.agent << " (the runs of one agent are its training seeds)");
+      scores.agent = mine.agent = policy->name();
+      MJNAV_CHECK(!semantic || policy->semantic_goals(),
+                  "--agent " << spec.label << ": " << policy->name()
+                             << " takes target views as goals, not the semantic suite's category labels");
+      {
+        ProgressBar bar(policy->name() + " " + f.suite, int64_t(tasks.size()), "episodes");
+        mine.episodes.push_back(benchmark::RunEpisodes(scenes.pointers(), tasks, *policy, f.episodes, &bar));
+        bar.Finish();
+      }
+      if (!semantic) {
+        ProgressBar bar(policy->name() + " threshold curve", int64_t(tasks.size()), "episodes");
+        mine.full_budget.push_back(benchmark::RunEpisodes(scenes.pointers(), tasks, *policy, full, &bar));
+        bar.Finish();
+      }
+      scores.runs.push_back(results::ScoreByGroup(mine.episodes.back()));
       Json list = Json::array();
-      for (const auto& e : episodes) list.push_back(EpisodeJson(e, split.test, scenes));
-      results["agents"].push_back({{"agent", spec.label}, {"run", run}, {"episodes", list}});
+      for (const auto& e : mine.episodes.back()) list.push_back(EpisodeJson(e, scenes));
+      results["agents"].push_back({{"agent", mine.agent}, {"spec", spec.label}, {"run", run}, {"episodes", list}});
     }
     table.push_back(scores);
+    agents.push_back(std::move(mine));
   }
   WriteJsonFile(fs::path(f.out) / "results.json", results);
   // Columns: the suite's groups in the order the tasks first name them.
   std::vector<std::string> groups;
   for (const auto& t : tasks)
     if (std::find(groups.begin(), groups.end(), t.group) == groups.end()) groups.push_back(t.group);
-  std::string caption = std::string(f.suite == "reversed" ? "Reversed cross-scene" : "Cross-scene") + ", stop " + f.stop + ", " +
-                        (f.tasks_file.empty() ? std::to_string(f.sampler.tasks_per_group) + " tasks per category"
+  std::string caption = SuiteTitle(f.suite) + ", stop " + f.stop + ", " +
+                        (f.tasks_file.empty() ? std::to_string(f.sampler.tasks_per_group) + " tasks per group"
                                               : std::to_string(tasks.size()) + " tasks from " + f.tasks_file) +
                         ", at most " + std::to_string(f.episodes.max_steps) + " steps";
   std::string md = results::MarkdownTable(table, groups, caption);
   WriteFileAtomic(fs::path(f.out) / "table.md", md);
   WriteFileAtomic(fs::path(f.out) / "table.csv", results::CsvTable(table, groups));
+  WriteCurves(f, scenes, agents);
+  WriteMaps(f, scenes, tasks, agents);
   std::printf("%s", md.c_str());
-  std::printf("wrote %s/results.json, tasks.json, table.md, table.csv\n", f.out.c_str());
+  std::printf("wrote %s/: results.json, tasks.json, table.md, table.csv, curve_steps.svg/.csv%s, maps/\n", f.out.c_str(),
+              semantic ? "" : ", curve_threshold.svg/.csv");
 }
 
 }  // namespace
@@ -123,22 +255,26 @@ void RunBench(BenchFlags f) {
 void SetupBenchCommand(CLI::App& app) {
   auto f = std::make_shared<BenchFlags>();
   CLI::App* cmd = app.add_subcommand(
-      "bench", "Score agents on a task suite of a split's test scenes (the paper's protocol):\n"
-               "success rate and SPL per category, results.json with every episode");
+      "bench", "Score agents on a task suite of a split (the paper's protocol): success rate and SPL per\n"
+               "category or distance bin, results.json with every episode, curves and trajectory maps");
   cmd->add_option("--data", f->data, "folder of dataset files")->required();
   cmd->add_option("--split", f->split, "split.json")->required();
   cmd->add_option("--agent", f->agents, "random, oracle, or neonav:RUN_DIR[,RUN_DIR...] (several runs = seeds); repeatable")
       ->required();
   cmd->add_option("--suite", f->suite,
-                  "cross-scene (target views in the test scenes by category) or reversed (the same "
-                  "tasks with start and target swapped)")
-      ->check(CLI::IsMember({"cross-scene", "reversed"}))
+                  "cross-scene (target views in the test scenes by category), cross-target (novel target views "
+                  "in the training scenes by actions from the nearest trained target), reversed (cross-scene "
+                  "with start and target swapped), semantic (a category label as the goal)")
+      ->check(CLI::IsMember({"cross-scene", "cross-target", "reversed", "semantic"}))
       ->capture_default_str();
   cmd->add_option("--stop", f->stop, "on: success iff stop inside the goal region; off: success on entering it")
       ->check(CLI::IsMember({"on", "off"}))
       ->capture_default_str();
-  cmd->add_option("--tasks-per-group", f->sampler.tasks_per_group, "tasks per category")
+  cmd->add_option("--tasks-per-group", f->sampler.tasks_per_group, "tasks per category or distance bin")
       ->check(CLI::Range(1, 1000000))
+      ->capture_default_str();
+  cmd->add_option("--novel-targets", f->sampler.novel_targets, "cross-target: novel target views over the five bins")
+      ->check(CLI::Range(5, 100000))
       ->capture_default_str();
   cmd->add_option("--max-steps", f->episodes.max_steps, "actions per episode at most")
       ->check(CLI::Range(1, 100000))
@@ -149,9 +285,20 @@ void SetupBenchCommand(CLI::App& app) {
   cmd->add_option("--success-angle", f->episodes.success_angle_deg, "goal region heading tolerance, degrees")
       ->check(CLI::Range(0.0, 180.0))
       ->capture_default_str();
+  cmd->add_option("--semantic-steps", f->sampler.semantic_steps,
+                  "semantic: success within this many actions of a view of the category (starts lie further)")
+      ->check(CLI::Range(0, 1000))
+      ->capture_default_str();
+  cmd->add_option("--threshold-steps", f->threshold_steps, "steps of the success-vs-distance-threshold curve (stop off)")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
+  cmd->add_option("--maps", f->maps, "trajectory maps to draw (the first task of each group)")
+      ->check(CLI::Range(0, 1000))
+      ->capture_default_str();
   cmd->add_option("--seed", f->sampler.seed, "seed of the tasks and of stochastic agents")->capture_default_str();
   cmd->add_option("--tasks", f->tasks_file,
-                  "run the tasks of a tasks.json written by an earlier bench (checked against the data's hashes)");
+                  "run the tasks of a tasks.json written by an earlier bench (its suite; checked against the "
+                  "data's hashes)");
   cmd->add_option("--out", f->out, "results folder")->required();
   cmd->callback([f] { RunBench(*f); });
 }

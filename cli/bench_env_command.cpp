@@ -42,7 +42,7 @@ double Time(const std::vector<const dataset::Dataset*>& scenes, const std::vecto
 
 void RunBenchEnv(const BenchEnvFlags& f) {
   benchmark::Split split = benchmark::ReadSplit(f.split);
-  const benchmark::TestScenes test = benchmark::LoadTestScenes(split, f.split, f.data);
+  const benchmark::SplitScenes test = benchmark::LoadTestScenes(split, f.split, f.data);
   const std::vector<const dataset::Dataset*> scenes = test.pointers();
   benchmark::SamplerParams params;
   params.tasks_per_group = (f.tasks + 4) / 5;

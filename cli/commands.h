@@ -17,6 +17,7 @@ void SetupExportCommand(CLI::App& app);
 void SetupSplitCommand(CLI::App& app);
 void SetupTrainCommand(CLI::App& app);
 void SetupBenchTrainCommand(CLI::App& app);
+void SetupReportCommand(CLI::App& app);
 void SetupNeoCommand(CLI::App& app);
 void SetupBenchCommand(CLI::App& app);
 void SetupBenchEnvCommand(CLI::App& app);

@@ -18,11 +18,13 @@ struct ExportTasksFlags {
 
 void RunExportTasks(const ExportTasksFlags& f) {
   benchmark::Split split = benchmark::ReadSplit(f.split);
-  const benchmark::TestScenes test = benchmark::LoadTestScenes(split, f.split, f.data);
-  const std::vector<const dataset::Dataset*> scenes = test.pointers();
+  const bool train = benchmark::TasksFileSuite(f.tasks) == "cross-target";
+  const benchmark::SplitScenes loaded = benchmark::LoadSplitScenes(
+      split, f.split, f.data, train ? benchmark::SplitPart::kTrain : benchmark::SplitPart::kTest);
+  const std::vector<const dataset::Dataset*> scenes = loaded.pointers();
   std::vector<std::string> ids;
-  for (const auto& name : test.names) ids.push_back("scenes/" + name + "/scene.xml");
-  auto tasks = benchmark::ReadTasksFile(f.tasks, split.test, scenes);
+  for (const auto& name : loaded.names) ids.push_back("scenes/" + name + "/scene.xml");
+  auto tasks = benchmark::ReadTasksFile(f.tasks, loaded.names, scenes);
   benchmark::WriteJsonGz(f.out, benchmark::HabitatEpisodes(scenes, ids, tasks, f.radius));
   std::printf("wrote %s: %zu Habitat episodes\n", f.out.c_str(), tasks.size());
 }

@@ -65,6 +65,11 @@ void SetupTrainCommand(CLI::App& app) {
   cmd->add_flag("--pixel-decoder", f->pixel_decoder,
                 "the paper's full generator: also decode z to a 64x64 image with a pixel loss");
   cmd->add_flag("--joint", o.joint, "stage 2 end to end (fine-tune the encoder; slow on CPU)");
+  cmd->add_option("--stop-label", o.stop_label,
+                  "where stop is the label: goal-region (every state within 1 m and 90 deg of the target view, "
+                  "where stopping succeeds) or target (the target view only, the paper's)")
+      ->check(CLI::IsMember({"goal-region", "target"}))
+      ->capture_default_str();
   cmd->add_option("--optimizer", o.optimizer, "sgd (the paper's, momentum 0.9) or adam")
       ->check(CLI::IsMember({"sgd", "adam"}))
       ->capture_default_str();

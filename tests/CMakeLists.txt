@@ -62,5 +62,12 @@ mjnav_add_test_executable(benchmark_tests
   test_main.cpp
   benchmark/episodes_test.cpp
   benchmark/task_sampler_test.cpp
+  benchmark/suites_test.cpp
 )
 target_link_libraries(benchmark_tests PRIVATE mjnav::benchmark mjnav::dataset mjnav::core)
+
+mjnav_add_test_executable(results_tests
+  test_main.cpp
+  results/curves_test.cpp
+)
+target_link_libraries(results_tests PRIVATE mjnav::results mjnav::benchmark mjnav::dataset mjnav::core)

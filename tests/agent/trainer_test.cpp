@@ -11,6 +11,7 @@
 #include "agent/neonav_policy.h"
 #include "agent/training_samples.h"
 #include "agent/train.h"
+#include "benchmark/scene_graph.h"
 #include "benchmark/split.h"
 #include "dataset/native_format.h"
 
@@ -67,6 +68,31 @@ TrainOptions Options(const fs::path& dir, const std::string& run) {
   o.stage2_epochs = 40;
   o.validation_fraction = 0.1;
   return o;
+}
+
+TEST_CASE("stop is the label at the target view or in its whole goal region") {
+  std::vector<uint8_t> free(6 * 5, 1);
+  NavGraph graph = BuildLatticeGraph(GridParams{}, {0, 0}, 6, 5, free,
+                                     [](const Eigen::Vector2d&, const Eigen::Vector2d&) { return true; });
+  dataset::Dataset d;
+  dataset::FillStatesFromGraph(graph, d);
+  const int g = 4 * 14;  // an inner node, heading 0
+  for (bool region : {false, true}) {
+    SampleOptions o;
+    o.stop_in_goal_region = region;
+    Rng rng(1);
+    int stops = 0;
+    for (const auto& x : MakeTrainingSamples(d, 0, {g}, o, rng)) {
+      const bool inside = benchmark::InGoalRegion(d, x.state, g, 1.0, 90.0);
+      const bool stop = x.optimal == (1u << kStop);
+      CHECK(stop == (region ? inside : x.state == g));
+      if (stop) CHECK(x.next_view[kStop] == x.state);
+      if (!stop) CHECK((x.optimal & (1u << kStop)) == 0);
+      stops += stop;
+    }
+    // 13 nodes within 1 m at 0.5 m, 3 of 4 headings within 90 deg.
+    CHECK(stops == (region ? 13 * 3 : 1));
+  }
 }
 
 TEST_CASE("NeoNav overfits a small scene to at least 95% action accuracy", "[torch]") {

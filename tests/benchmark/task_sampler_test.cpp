@@ -25,7 +25,7 @@ dataset::Dataset UShape() {
 TEST_CASE("15% +- 2% of sampled tasks have a distance ratio in [1, 1.1]") {
   dataset::Dataset d = UShape();
   std::vector<const dataset::Dataset*> scenes = {&d};
-  std::vector<std::pair<int, int>> targets = {{0, 0}, {0, d.num_states() - 1}, {0, d.num_states() / 2}};
+  std::vector<Goal> targets = {{0, {0}, -1}, {0, {d.num_states() - 1}, -1}, {0, {d.num_states() / 2}, -1}};
   SamplerParams params;
   params.tasks_per_group = 1000;
   Rng rng = ChildRng(1, 2);
@@ -75,7 +75,7 @@ TEST_CASE("a suite that cannot find enough tasks says how many it found and why"
   d.scene = "line";
   dataset::FillStatesFromGraph(g, d);
   Rng rng(1);
-  CHECK_THROWS_WITH(SampleTasks({&d}, {{0, 0}}, 100, "Table", {}, rng),
+  CHECK_THROWS_WITH(SampleTasks({&d}, {{0, {0}, -1}}, 100, "Table", {}, rng),
                     Catch::Contains("Table: found 20 start states with a geodesic/euclidean ratio in [1, 1.1] and 0 above it"));
   dataset::Dataset empty = d;
   CHECK_THROWS_WITH(CrossSceneSuite({&empty}, {}), Catch::Contains("category Table: no target-view candidates in the 1 test scenes"));

@@ -1,0 +1,60 @@
+#include "results/report.h"
+
+#include <algorithm>
+#include <fstream>
+#include <sstream>
+
+#include "core/error.h"
+
+namespace mjnav::results {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string ReadText(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  MJNAV_CHECK(in, file.string() << ": cannot be read");
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+/// `file` as a link from the page's folder (forward slashes).
+std::string Link(const fs::path& file, const fs::path& page) {
+  fs::path base = fs::absolute(page).parent_path();
+  return fs::relative(fs::absolute(file), base).generic_string();
+}
+
+}  // namespace
+
+std::string BuildReport(const std::vector<fs::path>& dirs, const fs::path& page) {
+  MJNAV_CHECK(!dirs.empty(), "report: give at least one results folder");
+  std::string md = "# mjnav benchmark report\n\n";
+  md += "Each section is one `mjnav bench` run: its table (success rate % / SPL), the success curves and a few "
+        "trajectory maps. Every episode is in the folder's results.json; the tasks are in its tasks.json "
+        "(`mjnav bench --tasks` runs them again).\n\n";
+  for (const auto& dir : dirs) {
+    const fs::path table = dir / "table.md";
+    MJNAV_CHECK(fs::exists(table), dir.string() << ": no table.md (not a folder written by mjnav bench)");
+    md += "## " + dir.filename().string() + "\n\n";
+    md += "Folder: [" + Link(dir, page) + "](" + Link(dir, page) + ")\n\n";
+    md += ReadText(table) + "\n";
+    for (const auto& [file, what] : {std::pair{"curve_steps.svg", "Success over the step budget"},
+                                     std::pair{"curve_threshold.svg", "Success over the distance threshold"}})
+      if (fs::exists(dir / file)) md += "![" + std::string(what) + "](" + Link(dir / file, page) + ")\n\n";
+    std::vector<fs::path> maps;
+    if (fs::is_directory(dir / "maps"))
+      for (const auto& e : fs::directory_iterator(dir / "maps"))
+        if (e.path().extension() == ".svg") maps.push_back(e.path());
+    std::sort(maps.begin(), maps.end());
+    if (!maps.empty()) {
+      md += "Trajectory maps (start green, target orange, one colour per agent):\n\n";
+      for (const auto& m : maps) md += "![" + m.stem().string() + "](" + Link(m, page) + ")\n";
+      md += "\n";
+    }
+  }
+  return md;
+}
+
+}  // namespace mjnav::results
