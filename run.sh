@@ -51,37 +51,44 @@ run_tests() {
 demo() {
   build
   local out=results/latest
-  say "Demo: generating 4 default houses with their maps into $out/scenes"
+  local mjnav=build/bin/mjnav
+  say "Demo: generating 8 default houses with their maps into $out/scenes"
   rm -rf "$out/scenes"
   mkdir -p "$out"
-  build/bin/mjnav scenes generate --out "$out/scenes" --count 4 --seed 0
+  $mjnav scenes generate --out "$out/scenes" --count 8 --seed 0
   for scene in "$out"/scenes/*/; do
-    build/bin/mjnav scenes info "$scene"
+    $mjnav scenes info "$scene"
   done
   say "Demo: rendering every grid view (64x64 RGB, depth, segmentation) into $out/data"
   rm -rf "$out/data"
-  build/bin/mjnav render "$out"/scenes/*/ --out "$out/data" --size 64
-  build/bin/mjnav dataset info "$out/data/house_0000.h5"
-  build/bin/mjnav dataset show "$out/data/house_0000.h5" --state 40 --out "$out/contact_sheet.png"
-  say "Demo: a split (3 training houses, 1 test house, 5 target views each) and a cpu NeoNav"
-  build/bin/mjnav split make "$out/data" --train 3 --test 1 --targets-per-scene 5 --seed 0 \
-    --out "$out/split.json"
+  $mjnav render "$out"/scenes/*/ --out "$out/data" --size 64
+  $mjnav dataset info "$out/data/house_0000.h5"
+  $mjnav dataset show "$out/data/house_0000.h5" --state 40 --out "$out/contact_sheet.png"
+  say "Demo: a split (6 training houses, 2 test houses, 5 target views each) and a cpu NeoNav"
+  $mjnav split make "$out/data" --train 6 --test 2 --targets-per-scene 5 --seed 0 --out "$out/split.json"
   # Adam at 1e-3 and short schedules so the demo trains in minutes; `mjnav train` defaults to
   # the paper's SGD rates (docs/PROTOCOL.md).
-  rm -rf "$out/runs/neonav_cpu_seed0"
-  build/bin/mjnav train --data "$out/data" --split "$out/split.json" --preset cpu --modality depth \
+  rm -rf "$out/runs/neonav_cpu_seed0" "$out/bench"
+  $mjnav train --data "$out/data" --split "$out/split.json" --preset cpu --modality depth \
     --optimizer adam --lr1 1e-3 --lr2 1e-3 --epochs1 2 --stage1-accuracy 0.7 --epochs2 10 --seed 0 \
     --out "$out/runs/neonav_cpu_seed0"
+  local agents=(--agent random --agent oracle --agent "neonav:$out/runs/neonav_cpu_seed0")
   for stop in on off; do
     say "Demo: random, oracle and NeoNav on the cross-scene suite, stop $stop"
-    build/bin/mjnav bench --data "$out/data" --split "$out/split.json" --suite cross-scene \
-      --agent random --agent oracle --agent "neonav:$out/runs/neonav_cpu_seed0" --stop "$stop" \
-      --seed 0 --out "$out/bench/cross_scene_stop_$stop"
+    $mjnav bench --data "$out/data" --split "$out/split.json" --suite cross-scene "${agents[@]}" \
+      --stop "$stop" --seed 0 --out "$out/bench/cross_scene_stop_$stop"
   done
-  say "Done. Open $out/scenes/*/map.png for the maps, $out/contact_sheet.png for the views at"
-  echo "    one node, $out/data/*.h5 with h5py, any scene.xml with MuJoCo's simulate, and"
-  echo "    $out/runs/neonav_cpu_seed0/log.csv for every loss term of the training run, and"
-  echo "    $out/bench/*/table.md for the scores (every episode is in results.json)"
+  say "Demo: the cross-target suite (novel targets in the training houses), stop on"
+  $mjnav bench --data "$out/data" --split "$out/split.json" --suite cross-target "${agents[@]}" \
+    --stop on --seed 0 --out "$out/bench/cross_target_stop_on"
+  say "Demo: semantic goals (random and oracle: the NeoNav here takes target views)"
+  $mjnav bench --data "$out/data" --split "$out/split.json" --suite semantic --agent random --agent oracle \
+    --stop on --seed 0 --out "$out/bench/semantic_stop_on"
+  $mjnav report "$out"/bench/*/ --out "$out/report.md"
+  say "Done. Open $out/report.md for the tables, curves and trajectory maps; $out/scenes/*/map.png"
+  echo "    for the houses, $out/contact_sheet.png for the views at one node, $out/data/*.h5 with h5py,"
+  echo "    any scene.xml with MuJoCo's simulate, $out/runs/neonav_cpu_seed0/log.csv for every loss"
+  echo "    term of the training run; every episode is in $out/bench/*/results.json"
 }
 
 case "${1:-}" in
@@ -92,7 +99,7 @@ case "${1:-}" in
     echo "usage: ./run.sh build | test | demo" >&2
     echo "  build  install missing Debian packages (apt-get), configure and build (Release)" >&2
     echo "  test   build, then run every test through ctest" >&2
-    echo "  demo   build, then run the default job (houses, maps, rendered datasets, a contact" >&2
-    echo "         sheet, a split, a trained cpu NeoNav and cross-scene scores into results/latest/)" >&2
+    echo "  demo   build, then run the default job (8 houses, maps, rendered datasets, a contact sheet," >&2
+    echo "         a split, a trained cpu NeoNav, scores, curves, maps and a report into results/latest/)" >&2
     exit 2 ;;
 esac

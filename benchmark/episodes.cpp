@@ -146,9 +146,15 @@ std::vector<EpisodeResult> RunEpisodes(const std::vector<const dataset::Dataset*
       still.push_back(i);
     }
     active = still;
-    if (progress) progress->Update(int64_t(tasks.size() - active.size()));
+    if (progress) {
+      progress->SetNote(std::to_string(tasks.size() - active.size()) + "/" + std::to_string(tasks.size()) + " episodes done");
+      progress->Update(step + 1);
+    }
   }
-  if (progress) progress->Update(int64_t(tasks.size()));
+  if (progress) {
+    progress->SetNote(std::to_string(tasks.size()) + " episodes done");
+    progress->Update(settings.max_steps);
+  }
   return results;
 }
 

@@ -55,7 +55,7 @@ std::vector<int> PreferenceOrder(const ActionProbabilities& p, bool stochastic, 
 std::vector<int> CategoryViews(const dataset::Dataset& data, const std::string& category);
 
 /// Runs every task to its end, all active episodes batched into one policy call per step;
-/// `progress`, when given, counts finished episodes.
+/// `progress`, when given, counts steps (of max_steps) and notes the episodes done.
 std::vector<EpisodeResult> RunEpisodes(const std::vector<const dataset::Dataset*>& scenes,
                                        const std::vector<Task>& tasks, Policy& policy,
                                        const EpisodeSettings& settings, ProgressBar* progress = nullptr);

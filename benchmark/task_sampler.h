@@ -17,6 +17,8 @@ struct SamplerParams {
   double easy_ratio = 1.1;
   int novel_targets = 40;     ///< cross-target: novel target views over all bins
   int semantic_steps = 5;     ///< semantic goals: starts lie further than this many actions
+  double success_distance = 1.0;    ///< view goals: starts lie outside the goal region
+  double success_angle_deg = 90.0;
   uint64_t seed = 0;
 };
 
@@ -32,9 +34,9 @@ struct Goal {
 double DistanceRatio(const dataset::Dataset& d, const std::vector<double>& geodesic_to_target, int start, int target);
 
 /// `count` tasks towards goals drawn uniformly from `goals` and starts drawn uniformly from
-/// the states that reach the goal from another node (for a semantic goal: from further than
-/// `semantic_steps` actions), accepted while their kind (easy or not) still has room in its
-/// quota. A task's target is the goal view nearest its start. Fails when a kind has no
+/// the states outside the goal region that reach the goal from another node (for a semantic
+/// goal: from further than `semantic_steps` actions), accepted while their kind (easy or not)
+/// still has room in its quota. A task's target is the goal view nearest its start. Fails when a kind has no
 /// candidate at all, saying how many of each kind it found.
 std::vector<Task> SampleTasks(const std::vector<const dataset::Dataset*>& scenes, const std::vector<Goal>& goals,
                               int count, const std::string& group, const SamplerParams& params, Rng& rng);

@@ -178,6 +178,8 @@ void RunBench(BenchFlags f) {
   f.episodes.stop = f.stop == "on";
   f.episodes.seed = f.sampler.seed;
   f.episodes.semantic_steps = f.sampler.semantic_steps;
+  f.sampler.success_distance = f.episodes.success_distance;
+  f.sampler.success_angle_deg = f.episodes.success_angle_deg;
   if (!f.tasks_file.empty()) f.suite = benchmark::TasksFileSuite(f.tasks_file);
   const benchmark::Split split = benchmark::ReadSplit(f.split);
   const benchmark::SplitScenes scenes = benchmark::LoadSplitScenes(
@@ -214,12 +216,12 @@ void RunBench(BenchFlags f) {
                   "--agent " << spec.label << ": " << policy->name()
                              << " takes target views as goals, not the semantic suite's category labels");
       {
-        ProgressBar bar(policy->name() + " " + f.suite, int64_t(tasks.size()), "episodes");
+        ProgressBar bar(policy->name() + " " + f.suite, f.episodes.max_steps, "steps");
         mine.episodes.push_back(benchmark::RunEpisodes(scenes.pointers(), tasks, *policy, f.episodes, &bar));
         bar.Finish();
       }
       if (!semantic) {
-        ProgressBar bar(policy->name() + " threshold curve", int64_t(tasks.size()), "episodes");
+        ProgressBar bar(policy->name() + " threshold curve", full.max_steps, "steps");
         mine.full_budget.push_back(benchmark::RunEpisodes(scenes.pointers(), tasks, *policy, full, &bar));
         bar.Finish();
       }
@@ -228,6 +230,9 @@ void RunBench(BenchFlags f) {
       for (const auto& e : mine.episodes.back()) list.push_back(EpisodeJson(e, scenes));
       results["agents"].push_back({{"agent", mine.agent}, {"spec", spec.label}, {"run", run}, {"episodes", list}});
     }
+    // Two --agent flags naming the same kind of run get their first run folder added to the name.
+    for (const auto& earlier : agents)
+      if (earlier.agent == mine.agent) scores.agent = mine.agent += " [" + fs::path(mine.runs[0]).filename().string() + "]";
     table.push_back(scores);
     agents.push_back(std::move(mine));
   }

@@ -17,6 +17,8 @@ struct ReportFlags {
 
 void RunReport(const ReportFlags& f) {
   std::vector<std::filesystem::path> dirs(f.dirs.begin(), f.dirs.end());
+  const std::filesystem::path parent = std::filesystem::path(f.out).parent_path();
+  if (!parent.empty()) EnsureWritableDir(parent, "--out");
   WriteFileAtomic(f.out, results::BuildReport(dirs, f.out));
   std::printf("wrote %s (%zu results folders)\n", f.out.c_str(), dirs.size());
 }

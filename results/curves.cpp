@@ -54,7 +54,7 @@ std::string CurvesCsv(const std::vector<Curve>& curves, const std::string& x_nam
   for (const auto& c : curves)
     for (size_t i = 0; i < c.x.size(); ++i) {
       char line[256];
-      std::snprintf(line, sizeof line, "%s,%g,%.2f,%.2f\n", c.agent.c_str(), c.x[i], c.mean[i], c.std[i]);
+      std::snprintf(line, sizeof line, "\"%s\",%g,%.2f,%.2f\n", c.agent.c_str(), c.x[i], c.mean[i], c.std[i]);
       s += line;
     }
   return s;

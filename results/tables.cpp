@@ -27,14 +27,20 @@ std::vector<std::string> Columns(const std::vector<std::string>& groups) {
   return c;
 }
 
-MeanStd Metric(const AgentScores& a, const std::string& group, bool spl) {
+MeanStd Metric(const AgentScores& a, const std::string& group, double (*field)(const benchmark::Scores&)) {
   std::vector<double> v;
   for (const auto& run : a.runs) {
     auto it = run.find(group);
-    if (it != run.end()) v.push_back(spl ? it->second.spl : 100.0 * it->second.success_rate);
+    if (it != run.end()) v.push_back(field(it->second));
   }
   return Stats(v);
 }
+
+double SuccessPercent(const benchmark::Scores& s) { return 100.0 * s.success_rate; }
+double Spl(const benchmark::Scores& s) { return s.spl; }
+double SplActions(const benchmark::Scores& s) { return s.spl_actions; }
+double Collisions(const benchmark::Scores& s) { return s.collisions; }
+double Length(const benchmark::Scores& s) { return s.length; }
 
 }  // namespace
 
@@ -58,7 +64,7 @@ std::string MarkdownTable(const std::vector<AgentScores>& agents, const std::vec
   for (const auto& a : agents) {
     s += "| " + a.agent + (a.runs.size() > 1 ? " (" + std::to_string(a.runs.size()) + " seeds)" : "") + " |";
     for (const auto& c : Columns(groups)) {
-      MeanStd sr = Metric(a, c, false), spl = Metric(a, c, true);
+      MeanStd sr = Metric(a, c, SuccessPercent), spl = Metric(a, c, Spl);
       char cell[96];
       if (a.runs.size() > 1)
         std::snprintf(cell, sizeof cell, " %.1f+-%.1f / %.3f+-%.3f |", sr.mean, sr.std, spl.mean, spl.std);
@@ -74,13 +80,15 @@ std::string MarkdownTable(const std::vector<AgentScores>& agents, const std::vec
 }
 
 std::string CsvTable(const std::vector<AgentScores>& agents, const std::vector<std::string>& groups) {
-  std::string s = "agent,group,seeds,sr_mean,sr_std,spl_mean,spl_std\n";
+  std::string s = "agent,group,seeds,sr_mean,sr_std,spl_mean,spl_std,spl_actions_mean,spl_actions_std,"
+                  "collisions_mean,length_mean\n";
   for (const auto& a : agents)
     for (const auto& c : Columns(groups)) {
-      MeanStd sr = Metric(a, c, false), spl = Metric(a, c, true);
-      char line[256];
-      std::snprintf(line, sizeof line, "%s,%s,%zu,%.2f,%.2f,%.4f,%.4f\n", a.agent.c_str(), c.c_str(), a.runs.size(),
-                    sr.mean, sr.std, spl.mean, spl.std);
+      MeanStd sr = Metric(a, c, SuccessPercent), spl = Metric(a, c, Spl), spl_a = Metric(a, c, SplActions);
+      char line[320];
+      std::snprintf(line, sizeof line, "\"%s\",\"%s\",%zu,%.2f,%.2f,%.4f,%.4f,%.4f,%.4f,%.3f,%.2f\n", a.agent.c_str(), c.c_str(),
+                    a.runs.size(), sr.mean, sr.std, spl.mean, spl.std, spl_a.mean, spl_a.std,
+                    Metric(a, c, Collisions).mean, Metric(a, c, Length).mean);
       s += line;
     }
   return s;

@@ -67,6 +67,7 @@ TrainOptions Options(const fs::path& dir, const std::string& run) {
   o.stage1_epochs = 15;
   o.stage2_epochs = 40;
   o.validation_fraction = 0.1;
+  o.stop_label = "target";  // the paper's labels: what the overfitting check was sized for
   return o;
 }
 
@@ -112,7 +113,9 @@ TEST_CASE("NeoNav overfits a small scene to at least 95% action accuracy", "[tor
   auto policy = LoadNeoNavPolicy(dir / "run", {dir / "data" / "grid.h5"});
   dataset::Dataset d = dataset::ReadDataset(dir / "data" / "grid.h5", false);
   Rng rng(3);
-  auto samples = MakeTrainingSamples(d, 0, {5, 30}, {}, rng);
+  SampleOptions paper;
+  paper.stop_in_goal_region = false;
+  auto samples = MakeTrainingSamples(d, 0, {5, 30}, paper, rng);
   std::vector<benchmark::PolicyQuery> queries;
   for (const auto& x : samples) queries.push_back({0, x.state, x.target, x.prev_action});
   auto probs = policy->Act(queries);
@@ -126,6 +129,9 @@ TEST_CASE("NeoNav overfits a small scene to at least 95% action accuracy", "[tor
     correct += samples[i].IsOptimal(best);
   }
   CHECK(correct >= 0.85 * samples.size());
+  benchmark::PolicyQuery semantic = queries[7];
+  semantic.goal_label = 0;
+  CHECK_THROWS_WITH(policy->Act({semantic}), Catch::Contains("semantic goals need a model trained on label goals"));
   auto one = policy->Act({queries[7]});
   for (int a = 0; a < 7; ++a) CHECK(one[0][a] == Approx(probs[7][a]).margin(1e-5));
   CHECK_THROWS_WITH(LoadNeoNavPolicy(dir / "nothing", {dir / "data" / "grid.h5"}),

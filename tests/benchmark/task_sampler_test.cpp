@@ -36,6 +36,7 @@ TEST_CASE("15% +- 2% of sampled tasks have a distance ratio in [1, 1.1]") {
     std::vector<double> geo = GeodesicTo(d, d.node[t.target]);
     double r = DistanceRatio(d, geo, t.start, t.target);
     REQUIRE(r >= 1.0 - 1e-9);
+    CHECK(!InGoalRegion(d, t.start, t.target, 1.0, 90.0));  // no task is solved where it starts
     easy += r <= 1.1;
   }
   CHECK(std::abs(easy / 1000.0 - 0.15) <= 0.02);
@@ -76,7 +77,7 @@ TEST_CASE("a suite that cannot find enough tasks says how many it found and why"
   dataset::FillStatesFromGraph(g, d);
   Rng rng(1);
   CHECK_THROWS_WITH(SampleTasks({&d}, {{0, {0}, -1}}, 100, "Table", {}, rng),
-                    Catch::Contains("Table: found 20 start states with a geodesic/euclidean ratio in [1, 1.1] and 0 above it"));
+                    Catch::Contains("Table: found 14 start states with a geodesic/euclidean ratio in [1, 1.1] and 0 above it"));
   dataset::Dataset empty = d;
   CHECK_THROWS_WITH(CrossSceneSuite({&empty}, {}), Catch::Contains("category Table: no target-view candidates in the 1 test scenes"));
 }

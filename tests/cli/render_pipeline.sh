@@ -100,6 +100,64 @@ if "$mjnav" bench --data "$work/full" --split "$work/split.json" --agent oracle 
 grep -q "tasks_other.json: scene_hash.kitchen_000[01]: is 0123" "$work/err"
 if "$mjnav" bench --data "$work/full" --split "$work/split.json" --agent oracle --tasks "$work/tasks_range.json" --out "$work/b" 2>"$work/err" >/dev/null; then exit 1; fi
 grep -q "tasks_range.json: tasks\[2\].target: .* is out of range" "$work/err"
+# The other suites where the kitchens cannot hold them: cross-target needs novel targets 14 to
+# 16 actions from a trained one, semantic goals a couch (both run end to end in the demo and
+# the unit tests).
+if "$mjnav" bench --data "$work/full" --split "$work/split.json" --agent random --suite cross-target \
+  --tasks-per-group 20 --novel-targets 5 --out "$work/b" 2>"$work/err" >/dev/null; then exit 1; fi
+grep -q "cross-target: bin \[14,16\]: no novel target view lies 14 to 16 actions from a trained target (.* at 1 to" "$work/err"
+if "$mjnav" bench --data "$work/full" --split "$work/split.json" --agent random --suite semantic --out "$work/b" 2>"$work/err" >/dev/null; then exit 1; fi
+grep -q "semantic: category .*: no target-view candidates in the 1 test scenes" "$work/err"
+# Tasks of the cross-target kind run on the split's training scenes.
+/usr/bin/python3 - "$work/split.json" "$work/full" "$work/tasks_train.json" <<'PY'
+import json, sys, h5py
+split = json.load(open(sys.argv[1]))
+scene = split["train"][0]
+f = h5py.File(f"{sys.argv[2]}/{scene}.h5", "r")
+n = f["states/position"].shape[0]
+json.dump({"suite": "cross-target", "scene_hash": {scene: f.attrs["scene_hash"]},
+           "tasks": [{"scene": scene, "group": "[2,3]", "start": s, "target": (s * 3 + 2) % n} for s in range(1, n, 9)]},
+          open(sys.argv[3], "w"))
+PY
+"$mjnav" bench --data "$work/full" --split "$work/split.json" --agent oracle --tasks "$work/tasks_train.json" \
+  --out "$work/bench_train" >/dev/null 2>&1
+grep -q "Cross-target .*| oracle | 100.0 / 1.000 |" <(tr '\n' ' ' < "$work/bench_train/table.md")
+# Imported AVD scans through bench: random and oracle need only their graphs and positions.
+"$mjnav" scenes import-avd "$work/avd/kitchen_0001" --out "$work/back" --size 32 >/dev/null 2>&1
+/usr/bin/python3 - "$work/back" "$work" <<'PY'
+import json, sys, h5py
+back, work = sys.argv[1], sys.argv[2]
+hashes = {k: h5py.File(f"{back}/{k}.h5", "r").attrs["scene_hash"] for k in ("kitchen_0000", "kitchen_0001")}
+n = h5py.File(f"{back}/kitchen_0000.h5", "r")["states/position"].shape[0]
+json.dump({"format": "mjnav-split", "seed": 0, "train": ["kitchen_0001"], "test": ["kitchen_0000"],
+           "targets": {"kitchen_0001": []}, "scene_hash": hashes}, open(f"{work}/split_avd.json", "w"))
+json.dump({"scene_hash": {"kitchen_0000": hashes["kitchen_0000"]},
+           "tasks": [{"scene": "kitchen_0000", "group": "scan", "start": s, "target": (s * 5 + 1) % n}
+                     for s in range(0, n, 7) if s != (s * 5 + 1) % n]}, open(f"{work}/tasks_avd.json", "w"))
+PY
+"$mjnav" bench --data "$work/back" --split "$work/split_avd.json" --agent random --agent oracle \
+  --tasks "$work/tasks_avd.json" --out "$work/bench_avd" >/dev/null
+grep -q "| oracle | 100.0 / 1.000 |" "$work/bench_avd/table.md"
+# The report of two bench folders: every picture it links exists and is SVG; curves are monotone.
+"$mjnav" report "$work/bench_a" "$work/bench_avd" --out "$work/report/report.md" >/dev/null
+if "$mjnav" report "$work/scenes" --out "$work/r.md" 2>"$work/err" >/dev/null; then exit 1; fi
+grep -q "scenes: no table.md (not a folder written by mjnav bench)" "$work/err"
+/usr/bin/python3 - "$work/report/report.md" "$work/bench_a" <<'PY'
+import csv, os, re, sys, xml.etree.ElementTree as ET
+page, bench = sys.argv[1], sys.argv[2]
+text = open(page).read()
+links = re.findall(r"!\[[^\]]*\]\(([^)]+)\)", text)
+assert any(l.endswith("curve_steps.svg") for l in links) and any("maps/" in l for l in links), links
+for l in links:
+    ET.parse(os.path.join(os.path.dirname(page), l))  # every picture exists and is well-formed SVG
+assert text.count("| oracle |") == 2
+rows = list(csv.DictReader(open(f"{bench}/curve_threshold.csv")))
+oracle = [float(r["sr_mean"]) for r in rows if r["agent"] == "oracle"]
+assert oracle == sorted(oracle) and len(oracle) == 12, oracle  # success grows with the threshold
+steps = [float(r["sr_mean"]) for r in csv.DictReader(open(f"{bench}/curve_steps.csv")) if r["agent"] == "oracle"]
+assert steps == sorted(steps) and steps[-1] == 100.0
+print("ok: report with %d pictures, curves monotone" % len(links))
+PY
 # The tasks as Habitat episodes: json.gz with its fields; a heading turns Habitat's -z forward
 # onto our heading (ours (x, y, z) is Habitat's (x, z, -y)).
 "$mjnav" export-tasks "$work/bench_a/tasks.json" --data "$work/full" --split "$work/split.json" \
@@ -122,4 +180,4 @@ for e, t in zip(episodes, tasks):
     assert abs(-math.sin(theta) - math.cos(h)) < 1e-9 and abs(-math.cos(theta) + math.sin(h)) < 1e-9
 print("ok: %d Habitat episodes, positions and headings in Habitat's frame" % len(episodes))
 PY
-echo "ok: render, resume, shards, info, show, export, import-avd, split, train, bench and export-tasks checks"
+echo "ok: render, resume, shards, info, show, export, import-avd, split, train, bench (four suites, AVD), report and export-tasks checks"
