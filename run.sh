@@ -78,9 +78,11 @@ demo() {
     $mjnav bench --data "$out/data" --split "$out/split.json" --suite cross-scene "${agents[@]}" \
       --stop "$stop" --seed 0 --out "$out/bench/cross_scene_stop_$stop"
   done
-  say "Demo: the cross-target suite (novel targets in the training houses), stop on"
-  $mjnav bench --data "$out/data" --split "$out/split.json" --suite cross-target "${agents[@]}" \
-    --stop on --seed 0 --out "$out/bench/cross_target_stop_on"
+  for stop in on off; do
+    say "Demo: the cross-target suite (novel targets in the training houses), stop $stop"
+    $mjnav bench --data "$out/data" --split "$out/split.json" --suite cross-target "${agents[@]}" \
+      --stop "$stop" --seed 0 --out "$out/bench/cross_target_stop_$stop"
+  done
   say "Demo: semantic goals (random and oracle: the NeoNav here takes target views)"
   $mjnav bench --data "$out/data" --split "$out/split.json" --suite semantic --agent random --agent oracle \
     --stop on --seed 0 --out "$out/bench/semantic_stop_on"

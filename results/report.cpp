@@ -26,6 +26,13 @@ std::string Link(const fs::path& file, const fs::path& page) {
   return fs::relative(fs::absolute(file), base).generic_string();
 }
 
+/// The folder's own name, also when given with a trailing slash.
+std::string FolderName(const fs::path& dir) {
+  fs::path p = dir.lexically_normal();
+  if (p.filename().empty()) p = p.parent_path();
+  return p.filename().string();
+}
+
 }  // namespace
 
 std::string BuildReport(const std::vector<fs::path>& dirs, const fs::path& page) {
@@ -37,7 +44,7 @@ std::string BuildReport(const std::vector<fs::path>& dirs, const fs::path& page)
   for (const auto& dir : dirs) {
     const fs::path table = dir / "table.md";
     MJNAV_CHECK(fs::exists(table), dir.string() << ": no table.md (not a folder written by mjnav bench)");
-    md += "## " + dir.filename().string() + "\n\n";
+    md += "## " + FolderName(dir) + "\n\n";
     md += "Folder: [" + Link(dir, page) + "](" + Link(dir, page) + ")\n\n";
     md += ReadText(table) + "\n";
     for (const auto& [file, what] : {std::pair{"curve_steps.svg", "Success over the step budget"},

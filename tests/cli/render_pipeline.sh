@@ -139,7 +139,7 @@ PY
   --tasks "$work/tasks_avd.json" --out "$work/bench_avd" >/dev/null
 grep -q "| oracle | 100.0 / 1.000 |" "$work/bench_avd/table.md"
 # The report of two bench folders: every picture it links exists and is SVG; curves are monotone.
-"$mjnav" report "$work/bench_a" "$work/bench_avd" --out "$work/report/report.md" >/dev/null
+"$mjnav" report "$work/bench_a/" "$work/bench_avd" --out "$work/report/report.md" >/dev/null
 if "$mjnav" report "$work/scenes" --out "$work/r.md" 2>"$work/err" >/dev/null; then exit 1; fi
 grep -q "scenes: no table.md (not a folder written by mjnav bench)" "$work/err"
 /usr/bin/python3 - "$work/report/report.md" "$work/bench_a" <<'PY'
@@ -150,7 +150,7 @@ links = re.findall(r"!\[[^\]]*\]\(([^)]+)\)", text)
 assert any(l.endswith("curve_steps.svg") for l in links) and any("maps/" in l for l in links), links
 for l in links:
     ET.parse(os.path.join(os.path.dirname(page), l))  # every picture exists and is well-formed SVG
-assert text.count("| oracle |") == 2
+assert text.count("| oracle |") == 2 and "## bench_a\n" in text and "## bench_avd\n" in text
 rows = list(csv.DictReader(open(f"{bench}/curve_threshold.csv")))
 oracle = [float(r["sr_mean"]) for r in rows if r["agent"] == "oracle"]
 assert oracle == sorted(oracle) and len(oracle) == 12, oracle  # success grows with the threshold
