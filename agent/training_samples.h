@@ -2,8 +2,8 @@
 // Training samples as in the paper (section 3): for each training target view g and each state
 // s that can reach it, the K views at s's node from s's heading, the set of optimal actions
 // (every first action of a shortest action sequence to g; `stop` at g, or with the goal-region
-// label anywhere in the benchmark's goal region of g, where stopping succeeds), the true next front
-// view for each optimal action, and the previous action on a shortest path into s.
+// label anywhere in the benchmark's goal region of g, where stopping succeeds), the true next
+// front view for each optimal action, and the previous action on a shortest path into s.
 // No torch here: samples are indices into the scene's states.
 
 #include <array>

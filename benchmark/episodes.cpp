@@ -101,9 +101,11 @@ std::vector<EpisodeResult> RunEpisodes(const std::vector<const dataset::Dataset*
     results[i].shortest_actions = it->second.actions[t.start];
     state[i] = t.start;
     rngs.push_back(ChildRng(settings.seed, i));
-    const bool inside = it->second.inside[size_t(t.start)];
-    if (!settings.stop && !settings.full_budget && inside) results[i].success = true;
-    else active.push_back(i);
+    if (!settings.stop && it->second.inside[size_t(t.start)]) {
+      results[i].success = true;
+      if (!settings.full_budget) continue;
+    }
+    active.push_back(i);
   }
   for (int step = 0; step < settings.max_steps && !active.empty(); ++step) {
     std::vector<PolicyQuery> queries;

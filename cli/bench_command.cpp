@@ -89,10 +89,15 @@ std::vector<benchmark::Task> MakeSuite(const std::string& suite, const benchmark
   return benchmark::CrossSceneSuite(scenes.pointers(), params);
 }
 
-std::string SuiteTitle(const std::string& suite) {
+/// The suite's name in titles; `detail` adds what its groups are.
+std::string SuiteTitle(const std::string& suite, bool detail) {
   if (suite == "reversed") return "Reversed cross-scene";
-  if (suite == "cross-target") return "Cross-target (novel targets in training scenes, by actions from the nearest trained target)";
-  if (suite == "semantic") return "Semantic goals (a category label; success within the semantic step radius of its views)";
+  if (suite == "cross-target")
+    return detail ? "Cross-target (novel targets in training scenes, by actions from the nearest trained target)"
+                  : "Cross-target";
+  if (suite == "semantic")
+    return detail ? "Semantic goals (a category label; success within the semantic step radius of its views)"
+                  : "Semantic goals";
   return "Cross-scene";
 }
 
@@ -131,7 +136,7 @@ void WriteCurves(const BenchFlags& f, const benchmark::SplitScenes& scenes, cons
   const fs::path out(f.out);
   WriteFileAtomic(out / "curve_steps.csv", results::CurvesCsv(by_budget, "max_steps"));
   WriteFileAtomic(out / "curve_steps.svg",
-                  results::LinePlotSvg(by_budget, {SuiteTitle(f.suite).substr(0, 40) + ", stop " + f.stop +
+                  results::LinePlotSvg(by_budget, {SuiteTitle(f.suite, false) + ", stop " + f.stop +
                                                        ": success over the step budget",
                                                    "step budget (actions)", "success rate (%)"}));
   if (by_threshold.empty()) return;
@@ -151,8 +156,12 @@ void WriteMaps(const BenchFlags& f, const benchmark::SplitScenes& scenes, const 
       groups.push_back(tasks[i].group);
       picked.push_back(i);
     }
+  const fs::path dir = fs::path(f.out) / "maps";
+  if (fs::is_directory(dir))  // maps of an earlier run into the same folder would mislead
+    for (const auto& e : fs::directory_iterator(dir))
+      if (e.path().extension() == ".svg" && e.path().filename().string().rfind("task_", 0) == 0) fs::remove(e.path());
   if (picked.empty()) return;
-  fs::create_directories(fs::path(f.out) / "maps");
+  fs::create_directories(dir);
   for (size_t i : picked) {
     const benchmark::Task& t = tasks[i];
     std::vector<results::AgentPath> paths;
@@ -168,7 +177,7 @@ void WriteMaps(const BenchFlags& f, const benchmark::SplitScenes& scenes, const 
     }
     char name[64];
     std::snprintf(name, sizeof name, "task_%05zu.svg", i);
-    WriteFileAtomic(fs::path(f.out) / "maps" / name,
+    WriteFileAtomic(dir / name,
                     results::TrajectoryMapSvg(scenes.data[size_t(t.scene)], t, paths, labels));
   }
 }
@@ -230,9 +239,11 @@ void RunBench(BenchFlags f) {
       for (const auto& e : mine.episodes.back()) list.push_back(EpisodeJson(e, scenes));
       results["agents"].push_back({{"agent", mine.agent}, {"spec", spec.label}, {"run", run}, {"episodes", list}});
     }
-    // Two --agent flags naming the same kind of run get their first run folder added to the name.
+    // Two --agent flags naming the same kind of run get their first run folder (or place) added.
     for (const auto& earlier : agents)
-      if (earlier.agent == mine.agent) scores.agent = mine.agent += " [" + fs::path(mine.runs[0]).filename().string() + "]";
+      if (earlier.agent == mine.agent)
+        scores.agent = mine.agent += " [" + (mine.runs[0].empty() ? "#" + std::to_string(agents.size() + 1)
+                                                                   : fs::path(mine.runs[0]).filename().string()) + "]";
     table.push_back(scores);
     agents.push_back(std::move(mine));
   }
@@ -241,7 +252,7 @@ void RunBench(BenchFlags f) {
   std::vector<std::string> groups;
   for (const auto& t : tasks)
     if (std::find(groups.begin(), groups.end(), t.group) == groups.end()) groups.push_back(t.group);
-  std::string caption = SuiteTitle(f.suite) + ", stop " + f.stop + ", " +
+  std::string caption = SuiteTitle(f.suite, true) + ", stop " + f.stop + ", " +
                         (f.tasks_file.empty() ? std::to_string(f.sampler.tasks_per_group) + " tasks per group"
                                               : std::to_string(tasks.size()) + " tasks from " + f.tasks_file) +
                         ", at most " + std::to_string(f.episodes.max_steps) + " steps";

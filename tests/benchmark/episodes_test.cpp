@@ -3,6 +3,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+
 #include "benchmark/basic_policies.h"
 #include "benchmark/episodes.h"
 #include "benchmark/metrics.h"
@@ -157,6 +159,17 @@ TEST_CASE("stop semantics with and without stop") {
   auto o = RunEpisodes({&d}, {{0, 0, far, "x"}}, *oracle, without);
   CHECK(o[0].success);
   CHECK(o[0].actions.size() < size_t(o[0].shortest_actions));  // the region is entered early
+  // With the full budget (the threshold curve) every episode makes max_steps moves, stop never
+  // taken, and the path up to the region is the same as when it ends there.
+  without.full_budget = true;
+  without.max_steps = 40;
+  auto full = RunEpisodes({&d}, {{0, 0, far, "x"}, {0, 1, 0, "x"}}, *oracle, without);
+  for (const auto& e : full) {
+    CHECK(e.actions.size() == 40);
+    CHECK(std::count(e.actions.begin(), e.actions.end(), kStop) == 0);
+    CHECK(e.success);
+  }
+  CHECK(std::equal(o[0].states.begin(), o[0].states.end(), full[0].states.begin()));
 }
 
 TEST_CASE("the same seed gives the same episodes") {
