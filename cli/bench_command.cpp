@@ -19,10 +19,8 @@
 #include "core/error.h"
 #include "core/json_io.h"
 #include "core/progress.h"
-#include "results/curves.h"
-#include "results/svg_plot.h"
+#include "results/bench_outputs.h"
 #include "results/tables.h"
-#include "results/trajectory_map.h"
 
 namespace mjnav::cli {
 namespace {
@@ -111,77 +109,6 @@ Json EpisodeJson(const benchmark::EpisodeResult& e, const benchmark::SplitScenes
   return j;
 }
 
-/// What every agent's runs gave: per run, the suite's episodes and the full-budget ones.
-struct AgentEpisodes {
-  std::string agent;
-  std::vector<std::string> runs;
-  std::vector<std::vector<benchmark::EpisodeResult>> episodes, full_budget;
-};
-
-void WriteCurves(const BenchFlags& f, const benchmark::SplitScenes& scenes, const std::vector<AgentEpisodes>& agents) {
-  std::vector<double> budgets;
-  for (int t = 1; t <= f.episodes.max_steps; ++t) budgets.push_back(t);
-  std::vector<results::Curve> by_budget, by_threshold;
-  std::vector<double> thresholds;
-  for (int k = 1; k <= 12; ++k) thresholds.push_back(0.25 * k);
-  for (const auto& a : agents) {
-    std::vector<std::vector<double>> runs;
-    for (const auto& e : a.episodes) runs.push_back(results::SuccessByBudget(e, f.episodes.max_steps));
-    by_budget.push_back(results::CurveOverRuns(a.agent, budgets, runs));
-    runs.clear();
-    for (const auto& e : a.full_budget)
-      runs.push_back(results::SuccessByThreshold(scenes.pointers(), e, thresholds, f.episodes.success_angle_deg));
-    if (!runs.empty()) by_threshold.push_back(results::CurveOverRuns(a.agent, thresholds, runs));
-  }
-  const fs::path out(f.out);
-  WriteFileAtomic(out / "curve_steps.csv", results::CurvesCsv(by_budget, "max_steps"));
-  WriteFileAtomic(out / "curve_steps.svg",
-                  results::LinePlotSvg(by_budget, {SuiteTitle(f.suite, false) + ", stop " + f.stop +
-                                                       ": success over the step budget",
-                                                   "step budget (actions)", "success rate (%)"}));
-  if (by_threshold.empty()) return;
-  const std::string title = "Stop off, " + std::to_string(f.threshold_steps) + " steps: success over the distance threshold";
-  WriteFileAtomic(out / "curve_threshold.csv", results::CurvesCsv(by_threshold, "threshold_m"));
-  WriteFileAtomic(out / "curve_threshold.svg", results::LinePlotSvg(by_threshold, {title, "distance-to-goal threshold (m)",
-                                                                                   "success rate (%)"}));
-}
-
-/// Maps of the first task of each group (up to --maps) with every agent's first run.
-void WriteMaps(const BenchFlags& f, const benchmark::SplitScenes& scenes, const std::vector<benchmark::Task>& tasks,
-               const std::vector<AgentEpisodes>& agents) {
-  std::vector<size_t> picked;
-  std::vector<std::string> groups;
-  for (size_t i = 0; i < tasks.size() && int(picked.size()) < f.maps; ++i)
-    if (std::find(groups.begin(), groups.end(), tasks[i].group) == groups.end()) {
-      groups.push_back(tasks[i].group);
-      picked.push_back(i);
-    }
-  const fs::path dir = fs::path(f.out) / "maps";
-  if (fs::is_directory(dir))  // maps of an earlier run into the same folder would mislead
-    for (const auto& e : fs::directory_iterator(dir))
-      if (e.path().extension() == ".svg" && e.path().filename().string().rfind("task_", 0) == 0) fs::remove(e.path());
-  if (picked.empty()) return;
-  fs::create_directories(dir);
-  for (size_t i : picked) {
-    const benchmark::Task& t = tasks[i];
-    std::vector<results::AgentPath> paths;
-    for (const auto& a : agents) paths.push_back({a.agent, a.episodes[0][i].states, a.episodes[0][i].success});
-    results::MapLabels labels;
-    labels.title = scenes.names[size_t(t.scene)] + ", task " + std::to_string(i) + " (" + t.group + ")";
-    if (t.goal_label >= 0) {
-      labels.goal = "nearest view of a " + benchmark::SemanticCategories()[size_t(t.goal_label)];
-      labels.goal_radius = 0;
-    } else {
-      labels.goal = "target view (goal region dashed)";
-      labels.goal_radius = f.episodes.success_distance;
-    }
-    char name[64];
-    std::snprintf(name, sizeof name, "task_%05zu.svg", i);
-    WriteFileAtomic(dir / name,
-                    results::TrajectoryMapSvg(scenes.data[size_t(t.scene)], t, paths, labels));
-  }
-}
-
 void RunBench(BenchFlags f) {
   std::vector<AgentSpec> specs = ParseAgents(f.agents);
   f.episodes.stop = f.stop == "on";
@@ -207,13 +134,13 @@ void RunBench(BenchFlags f) {
   full.max_steps = f.threshold_steps;
 
   std::vector<results::AgentScores> table;
-  std::vector<AgentEpisodes> agents;
+  std::vector<results::AgentEpisodes> agents;
   Json results = {{"suite", f.suite}, {"stop", f.episodes.stop}, {"max_steps", f.episodes.max_steps},
                   {"success_distance", f.episodes.success_distance}, {"success_angle_deg", f.episodes.success_angle_deg},
                   {"semantic_steps", f.episodes.semantic_steps}, {"seed", f.sampler.seed}, {"agents", Json::array()}};
   for (const auto& spec : specs) {
     results::AgentScores scores{spec.label, {}};
-    AgentEpisodes mine{spec.label, spec.runs.empty() ? std::vector<std::string>{""} : spec.runs, {}, {}};
+    results::AgentEpisodes mine{spec.label, spec.runs.empty() ? std::vector<std::string>{""} : spec.runs, {}, {}};
     for (const auto& run : mine.runs) {
       std::unique_ptr<benchmark::Policy> policy = MakePolicy(spec, run, scenes);
       // Rows are named by what the runs are (NeoNav or an ablation); seeds of one agent agree.
@@ -259,8 +186,10 @@ void RunBench(BenchFlags f) {
   std::string md = results::MarkdownTable(table, groups, caption);
   WriteFileAtomic(fs::path(f.out) / "table.md", md);
   WriteFileAtomic(fs::path(f.out) / "table.csv", results::CsvTable(table, groups));
-  WriteCurves(f, scenes, agents);
-  WriteMaps(f, scenes, tasks, agents);
+  results::WriteCurves(f.out, scenes.pointers(), agents,
+                       {f.episodes.max_steps, f.threshold_steps, f.episodes.success_angle_deg,
+                        SuiteTitle(f.suite, false) + ", stop " + f.stop});
+  results::WriteMaps(f.out, scenes.pointers(), scenes.names, tasks, agents, f.maps, f.episodes.success_distance);
   std::printf("%s", md.c_str());
   std::printf("wrote %s/: results.json, tasks.json, table.md, table.csv, curve_steps.svg/.csv%s, maps/\n", f.out.c_str(),
               semantic ? "" : ", curve_threshold.svg/.csv");

@@ -1,6 +1,7 @@
 # Tables, curves, trajectory maps and reports of benchmark runs. The folder also
 # holds the demo's outputs: results/latest/ (ignored by git) and results/reference/.
 add_library(mjnav_results
+  bench_outputs.cpp
   curves.cpp
   report.cpp
   svg_plot.cpp
