@@ -16,6 +16,15 @@ const std::vector<std::string>& CrossSceneCategories() {
   return c;
 }
 
+const std::vector<std::string>& SuiteNames() {
+  static const std::vector<std::string> s = {"cross-scene", "cross-target", "reversed", "semantic"};
+  return s;
+}
+
+SplitPart ScenesOfSuite(const std::string& suite) {
+  return suite == "cross-target" ? SplitPart::kTrain : SplitPart::kTest;
+}
+
 const std::vector<std::string>& SemanticCategories() {
   static const std::vector<std::string> c = {"Couch", "Table", "Refrigerator", "Microwave", "TV"};
   return c;
@@ -160,8 +169,11 @@ std::vector<Task> CrossTargetSuite(const std::vector<const dataset::Dataset*>& s
                                                         << bins[b].first << " to " << bins[b].second
                                                         << " actions from a trained target (" << candidates
                                                         << " novel candidates in " << scenes.size()
-                                                        << " training scenes, at " << min_found << " to " << max_found
-                                                        << " actions)");
+                                                        << " training scenes, "
+                                                        << (min_found < 0 ? std::string("none reachable")
+                                                                          : "at " + std::to_string(min_found) + " to " +
+                                                                                std::to_string(max_found) + " actions")
+                                                        << ")");
     Rng rng = ChildRng(params.seed, 8000 + b);
     std::vector<std::pair<int, int>> pool = novel[b];
     std::vector<Goal> goals;

@@ -68,6 +68,12 @@ std::vector<Task> CrossTargetSuite(const std::vector<const dataset::Dataset*>& t
 /// nearest of several views is rarely straight ahead).
 std::vector<Task> SemanticSuite(const std::vector<const dataset::Dataset*>& test_scenes, const SamplerParams& params);
 
+/// The suites: cross-scene, cross-target, reversed, semantic.
+const std::vector<std::string>& SuiteNames();
+
+/// The split's scenes a suite runs on: the training scenes for cross-target, else the test ones.
+SplitPart ScenesOfSuite(const std::string& suite);
+
 /// The paper's cross-scene categories.
 const std::vector<std::string>& CrossSceneCategories();
 

@@ -24,7 +24,12 @@ Json TasksJson(const std::vector<Task>& tasks, const std::vector<std::string>& n
 std::string TasksFileSuite(const std::string& file) {
   Json j = ReadJsonFile(file);
   JsonField root(j, file);
-  return root.Has("suite") ? root["suite"].String() : "cross-scene";
+  if (!root.Has("suite")) return "cross-scene";
+  const std::string suite = root["suite"].String();
+  const auto& known = SuiteNames();
+  if (std::find(known.begin(), known.end(), suite) == known.end())
+    root["suite"].Fail("'" + suite + "' is not a suite (cross-scene, cross-target, reversed, semantic)");
+  return suite;
 }
 
 std::vector<Task> ReadTasksFile(const std::string& file, const std::vector<std::string>& names,

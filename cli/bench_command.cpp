@@ -118,8 +118,8 @@ void RunBench(BenchFlags f) {
   f.sampler.success_angle_deg = f.episodes.success_angle_deg;
   if (!f.tasks_file.empty()) f.suite = benchmark::TasksFileSuite(f.tasks_file);
   const benchmark::Split split = benchmark::ReadSplit(f.split);
-  const benchmark::SplitScenes scenes = benchmark::LoadSplitScenes(
-      split, f.split, f.data, f.suite == "cross-target" ? benchmark::SplitPart::kTrain : benchmark::SplitPart::kTest);
+  const benchmark::SplitScenes scenes =
+      benchmark::LoadSplitScenes(split, f.split, f.data, benchmark::ScenesOfSuite(f.suite));
   const std::vector<benchmark::Task> tasks = !f.tasks_file.empty()
                                                  ? benchmark::ReadTasksFile(f.tasks_file, scenes.names, scenes.pointers())
                                                  : MakeSuite(f.suite, split, scenes, f.sampler);
@@ -210,7 +210,7 @@ void SetupBenchCommand(CLI::App& app) {
                   "cross-scene (target views in the test scenes by category), cross-target (novel target views "
                   "in the training scenes by actions from the nearest trained target), reversed (cross-scene "
                   "with start and target swapped), semantic (a category label as the goal)")
-      ->check(CLI::IsMember({"cross-scene", "cross-target", "reversed", "semantic"}))
+      ->check(CLI::IsMember(benchmark::SuiteNames()))
       ->capture_default_str();
   cmd->add_option("--stop", f->stop, "on: success iff stop inside the goal region; off: success on entering it")
       ->check(CLI::IsMember({"on", "off"}))

@@ -5,6 +5,7 @@
 
 #include "benchmark/habitat_episodes.h"
 #include "benchmark/split.h"
+#include "benchmark/task_sampler.h"
 #include "benchmark/tasks_file.h"
 #include "cli/commands.h"
 
@@ -18,9 +19,8 @@ struct ExportTasksFlags {
 
 void RunExportTasks(const ExportTasksFlags& f) {
   benchmark::Split split = benchmark::ReadSplit(f.split);
-  const bool train = benchmark::TasksFileSuite(f.tasks) == "cross-target";
   const benchmark::SplitScenes loaded = benchmark::LoadSplitScenes(
-      split, f.split, f.data, train ? benchmark::SplitPart::kTrain : benchmark::SplitPart::kTest);
+      split, f.split, f.data, benchmark::ScenesOfSuite(benchmark::TasksFileSuite(f.tasks)));
   const std::vector<const dataset::Dataset*> scenes = loaded.pointers();
   std::vector<std::string> ids;
   for (const auto& name : loaded.names) ids.push_back("scenes/" + name + "/scene.xml");

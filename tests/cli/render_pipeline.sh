@@ -100,6 +100,10 @@ if "$mjnav" bench --data "$work/full" --split "$work/split.json" --agent oracle 
 grep -q "tasks_other.json: scene_hash.kitchen_000[01]: is 0123" "$work/err"
 if "$mjnav" bench --data "$work/full" --split "$work/split.json" --agent oracle --tasks "$work/tasks_range.json" --out "$work/b" 2>"$work/err" >/dev/null; then exit 1; fi
 grep -q "tasks_range.json: tasks\[2\].target: .* is out of range" "$work/err"
+/usr/bin/python3 -c "import json,sys; t=json.load(open(sys.argv[1])); t['suite']='sideways'; json.dump(t, open(sys.argv[2], 'w'))" \
+  "$work/tasks.json" "$work/tasks_suite.json"
+if "$mjnav" bench --data "$work/full" --split "$work/split.json" --agent oracle --tasks "$work/tasks_suite.json" --out "$work/b" 2>"$work/err" >/dev/null; then exit 1; fi
+grep -q "tasks_suite.json: suite: 'sideways' is not a suite" "$work/err"
 # The other suites where the kitchens cannot hold them: cross-target needs novel targets 14 to
 # 16 actions from a trained one, semantic goals a couch (both run end to end in the demo and
 # the unit tests).
