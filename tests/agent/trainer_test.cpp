@@ -14,6 +14,7 @@
 #include "benchmark/scene_graph.h"
 #include "benchmark/split.h"
 #include "dataset/native_format.h"
+#include "support/lattice_dataset.h"
 
 namespace mjnav::agent {
 namespace {
@@ -72,11 +73,7 @@ TrainOptions Options(const fs::path& dir, const std::string& run) {
 }
 
 TEST_CASE("stop is the label at the target view or in its whole goal region") {
-  std::vector<uint8_t> free(6 * 5, 1);
-  NavGraph graph = BuildLatticeGraph(GridParams{}, {0, 0}, 6, 5, free,
-                                     [](const Eigen::Vector2d&, const Eigen::Vector2d&) { return true; });
-  dataset::Dataset d;
-  dataset::FillStatesFromGraph(graph, d);
+  dataset::Dataset d = testing::LatticeDataset(6, 5);
   const int g = 4 * 14;  // an inner node, heading 0
   for (bool region : {false, true}) {
     SampleOptions o;

@@ -9,22 +9,13 @@
 #include "benchmark/episodes.h"
 #include "benchmark/metrics.h"
 #include "benchmark/scene_graph.h"
+#include "support/lattice_dataset.h"
 
 namespace mjnav::benchmark {
 namespace {
 
 /// A 5 x 4 lattice at 0.5 m with one blocked point, K = 4.
-dataset::Dataset Lattice() {
-  std::vector<uint8_t> free(5 * 4, 1);
-  free[2 + 1 * 5] = 0;
-  GridParams grid;
-  NavGraph g = BuildLatticeGraph(grid, {0, 0}, 5, 4, free,
-                                 [](const Eigen::Vector2d&, const Eigen::Vector2d&) { return true; });
-  dataset::Dataset d;
-  d.scene = "lattice";
-  dataset::FillStatesFromGraph(g, d);
-  return d;
-}
+dataset::Dataset Lattice() { return testing::LatticeDataset(5, 4, {{2, 1}}); }
 
 class FixedPolicy : public Policy {
  public:

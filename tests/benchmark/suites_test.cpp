@@ -10,6 +10,7 @@
 #include "benchmark/metrics.h"
 #include "benchmark/scene_graph.h"
 #include "benchmark/task_sampler.h"
+#include "support/lattice_dataset.h"
 
 namespace mjnav::benchmark {
 namespace {
@@ -17,15 +18,7 @@ namespace {
 /// A U-shaped corridor (long detours, up to ~20 actions) with one object per semantic and
 /// cross-scene category, each seen well from a few states, and a Chair seen from every state.
 dataset::Dataset House() {
-  const int ni = 9, nj = 7;
-  std::vector<uint8_t> free(ni * nj, 1);
-  for (int j = 0; j < 5; ++j)
-    for (int i = 3; i < 6; ++i) free[j * ni + i] = 0;
-  NavGraph g = BuildLatticeGraph(GridParams{}, {0, 0}, ni, nj, free,
-                                 [](const Eigen::Vector2d&, const Eigen::Vector2d&) { return true; });
-  dataset::Dataset d;
-  d.scene = "house";
-  dataset::FillStatesFromGraph(g, d);
+  dataset::Dataset d = testing::UShapeDataset("house");
   std::vector<std::string> categories = {"Table", "Exit", "Couch", "Refrigerator", "Sink", "Microwave", "TV", "Chair"};
   for (const auto& c : categories) {
     dataset::ObjectRecord o;

@@ -4,26 +4,13 @@
 
 #include "benchmark/scene_graph.h"
 #include "benchmark/task_sampler.h"
+#include "support/lattice_dataset.h"
 
 namespace mjnav::benchmark {
 namespace {
 
-/// A U-shaped corridor: many starts have a long detour (ratio well above 1.1).
-dataset::Dataset UShape() {
-  const int ni = 9, nj = 7;
-  std::vector<uint8_t> free(ni * nj, 1);
-  for (int j = 0; j < 5; ++j)
-    for (int i = 3; i < 6; ++i) free[j * ni + i] = 0;  // a wall from the bottom
-  GridParams grid;
-  NavGraph g = BuildLatticeGraph(grid, {0, 0}, ni, nj, free, [](const Eigen::Vector2d&, const Eigen::Vector2d&) { return true; });
-  dataset::Dataset d;
-  d.scene = "u";
-  dataset::FillStatesFromGraph(g, d);
-  return d;
-}
-
 TEST_CASE("15% +- 2% of sampled tasks have a distance ratio in [1, 1.1]") {
-  dataset::Dataset d = UShape();
+  dataset::Dataset d = testing::UShapeDataset();
   std::vector<const dataset::Dataset*> scenes = {&d};
   std::vector<Goal> targets = {{0, {0}, -1}, {0, {d.num_states() - 1}, -1}, {0, {d.num_states() / 2}, -1}};
   SamplerParams params;
@@ -47,7 +34,7 @@ TEST_CASE("15% +- 2% of sampled tasks have a distance ratio in [1, 1.1]") {
 }
 
 TEST_CASE("the reversed suite swaps start and target of the cross-scene tasks") {
-  dataset::Dataset d = UShape();
+  dataset::Dataset d = testing::UShapeDataset();
   for (const auto& category : CrossSceneCategories()) {
     dataset::ObjectRecord o;
     o.id = int(d.objects.size());
@@ -70,11 +57,7 @@ TEST_CASE("the reversed suite swaps start and target of the cross-scene tasks") 
 
 TEST_CASE("a suite that cannot find enough tasks says how many it found and why") {
   // A straight corridor: every start has ratio 1, none above 1.1.
-  std::vector<uint8_t> free(6, 1);
-  NavGraph g = BuildLatticeGraph({}, {0, 0}, 6, 1, free, [](const Eigen::Vector2d&, const Eigen::Vector2d&) { return true; });
-  dataset::Dataset d;
-  d.scene = "line";
-  dataset::FillStatesFromGraph(g, d);
+  dataset::Dataset d = testing::LatticeDataset(6, 1, {}, "line");
   Rng rng(1);
   CHECK_THROWS_WITH(SampleTasks({&d}, {{0, {0}, -1}}, 100, "Table", {}, rng),
                     Catch::Contains("Table: found 14 start states with a geodesic/euclidean ratio in [1, 1.1] and 0 above it"));

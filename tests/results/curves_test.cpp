@@ -5,19 +5,12 @@
 #include "results/curves.h"
 #include "results/svg_plot.h"
 #include "results/trajectory_map.h"
+#include "support/lattice_dataset.h"
 
 namespace mjnav::results {
 namespace {
 
-dataset::Dataset Line() {
-  std::vector<uint8_t> free(6, 1);
-  NavGraph g = BuildLatticeGraph(GridParams{}, {0, 0}, 6, 1, free,
-                                 [](const Eigen::Vector2d&, const Eigen::Vector2d&) { return true; });
-  dataset::Dataset d;
-  d.scene = "line";
-  dataset::FillStatesFromGraph(g, d);
-  return d;
-}
+dataset::Dataset Line() { return testing::LatticeDataset(6, 1, {}, "line"); }
 
 benchmark::EpisodeResult Episode(bool success, int actions) {
   benchmark::EpisodeResult e;
