@@ -54,17 +54,6 @@ struct GoalTables {
 
 }  // namespace
 
-std::vector<int> CategoryViews(const dataset::Dataset& d, const std::string& category) {
-  std::map<int, std::string> category_of;
-  for (const auto& o : d.objects) category_of[o.id] = o.category;
-  std::vector<int> views;
-  for (const auto& r : d.visibility)
-    if (r.target_candidate && category_of[r.object] == category) views.push_back(r.state);
-  std::sort(views.begin(), views.end());
-  views.erase(std::unique(views.begin(), views.end()), views.end());
-  return views;
-}
-
 std::vector<EpisodeResult> RunEpisodes(const std::vector<const dataset::Dataset*>& scenes,
                                        const std::vector<Task>& tasks, Policy& policy,
                                        const EpisodeSettings& settings, ProgressBar* progress) {
@@ -86,7 +75,7 @@ std::vector<EpisodeResult> RunEpisodes(const std::vector<const dataset::Dataset*
     if (it == goals.end()) {
       GoalTables g{std::vector<char>(size_t(d.num_states()), 0), GeodesicTo(d, d.node[t.target]), ActionsTo(d, t.target)};
       if (t.goal_label >= 0) {
-        std::vector<int> near = ActionsToAny(d, CategoryViews(d, SemanticCategories().at(size_t(t.goal_label))));
+        std::vector<int> near = ActionsToAny(d, dataset::CategoryViews(d, SemanticCategories().at(size_t(t.goal_label))));
         for (int s = 0; s < d.num_states(); ++s) g.inside[size_t(s)] = near[s] >= 0 && near[s] <= settings.semantic_steps;
       } else {
         for (int s = 0; s < d.num_states(); ++s)

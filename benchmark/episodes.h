@@ -50,10 +50,6 @@ struct EpisodeResult {
 /// With stop off, `stop` is never chosen.
 std::vector<int> PreferenceOrder(const ActionProbabilities& p, bool stochastic, bool allow_stop, Rng& rng);
 
-/// The target-view candidates (dataset/visibility.h) of objects of `category`, sorted: the
-/// goal views of the cross-scene categories and of semantic goals.
-std::vector<int> CategoryViews(const dataset::Dataset& data, const std::string& category);
-
 /// Runs every task to its end, all active episodes batched into one policy call per step;
 /// `progress`, when given, counts steps (of max_steps) and notes the episodes done.
 std::vector<EpisodeResult> RunEpisodes(const std::vector<const dataset::Dataset*>& scenes,

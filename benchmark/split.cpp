@@ -75,8 +75,7 @@ const std::vector<std::string>& TargetCategoryOrder() {
 }
 
 std::vector<TargetView> PickTargetViews(const dataset::Dataset& data, int count, Rng& rng) {
-  std::map<int, std::string> category_of;
-  for (const auto& o : data.objects) category_of[o.id] = o.category;
+  std::map<int, std::string> category_of = data.ObjectCategories();
   // Candidates per category, per object, in file order (deterministic), then shuffled.
   std::map<std::string, std::map<int, std::vector<int>>> candidates;
   for (const auto& r : data.visibility)

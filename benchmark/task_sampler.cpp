@@ -115,7 +115,7 @@ std::vector<Task> CrossSceneSuite(const std::vector<const dataset::Dataset*>& sc
     const std::string& category = CrossSceneCategories()[c];
     std::vector<Goal> goals;
     for (size_t k = 0; k < scenes.size(); ++k)
-      for (int view : CategoryViews(*scenes[k], category)) goals.push_back({int(k), {view}, -1});
+      for (int view : dataset::CategoryViews(*scenes[k], category)) goals.push_back({int(k), {view}, -1});
     MJNAV_CHECK(!goals.empty(), "cross-scene: category " << category << ": no target-view candidates in the "
                                                          << scenes.size() << " test scenes");
     Rng rng = ChildRng(params.seed, 7000 + c);
@@ -194,7 +194,7 @@ std::vector<Task> SemanticSuite(const std::vector<const dataset::Dataset*>& scen
     const std::string& category = SemanticCategories()[c];
     std::vector<Goal> goals;
     for (size_t k = 0; k < scenes.size(); ++k) {
-      std::vector<int> views = CategoryViews(*scenes[k], category);
+      std::vector<int> views = dataset::CategoryViews(*scenes[k], category);
       if (!views.empty()) goals.push_back({int(k), views, int(c)});
     }
     MJNAV_CHECK(!goals.empty(), "semantic: category " << category << ": no target-view candidates in the "

@@ -24,12 +24,9 @@ struct InfoFlags {
 void RunInfo(const InfoFlags& f) {
   dataset::DatasetReader reader(f.file);
   const dataset::Dataset& d = reader.meta();
-  std::map<int, std::string> category_of;
+  std::map<int, std::string> category_of = d.ObjectCategories();
   std::map<std::string, int> objects, candidates;
-  for (const auto& o : d.objects) {
-    category_of[o.id] = o.category;
-    ++objects[o.category];
-  }
+  for (const auto& o : d.objects) ++objects[o.category];
   int views_with = 0;
   for (uint8_t v : d.has_view) views_with += v;
   for (const auto& r : d.visibility)

@@ -1,5 +1,7 @@
 #include "dataset/dataset.h"
 
+#include <algorithm>
+
 #include "core/error.h"
 
 namespace mjnav::dataset {
@@ -38,6 +40,24 @@ void Dataset::Validate(const std::string& where) const {
     MJNAV_CHECK(views.count == int(s), where << ": views: " << views.count << " views for " << s
                                              << " states");
   }
+}
+
+std::map<int, std::string> Dataset::ObjectCategories() const {
+  std::map<int, std::string> c;
+  for (const auto& o : objects) c[o.id] = o.category;
+  return c;
+}
+
+std::vector<int> CategoryViews(const Dataset& d, const std::string& category) {
+  const std::map<int, std::string> category_of = d.ObjectCategories();
+  std::vector<int> views;
+  for (const auto& r : d.visibility) {
+    auto it = category_of.find(r.object);
+    if (r.target_candidate && it != category_of.end() && it->second == category) views.push_back(r.state);
+  }
+  std::sort(views.begin(), views.end());
+  views.erase(std::unique(views.begin(), views.end()), views.end());
+  return views;
 }
 
 void FillStatesFromGraph(const NavGraph& graph, Dataset& data) {

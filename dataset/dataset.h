@@ -3,6 +3,7 @@
 // object visibility, and optionally the views themselves. Files hold one scene each.
 
 #include <array>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -76,10 +77,16 @@ struct Dataset {
   Views views;
 
   int num_states() const { return int(position.size()); }
+  /// Category of every object id.
+  std::map<int, std::string> ObjectCategories() const;
   int num_nodes() const { return int(node_position.size()); }
   /// Checks sizes and ranges; `where` names the file in errors.
   void Validate(const std::string& where) const;
 };
+
+/// The target-view candidates (TargetRule) of objects of `category`, sorted and unique: the goal
+/// views of the cross-scene categories and of semantic goals.
+std::vector<int> CategoryViews(const Dataset& data, const std::string& category);
 
 /// The states of a lattice graph: camera at `camera_height` above each node, K headings.
 void FillStatesFromGraph(const NavGraph& graph, Dataset& data);

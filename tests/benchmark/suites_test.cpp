@@ -84,7 +84,7 @@ TEST_CASE("semantic: starts lie outside the goal region, success within 5 action
     REQUIRE(t.goal_label >= 0);
     CHECK(t.group == SemanticCategories()[size_t(t.goal_label)]);
     std::vector<int> nearest;
-    std::vector<int> steps = ActionsToAny(d, CategoryViews(d, t.group), &nearest);
+    std::vector<int> steps = ActionsToAny(d, dataset::CategoryViews(d, t.group), &nearest);
     CHECK(steps[t.start] > 5);
     CHECK(t.target == nearest[t.start]);
   }
@@ -100,10 +100,10 @@ TEST_CASE("semantic: starts lie outside the goal region, success within 5 action
     }
   } stop_now;
   const int tv = 4;
-  std::vector<int> steps = ActionsToAny(d, CategoryViews(d, "TV"));
+  std::vector<int> steps = ActionsToAny(d, dataset::CategoryViews(d, "TV"));
   std::vector<Task> at;
   for (int s = 0; s < d.num_states(); ++s)
-    if (steps[s] >= 0) at.push_back({0, s, CategoryViews(d, "TV")[0], "TV", tv});
+    if (steps[s] >= 0) at.push_back({0, s, dataset::CategoryViews(d, "TV")[0], "TV", tv});
   auto episodes = RunEpisodes({&d}, at, stop_now, EpisodeSettings{});
   for (const auto& e : episodes) CHECK(e.success == (steps[e.task.start] <= 5));
 }
