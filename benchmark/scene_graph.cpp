@@ -8,28 +8,47 @@ namespace mjnav::benchmark {
 
 std::vector<int> ActionsTo(const dataset::Dataset& d, int target) { return ActionsToAny(d, {target}); }
 
-std::vector<int> ActionsToAny(const dataset::Dataset& d, const std::vector<int>& targets, std::vector<int>* nearest) {
-  const int n = d.num_states();
-  std::vector<std::vector<int>> into(n);
-  for (int s = 0; s < n; ++s)
-    for (int t : d.next[s])
-      if (t >= 0 && t != s) into[t].push_back(s);
-  std::vector<int> steps(n, -1), source(n, -1), queue;
-  for (int t : targets)
+namespace {
+
+/// Breadth-first search from `sources` along `edges` (state -> neighbours): fewest edges to
+/// each state, -1 where none reaches; `source` receives the source each was reached from.
+std::vector<int> Bfs(const std::vector<std::vector<int>>& edges, const std::vector<int>& sources,
+                     std::vector<int>* source) {
+  std::vector<int> steps(edges.size(), -1), from(edges.size(), -1), queue;
+  for (int t : sources)
     if (steps[t] < 0) {
       steps[t] = 0;
-      source[t] = t;
+      from[t] = t;
       queue.push_back(t);
     }
   for (size_t head = 0; head < queue.size(); ++head)
-    for (int p : into[queue[head]])
+    for (int p : edges[queue[head]])
       if (steps[p] < 0) {
         steps[p] = steps[queue[head]] + 1;
-        source[p] = source[queue[head]];
+        from[p] = from[queue[head]];
         queue.push_back(p);
       }
-  if (nearest) *nearest = std::move(source);
+  if (source) *source = std::move(from);
   return steps;
+}
+
+/// Each state's successors (forward) or predecessors (reverse) over the action graph.
+std::vector<std::vector<int>> Edges(const dataset::Dataset& d, bool reverse) {
+  std::vector<std::vector<int>> edges(d.num_states());
+  for (int s = 0; s < d.num_states(); ++s)
+    for (int t : d.next[s])
+      if (t >= 0 && t != s) edges[reverse ? t : s].push_back(reverse ? s : t);
+  return edges;
+}
+
+}  // namespace
+
+std::vector<int> ActionsToAny(const dataset::Dataset& d, const std::vector<int>& targets, std::vector<int>* nearest) {
+  return Bfs(Edges(d, true), targets, nearest);
+}
+
+std::vector<int> ActionsFromAny(const dataset::Dataset& d, const std::vector<int>& sources) {
+  return Bfs(Edges(d, false), sources, nullptr);
 }
 
 std::vector<double> GeodesicTo(const dataset::Dataset& d, int target_node) {

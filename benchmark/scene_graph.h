@@ -16,6 +16,9 @@ std::vector<int> ActionsTo(const dataset::Dataset& data, int target);
 std::vector<int> ActionsToAny(const dataset::Dataset& data, const std::vector<int>& targets,
                               std::vector<int>* nearest = nullptr);
 
+/// Fewest actions from the nearest of `sources` to every state, -1 where none reaches it.
+std::vector<int> ActionsFromAny(const dataset::Dataset& data, const std::vector<int>& sources);
+
 /// Geodesic metres from every node to `target_node` along translations (edge length = distance
 /// between the node positions), infinity where unreachable.
 std::vector<double> GeodesicTo(const dataset::Dataset& data, int target_node);

@@ -131,14 +131,6 @@ std::vector<Task> ReversedSuite(const std::vector<const dataset::Dataset*>& scen
   return tasks;
 }
 
-int ActionsFromTrained(const dataset::Dataset& d, const std::vector<int>& trained, int view) {
-  std::vector<int> steps = ActionsTo(d, view);
-  int best = -1;
-  for (int t : trained)
-    if (steps[t] >= 0 && (best < 0 || steps[t] < best)) best = steps[t];
-  return best;
-}
-
 std::vector<Task> CrossTargetSuite(const std::vector<const dataset::Dataset*>& scenes,
                                    const std::vector<std::vector<int>>& trained, const SamplerParams& params) {
   MJNAV_CHECK(scenes.size() == trained.size(), "cross-target: " << scenes.size() << " training scenes but "
@@ -153,8 +145,9 @@ std::vector<Task> CrossTargetSuite(const std::vector<const dataset::Dataset*>& s
     for (const auto& r : d.visibility)
       if (r.target_candidate && !trained_set.count(r.state)) views.insert(r.state);
     candidates += views.size();
+    const std::vector<int> from_trained = ActionsFromAny(d, trained[k]);
     for (int v : views) {
-      const int n = ActionsFromTrained(d, trained[k], v);
+      const int n = from_trained[v];
       if (n < 0) continue;
       min_found = min_found < 0 ? n : std::min(min_found, n);
       max_found = std::max(max_found, n);

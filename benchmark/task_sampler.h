@@ -51,9 +51,6 @@ std::vector<Task> CrossSceneSuite(const std::vector<const dataset::Dataset*>& te
 std::vector<Task> ReversedSuite(const std::vector<const dataset::Dataset*>& test_scenes,
                                 const SamplerParams& params);
 
-/// Fewest actions from the nearest of `trained` target views to `view` (-1: none reaches it).
-int ActionsFromTrained(const dataset::Dataset& d, const std::vector<int>& trained, int view);
-
 /// The cross-target suite (paper section 4): novel target views of the training scenes (target-
 /// view candidates that are not trained targets), binned by the fewest actions from the nearest
 /// trained target of their scene; `params.novel_targets` of them spread evenly over the bins,

@@ -50,8 +50,11 @@ TEST_CASE("cross-target: novel targets binned by actions from the nearest traine
   REQUIRE(tasks.size() == 5 * 60);
   std::map<std::string, std::set<int>> targets_of;
   for (const auto& t : tasks) {
+    // Computed independently: one reverse search per novel target, the nearest trained one.
+    const std::vector<int> to_target = ActionsTo(d, t.target);
+    const int n = std::min(to_target[trained[0]] < 0 ? 1000 : to_target[trained[0]],
+                           to_target[trained[1]] < 0 ? 1000 : to_target[trained[1]]);
     CHECK(std::find(trained.begin(), trained.end(), t.target) == trained.end());  // novel
-    const int n = ActionsFromTrained(d, trained, t.target);
     bool in_bin = false;
     for (const auto& bin : CrossTargetBins()) in_bin |= t.group == BinName(bin) && n >= bin.first && n <= bin.second;
     CHECK(in_bin);
