@@ -44,13 +44,25 @@ std::vector<int> PreferenceOrder(const ActionProbabilities& p, bool stochastic, 
 
 namespace {
 
-/// What the episodes of one goal share: the states of its goal region, and the distances to
-/// its target view (computed once however many tasks share them).
-struct GoalTables {
-  std::vector<char> inside;
-  std::vector<double> geodesic;
-  std::vector<int> actions;
+/// Distances to one target view, shared by every task towards it.
+struct TargetDistances {
+  std::vector<double> geodesic;  ///< per node, m
+  std::vector<int> actions;      ///< per state
 };
+
+/// The states inside one goal region: of a target view, or of a semantic label (then the same
+/// for every task of that label in the scene, whichever view is nearest its start).
+std::vector<char> GoalRegion(const dataset::Dataset& d, const Task& t, const EpisodeSettings& settings) {
+  std::vector<char> inside(size_t(d.num_states()), 0);
+  if (t.goal_label >= 0) {
+    std::vector<int> near = ActionsToAny(d, dataset::CategoryViews(d, SemanticCategories().at(size_t(t.goal_label))));
+    for (int s = 0; s < d.num_states(); ++s) inside[size_t(s)] = near[s] >= 0 && near[s] <= settings.semantic_steps;
+  } else {
+    for (int s = 0; s < d.num_states(); ++s)
+      inside[size_t(s)] = InGoalRegion(d, s, t.target, settings.success_distance, settings.success_angle_deg);
+  }
+  return inside;
+}
 
 }  // namespace
 
@@ -61,8 +73,10 @@ std::vector<EpisodeResult> RunEpisodes(const std::vector<const dataset::Dataset*
   std::vector<int> state(tasks.size()), prev(tasks.size(), -1);
   std::vector<Rng> rngs;
   std::vector<size_t> active;
-  std::map<std::tuple<int, int, int>, GoalTables> goals;  // (scene, target, label)
-  std::vector<const GoalTables*> goal_of(tasks.size());
+  // Computed once however many tasks share them.
+  std::map<std::pair<int, int>, TargetDistances> distances;     // (scene, target)
+  std::map<std::tuple<int, int, int>, std::vector<char>> regions;  // (scene, label, target or -1)
+  std::vector<const std::vector<char>*> region_of(tasks.size());
   for (size_t i = 0; i < tasks.size(); ++i) {
     const Task& t = tasks[i];
     MJNAV_CHECK(t.scene >= 0 && t.scene < int(scenes.size()), "task " << i << ": scene " << t.scene << " out of range");
@@ -70,27 +84,21 @@ std::vector<EpisodeResult> RunEpisodes(const std::vector<const dataset::Dataset*
     MJNAV_CHECK(t.start >= 0 && t.start < d.num_states() && t.target >= 0 && t.target < d.num_states(),
                 "task " << i << ": start " << t.start << " or target " << t.target << " is not a state of "
                         << d.scene << " (" << d.num_states() << " states)");
-    auto key = std::make_tuple(t.scene, t.target, t.goal_label);
-    auto it = goals.find(key);
-    if (it == goals.end()) {
-      GoalTables g{std::vector<char>(size_t(d.num_states()), 0), GeodesicTo(d, d.node[t.target]), ActionsTo(d, t.target)};
-      if (t.goal_label >= 0) {
-        std::vector<int> near = ActionsToAny(d, dataset::CategoryViews(d, SemanticCategories().at(size_t(t.goal_label))));
-        for (int s = 0; s < d.num_states(); ++s) g.inside[size_t(s)] = near[s] >= 0 && near[s] <= settings.semantic_steps;
-      } else {
-        for (int s = 0; s < d.num_states(); ++s)
-          g.inside[size_t(s)] = InGoalRegion(d, s, t.target, settings.success_distance, settings.success_angle_deg);
-      }
-      it = goals.emplace(key, std::move(g)).first;
-    }
-    goal_of[i] = &it->second;
+    auto dist = distances.find({t.scene, t.target});
+    if (dist == distances.end())
+      dist = distances.emplace(std::make_pair(t.scene, t.target),
+                               TargetDistances{GeodesicTo(d, d.node[t.target]), ActionsTo(d, t.target)}).first;
+    auto key = std::make_tuple(t.scene, t.goal_label, t.goal_label >= 0 ? -1 : t.target);
+    auto region = regions.find(key);
+    if (region == regions.end()) region = regions.emplace(key, GoalRegion(d, t, settings)).first;
+    region_of[i] = &region->second;
     results[i].task = t;
     results[i].states = {t.start};
-    results[i].geodesic_m = it->second.geodesic[d.node[t.start]];
-    results[i].shortest_actions = it->second.actions[t.start];
+    results[i].geodesic_m = dist->second.geodesic[d.node[t.start]];
+    results[i].shortest_actions = dist->second.actions[t.start];
     state[i] = t.start;
     rngs.push_back(ChildRng(settings.seed, i));
-    if (!settings.stop && it->second.inside[size_t(t.start)]) {
+    if (!settings.stop && (*region_of[i])[size_t(t.start)]) {
       results[i].success = true;
       if (!settings.full_budget) continue;
     }
@@ -107,7 +115,7 @@ std::vector<EpisodeResult> RunEpisodes(const std::vector<const dataset::Dataset*
     for (size_t q = 0; q < active.size(); ++q) {
       const size_t i = active[q];
       const dataset::Dataset& d = *scenes[tasks[i].scene];
-      const std::vector<char>& inside = goal_of[i]->inside;
+      const std::vector<char>& inside = *region_of[i];
       EpisodeResult& r = results[i];
       int chosen = kStop, next = state[i];
       for (int a : PreferenceOrder(probs[q], policy.stochastic(), allow_stop, rngs[i])) {
