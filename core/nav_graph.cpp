@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <deque>
-#include <limits>
-#include <queue>
 
 #include "core/error.h"
 
@@ -128,65 +126,6 @@ int NavGraph::Next(int state, int action) const {
 int NavGraph::Step(int state, int action) const {
   int next = Next(state, action);
   return next < 0 ? state : next;
-}
-
-std::vector<int> NavGraph::StepsTo(int target_state) const {
-  MJNAV_CHECK(target_state >= 0 && target_state < num_states(),
-              "target state " << target_state << " is out of range");
-  // Reverse adjacency as CSR, then BFS from the target.
-  std::vector<int> count(num_states() + 1, 0);
-  for (const Transitions& row : next_)
-    for (int to : row)
-      if (to >= 0) ++count[to + 1];
-  for (int s = 0; s < num_states(); ++s) count[s + 1] += count[s];
-  std::vector<int> from(count.back());
-  std::vector<int> fill(count.begin(), count.end() - 1);
-  for (int s = 0; s < num_states(); ++s)
-    for (int to : next_[s])
-      if (to >= 0) from[fill[to]++] = s;
-
-  std::vector<int> dist(num_states(), -1);
-  std::deque<int> queue{target_state};
-  dist[target_state] = 0;
-  while (!queue.empty()) {
-    int s = queue.front();
-    queue.pop_front();
-    for (int k = count[s]; k < count[s + 1]; ++k) {
-      int p = from[k];
-      if (dist[p] < 0) {
-        dist[p] = dist[s] + 1;
-        queue.push_back(p);
-      }
-    }
-  }
-  return dist;
-}
-
-std::vector<double> NavGraph::GeodesicFrom(int node) const {
-  MJNAV_CHECK(node >= 0 && node < num_nodes(), "node " << node << " is out of range");
-  std::vector<double> dist(num_nodes(), std::numeric_limits<double>::infinity());
-  using Item = std::pair<double, int>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
-  dist[node] = 0;
-  queue.push({0.0, node});
-  while (!queue.empty()) {
-    auto [d, n] = queue.top();
-    queue.pop();
-    if (d > dist[n]) continue;
-    for (int h = 0; h < views(); ++h) {
-      for (int a = kMoveForward; a <= kMoveRight; ++a) {
-        int to_state = next_[StateOf(n, h)][a];
-        if (to_state < 0) continue;
-        int to = NodeOf(to_state);
-        double len = (NodePosition(to) - NodePosition(n)).norm();
-        if (d + len < dist[to] - 1e-12) {
-          dist[to] = d + len;
-          queue.push({dist[to], to});
-        }
-      }
-    }
-  }
-  return dist;
 }
 
 Json NavGraph::ToJson() const {

@@ -85,12 +85,6 @@ class NavGraph {
   /// Like Next, but a collision keeps the state (the agent stays).
   int Step(int state, int action) const;
 
-  /// Fewest actions from every state to `target_state` (BFS), -1 where unreachable.
-  std::vector<int> StepsTo(int target_state) const;
-  /// Geodesic lattice distance in metres from `node` to every node along translation edges,
-  /// infinity where unreachable.
-  std::vector<double> GeodesicFrom(int node) const;
-
   Json ToJson() const;
   /// Reads what ToJson wrote; checks sizes and ranges, naming the field.
   static NavGraph FromJson(const JsonField& field);

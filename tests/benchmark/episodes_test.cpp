@@ -29,6 +29,24 @@ class FixedPolicy : public Policy {
   ActionProbabilities p_;
 };
 
+TEST_CASE("BFS counts actions and geodesics count metres") {
+  dataset::Dataset d = testing::LatticeDataset(5, 3, {{2, 0}, {2, 1}});  // a wall with a gap at the top row
+  auto state_at = [&](int i, int j, int heading) {
+    for (int n = 0; n < d.num_nodes(); ++n)
+      if (d.node_lattice[n] == std::array<int, 2>{i, j}) return n * 4 + heading;
+    return -1;
+  };
+  const int target = state_at(4, 0, 0), from = state_at(0, 0, 0);
+  auto steps = ActionsTo(d, target);
+  // From (0,0) facing east: left 2 (or rotate+forward), forward 4, right 2.
+  CHECK(steps[from] == 8);
+  CHECK(steps[target] == 0);
+  CHECK(ActionsFromAny(d, {from})[target] == 8);
+  auto geo = GeodesicTo(d, d.node[target]);
+  CHECK(geo[d.node[from]] == Approx(8 * 0.5));
+  CHECK(geo[d.node[target]] == 0.0);
+}
+
 TEST_CASE("SPL and success rate on hand-computed episodes") {
   EpisodeResult a, b, c;
   a.success = true, a.geodesic_m = 2.0, a.path_m = 4.0, a.shortest_actions = 4, a.actions.assign(8, kMoveForward);

@@ -65,19 +65,6 @@ TEST_CASE("collisions stay; stop keeps the state", "[core]") {
   CHECK(g.Next(start, kMoveBack) == g.StateOf(g.FindNode(1, 0), 0));
 }
 
-TEST_CASE("BFS counts actions and geodesics count metres", "[core]") {
-  NavGraph g = Lattice(5, 3, 4, {{2, 0}, {2, 1}});  // a wall with a gap at the top row
-  int target = g.StateOf(g.FindNode(4, 0), 0);
-  auto steps = g.StepsTo(target);
-  // From (0,0) facing east: left 2 (or rotate+forward), forward 4, right 2.
-  int from = g.StateOf(g.FindNode(0, 0), 0);
-  CHECK(steps[from] == 8);
-  CHECK(steps[target] == 0);
-  auto geo = g.GeodesicFrom(g.FindNode(0, 0));
-  CHECK(geo[g.FindNode(4, 0)] == Approx(8 * 0.5));
-  CHECK(geo[g.FindNode(0, 0)] == 0.0);
-}
-
 TEST_CASE("only the largest connected component is kept", "[core]") {
   // Column 2 fully blocked splits a 6x3 lattice into 2x3 and 3x3.
   NavGraph g = Lattice(6, 3, 4, {{2, 0}, {2, 1}, {2, 2}});
