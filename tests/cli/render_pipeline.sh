@@ -104,6 +104,10 @@ grep -q "tasks_range.json: tasks\[2\].target: .* is out of range" "$work/err"
   "$work/tasks.json" "$work/tasks_suite.json"
 if "$mjnav" bench --data "$work/full" --split "$work/split.json" --agent oracle --tasks "$work/tasks_suite.json" --out "$work/b" 2>"$work/err" >/dev/null; then exit 1; fi
 grep -q "tasks_suite.json: suite: 'sideways' is not a suite" "$work/err"
+/usr/bin/python3 -c "import json,sys; t=json.load(open(sys.argv[1])); t['tasks'][1]['goal']='Spaceship'; json.dump(t, open(sys.argv[2], 'w'))" \
+  "$work/tasks.json" "$work/tasks_goal.json"
+if "$mjnav" bench --data "$work/full" --split "$work/split.json" --agent oracle --tasks "$work/tasks_goal.json" --out "$work/b" 2>"$work/err" >/dev/null; then exit 1; fi
+grep -q "tasks_goal.json: tasks\[1\].goal: 'Spaceship' is not a semantic goal label" "$work/err"
 # The other suites where the kitchens cannot hold them: cross-target needs novel targets 14 to
 # 16 actions from a trained one, semantic goals a couch (both run end to end in the demo and
 # the unit tests).
