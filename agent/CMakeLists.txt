@@ -6,6 +6,7 @@ add_library(mjnav_agent
   imagine.cpp
   model_config.cpp
   model_inputs.cpp
+  optimizer_state.cpp
   neonav_model.cpp
   neonav_policy.cpp
   trainer.cpp

@@ -12,9 +12,13 @@ Json ReadCheckpointMeta(const std::filesystem::path& file) {
     c10::IValue meta;
     MJNAV_CHECK(archive.try_read("meta", meta) && meta.isString(),
                 file.string() << ": not an mjnav NeoNav checkpoint (no 'meta')");
-    Json j = Json::parse(meta.toStringRef());
-    MJNAV_CHECK(j.value("format", "") == "mjnav-neonav-checkpoint",
+    Json j = ParseJson(meta.toStringRef(), file.string() + ": meta");
+    MJNAV_CHECK(j.is_object() && j.value("format", "") == "mjnav-neonav-checkpoint",
                 file.string() << ": not an mjnav NeoNav checkpoint");
+    // Every reader of the meta relies on these two being objects.
+    for (const char* field : {"model", "options"})
+      MJNAV_CHECK(j.contains(field) && j[field].is_object(),
+                  file.string() << ": meta." << field << ": missing or not an object");
     return j;
   } catch (const c10::Error& e) {
     MJNAV_FAIL(file.string() << ": cannot read the checkpoint (truncated or not a torch archive)");
@@ -42,7 +46,9 @@ LoadedRun LoadRun(const std::filesystem::path& run_dir, torch::Device device) {
   Json meta = ReadCheckpointMeta(file);
   LoadedRun run;
   run.config = ModelConfig::FromJson(JsonField(meta, file.string())["model"]);
-  run.modality = meta["options"].value("modality", "depth");
+  JsonField options = JsonField(meta, file.string())["options"];
+  run.modality = options.Has("modality") ? options["modality"].String() : "depth";
+  ChannelsOf(run.modality);
   run.encoder = Encoder(run.config);
   run.heads = NeoNavHeads(run.config);
   LoadWeights(file, run.encoder, run.heads);

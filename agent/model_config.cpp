@@ -1,5 +1,7 @@
 #include "agent/model_config.h"
 
+#include <cmath>
+
 #include "core/error.h"
 
 namespace mjnav::agent {
@@ -29,11 +31,20 @@ void ModelConfig::Validate() const {
               "in_channels: " << in_channels << " (expected 2 depth, 3 rgb or 5 rgbd)");
   MJNAV_CHECK(image_size >= 16 && image_size <= 512, "image_size: " << image_size << " is out of range");
   MJNAV_CHECK(!pixel_decoder || image_size == 64, "pixel_decoder: needs image_size 64");
-  for (int w : {feature, view_fc, latent, prior_fc, gen_hidden, action_fc})
-    MJNAV_CHECK(w >= 1, "a layer width is not positive: " << w);
+  // The paper's widest layer has 5120 units; 16384 leaves room and keeps a layer under 1 GiB.
+  constexpr int kMaxWidth = 16384;
+  auto check_width = [](int w) {
+    MJNAV_CHECK(w >= 1 && w <= kMaxWidth, "a layer width is not in [1, " << kMaxWidth << "]: " << w);
+  };
+  for (int w : {feature, view_fc, latent, prior_fc, gen_hidden, action_fc}) check_width(w);
   MJNAV_CHECK(!q_layers.empty() && !classifier_layers.empty(), "q_layers and classifier_layers need a layer");
+  MJNAV_CHECK(q_layers.size() <= 16 && classifier_layers.size() <= 16,
+              "q_layers and classifier_layers have at most 16 layers");
+  for (int w : q_layers) check_width(w);
+  for (int w : classifier_layers) check_width(w);
   MJNAV_CHECK(prior == "mop" || prior == "standard", "prior: '" << prior << "' (expected mop or standard)");
-  MJNAV_CHECK(alpha >= 0 && beta >= 0 && gamma >= 0, "loss weights must not be negative");
+  for (double w : {alpha, beta, gamma})
+    MJNAV_CHECK(std::isfinite(w) && w >= 0, "loss weights must be finite and not negative: " << w);
 }
 
 Json ModelConfig::ToJson() const {

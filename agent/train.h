@@ -19,6 +19,9 @@
 
 namespace mjnav::agent {
 
+/// Most epochs a stage may be given (a checkpoint claiming more is refused).
+constexpr int kMaxEpochs = 100000;
+
 struct TrainOptions {
   std::string data_dir;
   std::string split_file;
@@ -38,6 +41,9 @@ struct TrainOptions {
   bool joint = false;              ///< stage 2 end to end (encoder not frozen)
   std::string stop_label = "goal-region";  ///< goal-region or target (the paper's), SampleOptions
   uint64_t seed = 0;
+  /// Torch's intra-op threads. Part of the run's config: the summation order of the parallel
+  /// kernels depends on it, so the same seed gives the same weights only with the same count.
+  int threads = 2;
   bool resume = false;
 
   /// Everything that must match for --resume, as JSON (the data and options, not the paths).

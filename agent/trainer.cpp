@@ -1,5 +1,7 @@
 // The two training stages, checkpoints, the CSV log and resuming (agent/train.h).
 
+#include <dlfcn.h>
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -9,6 +11,7 @@
 #include "agent/checkpoint.h"
 #include "agent/model_inputs.h"
 #include "agent/neonav_model.h"
+#include "agent/optimizer_state.h"
 #include "agent/train.h"
 #include "agent/training_samples.h"
 #include "benchmark/split.h"
@@ -28,19 +31,29 @@ Json TrainOptions::ToJson() const {
           {"optimizer", optimizer}, {"stage1_lr", stage1_lr}, {"stage2_lr", stage2_lr},
           {"momentum", momentum}, {"batch", batch}, {"stage1_accuracy", stage1_accuracy},
           {"stage1_epochs", stage1_epochs}, {"stage2_epochs", stage2_epochs},
-          {"validation_fraction", validation_fraction}, {"joint", joint}, {"stop_label", stop_label}, {"seed", seed}};
+          {"validation_fraction", validation_fraction}, {"joint", joint}, {"stop_label", stop_label}, {"seed", seed},
+          {"threads", threads}};
 }
 
 void TrainOptions::Validate() const {
   model.Validate();
   MJNAV_CHECK(device == "cpu" || device == "cuda", "--device: '" << device << "' (expected cpu or cuda)");
   MJNAV_CHECK(optimizer == "sgd" || optimizer == "adam", "--optimizer: '" << optimizer << "' (expected sgd or adam)");
-  MJNAV_CHECK(stage1_lr > 0 && stage2_lr > 0, "learning rates must be positive");
+  // Written so that NaN fails every check (each comparison with NaN is false).
+  MJNAV_CHECK(std::isfinite(stage1_lr) && std::isfinite(stage2_lr) && stage1_lr > 0 && stage2_lr > 0,
+              "learning rates must be positive and finite");
+  MJNAV_CHECK(std::isfinite(momentum) && momentum >= 0 && momentum < 1, "momentum must be in [0, 1)");
   MJNAV_CHECK(batch >= 1, "--batch: " << batch << " is not positive");
-  MJNAV_CHECK(stage1_epochs >= 0 && stage2_epochs >= 0, "epoch limits must not be negative");
+  MJNAV_CHECK(stage1_epochs >= 0 && stage2_epochs >= 0 && stage1_epochs <= kMaxEpochs &&
+                  stage2_epochs <= kMaxEpochs,
+              "epoch limits must be in [0, " << kMaxEpochs << "]");
+  MJNAV_CHECK(stage1_accuracy >= 0 && stage1_accuracy <= 1,
+              "--stage1-accuracy: " << stage1_accuracy << " is not in [0, 1]");
+  MJNAV_CHECK(threads >= 1 && threads <= 256, "--threads: " << threads << " is not in [1, 256]");
   MJNAV_CHECK(stop_label == "goal-region" || stop_label == "target",
               "--stop-label: '" << stop_label << "' (expected goal-region or target)");
-  MJNAV_CHECK(validation_fraction >= 0 && validation_fraction < 1, "validation fraction must be in [0, 1)");
+  MJNAV_CHECK(validation_fraction >= 0 && validation_fraction < 1,
+              "validation fraction must be in [0, 1)");
   MJNAV_CHECK(ChannelsOf(modality) == model.in_channels,
               "--modality " << modality << " has " << ChannelsOf(modality) << " channels, the model "
                             << model.in_channels);
@@ -52,6 +65,16 @@ constexpr const char* kCheckpoint = "checkpoint.pt";
 constexpr const char* kRunJson = "run.json";
 constexpr const char* kLog = "log.csv";
 constexpr const char* kLogHeader = "stage,epoch,step,loss,recon,kl,ce,pixel,accuracy\n";
+
+/// Torch's intra-op threads and, when torch runs on OpenBLAS, OpenBLAS's own pool, which
+/// reads OMP_NUM_THREADS at start and splits its kernels by it (1 and 2 threads gave other
+/// weights). Looked up at run time: another BLAS has no such symbol.
+void SetComputeThreads(int threads) {
+  torch::set_num_threads(threads);
+  using SetThreads = void (*)(int);
+  if (auto set = reinterpret_cast<SetThreads>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads")))
+    set(threads);
+}
 
 /// Where training stands: stage 1 or 2, epochs finished in it.
 struct Progress {
@@ -65,6 +88,7 @@ class Trainer {
  public:
   explicit Trainer(const TrainOptions& o)
       : opt_(o), device_(o.device == "cuda" ? torch::kCUDA : torch::kCPU) {
+    SetComputeThreads(o.threads);
     torch::manual_seed(o.seed);  // the initial weights come from the seed too
     encoder_ = Encoder(o.model);
     heads_ = NeoNavHeads(o.model);
@@ -82,7 +106,7 @@ class Trainer {
   bool LoadCheckpoint(torch::optim::Optimizer* optimizer, Progress& p);
   std::unique_ptr<torch::optim::Optimizer> MakeOptimizer(std::vector<torch::Tensor> params, double lr);
   void Log(const Progress& p, int64_t step, const LossTerms& t, double accuracy);
-  void TrimLog(const Progress& p);
+  void TrimLog(const Progress& p, bool resumed);
   [[noreturn]] void FailNotFinite(const Progress& p, int64_t step, const LossTerms& t);
 
   // One stage-1 epoch over `order`; returns the training accuracy.
@@ -320,13 +344,13 @@ void Trainer::Log(const Progress& p, int64_t step, const LossTerms& t, double ac
   log << line;
 }
 
-void Trainer::TrimLog(const Progress& p) {
+void Trainer::TrimLog(const Progress& p, bool resumed) {
   if (log_.is_open()) log_.close();
   // Keep the header and the steps of the epochs the checkpoint holds.
   std::ifstream in(run_ / kLog);
   std::string kept = kLogHeader, line;
   std::getline(in, line);
-  while (std::getline(in, line)) {
+  while (resumed && std::getline(in, line)) {
     int stage = 0, epoch = 0;
     if (std::sscanf(line.c_str(), "%d,%d", &stage, &epoch) != 2) continue;
     bool done = stage < p.stage || (stage == p.stage && epoch <= p.epoch);
@@ -351,7 +375,7 @@ void Trainer::SaveCheckpoint(const torch::optim::Optimizer& optimizer, const Pro
   torch::serialize::OutputArchive archive, enc, heads, optim;
   encoder_->save(enc);
   heads_->save(heads);
-  optimizer.save(optim);
+  SaveOptimizerState(optimizer, optim);
   archive.write("encoder", enc);
   archive.write("heads", heads);
   archive.write("optimizer", optim);
@@ -381,16 +405,17 @@ bool Trainer::LoadCheckpoint(torch::optim::Optimizer* optimizer, Progress& p) {
                 file.string() << ": option " << it.key() << ": " << it.value().dump()
                               << " here, " << meta["options"].value(it.key(), Json()).dump()
                               << " in the checkpoint (--resume continues the same run)");
-  p.stage = m["stage"].Int();
-  p.epoch = m["epoch"].Int();
-  p.stage1_epochs = m["stage1_epochs"].Int();
+  p.stage = m["stage"].Int(1, 2);
+  p.epoch = m["epoch"].Int(0, kMaxEpochs);
+  p.stage1_epochs = m["stage1_epochs"].Int(0, kMaxEpochs);
   p.stage1_accuracy = m["stage1_accuracy"].Number();
+  if (!(p.stage1_accuracy >= 0 && p.stage1_accuracy <= 1)) m["stage1_accuracy"].Fail("must be in [0, 1]");
   LoadWeights(file, encoder_, heads_);
   if (optimizer) {
     torch::serialize::InputArchive archive, optim;
     archive.load_from(file.string());
     archive.read("optimizer", optim);
-    optimizer->load(optim);
+    LoadOptimizerState(*optimizer, optim);
   }
   return true;
 }
@@ -398,20 +423,8 @@ bool Trainer::LoadCheckpoint(torch::optim::Optimizer* optimizer, Progress& p) {
 TrainReport Trainer::Run() {
   opt_.Validate();
   run_ = opt_.out_dir;
-  EnsureWritableDir(run_, "--out");
-  if (!opt_.resume) {
-    std::error_code ec;
-    fs::remove(run_ / kCheckpoint, ec);
-    WriteFileAtomic(run_ / kLog, kLogHeader);
-  }
+  // The data and the checkpoint are checked before the run folder is touched.
   LoadData();
-  TrainReport report;
-  report.samples = int64_t(samples_.size());
-  std::printf("training NeoNav (%s preset, %s, K=%d) on %zu samples (%zu for stage-1 validation)\n",
-              opt_.model.preset.c_str(), opt_.modality.c_str(), opt_.model.views, samples_.size(),
-              validation_.size());
-  std::fflush(stdout);
-
   Progress p;
   bool resumed = false;
   if (opt_.resume) {
@@ -419,10 +432,25 @@ TrainReport Trainer::Run() {
     Progress probe;
     resumed = LoadCheckpoint(nullptr, probe);
     if (resumed) p = probe;
-    if (resumed) std::printf("resuming from stage %d after epoch %d\n", p.stage, p.epoch);
-    if (!fs::exists(run_ / kLog)) WriteFileAtomic(run_ / kLog, kLogHeader);
-    if (resumed) TrimLog(p);
   }
+  OutputDir out(run_, "--out");
+  if (!opt_.resume) {
+    std::error_code ec;
+    fs::remove(run_ / kCheckpoint, ec);
+    WriteFileAtomic(run_ / kLog, kLogHeader);
+  } else {
+    if (resumed) std::printf("resuming from stage %d after epoch %d\n", p.stage, p.epoch);
+    // Without a checkpoint nothing is kept: rows a killed first epoch logged go too.
+    TrimLog(p, resumed);
+  }
+  out.Keep();
+  TrainReport report;
+  report.samples = int64_t(samples_.size());
+  std::printf("training NeoNav (%s preset, %s, K=%d) on %zu samples (%zu for stage-1 validation)\n",
+              opt_.model.preset.c_str(), opt_.modality.c_str(), opt_.model.views, samples_.size(),
+              validation_.size());
+  std::fflush(stdout);
+
 
   // Stage 1: encoder + classifier.
   if (p.stage == 1) {
@@ -487,6 +515,7 @@ TrainReport Train(const TrainOptions& options) {
                 o.split_file << ": scene '" << split.train.front() << "' is not in " << o.data_dir);
     o.model.views = dataset::DatasetReader(files[split.train.front()]).meta().grid.views;
   }
+  o.Validate();  // before the trainer sets torch's thread count from it
   return Trainer(o).Run();
 }
 

@@ -34,7 +34,7 @@ Split Split::FromJson(const Json& j, const std::string& file) {
   root.AllowOnly({"format", "seed", "train", "test", "scene_hash", "targets"});
   if (root["format"].String() != "mjnav-split") root["format"].Fail("expected \"mjnav-split\"");
   Split s;
-  s.seed = uint64_t(root["seed"].Number());
+  s.seed = root["seed"].UInt64();
   for (size_t i = 0; i < root["train"].Size(); ++i) s.train.push_back(root["train"][i].String());
   for (size_t i = 0; i < root["test"].Size(); ++i) s.test.push_back(root["test"][i].String());
   if (s.train.empty()) root["train"].Fail("no training scenes");
@@ -52,9 +52,8 @@ Split Split::FromJson(const Json& j, const std::string& file) {
       JsonField t = list[i];
       t.AllowOnly({"state", "object", "category", "name"});
       TargetView v;
-      v.state = t["state"].Int();
-      if (v.state < 0) t["state"].Fail("negative state");
-      v.object = t["object"].Int();
+      v.state = t["state"].Int(0, INT32_MAX);
+      v.object = t["object"].Int(0, INT32_MAX);
       v.category = t["category"].String();
       v.name = t["name"].String();
       s.targets[scene].push_back(v);

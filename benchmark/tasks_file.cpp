@@ -41,6 +41,8 @@ std::vector<Task> ReadTasksFile(const std::string& file, const std::vector<std::
   JsonField hashes = root["scene_hash"];
   std::vector<Task> tasks;
   JsonField list = root["tasks"];
+  if (list.Size() == 0) list.Fail("has no tasks");
+  const bool semantic = TasksFileSuite(file) == "semantic";
   for (size_t i = 0; i < list.Size(); ++i) {
     JsonField t = list[i];
     std::string scene = t["scene"].String();
@@ -60,6 +62,9 @@ std::vector<Task> ReadTasksFile(const std::string& file, const std::vector<std::
       if (it == labels.end()) t["goal"].Fail("'" + t["goal"].String() + "' is not a semantic goal label");
       label = int(it - labels.begin());
     }
+    // A semantic task is scored against its label's views: without one it cannot be scored.
+    if (semantic && label < 0) t.Fail("a semantic task needs a 'goal' label");
+    if (!semantic && label >= 0) t["goal"].Fail("only semantic tasks have a goal label");
     tasks.push_back({index[scene], start, target, t["group"].String(), label});
   }
   return tasks;

@@ -15,6 +15,7 @@
 #include "benchmark/task_sampler.h"
 #include "benchmark/tasks_file.h"
 #include "cli/commands.h"
+#include "cli/validators.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/json_io.h"
@@ -124,7 +125,14 @@ void RunBench(BenchFlags f) {
                                                  ? benchmark::ReadTasksFile(f.tasks_file, scenes.names, scenes.pointers())
                                                  : MakeSuite(f.suite, split, scenes, f.sampler);
   const bool semantic = f.suite == "semantic";
-  EnsureWritableDir(f.out, "--out");
+  // Every agent is built (its checkpoints loaded and checked) before anything is written.
+  std::vector<std::vector<std::unique_ptr<benchmark::Policy>>> policies;
+  for (const auto& spec : specs) {
+    policies.emplace_back();
+    for (const auto& run : spec.runs.empty() ? std::vector<std::string>{""} : spec.runs)
+      policies.back().push_back(MakePolicy(spec, run, scenes));
+  }
+  OutputDir out(f.out, "--out");
   WriteJsonFile(fs::path(f.out) / "tasks.json", benchmark::TasksJson(tasks, scenes.names, scenes.pointers(), f.suite));
 
   // The full-budget episodes for the distance-threshold curve: stop off, --threshold-steps.
@@ -138,11 +146,13 @@ void RunBench(BenchFlags f) {
   Json results = {{"suite", f.suite}, {"stop", f.episodes.stop}, {"max_steps", f.episodes.max_steps},
                   {"success_distance", f.episodes.success_distance}, {"success_angle_deg", f.episodes.success_angle_deg},
                   {"semantic_steps", f.episodes.semantic_steps}, {"seed", f.sampler.seed}, {"agents", Json::array()}};
-  for (const auto& spec : specs) {
+  for (size_t a = 0; a < specs.size(); ++a) {
+    const AgentSpec& spec = specs[a];
     results::AgentScores scores{spec.label, {}};
     results::AgentEpisodes mine{spec.label, spec.runs.empty() ? std::vector<std::string>{""} : spec.runs, {}, {}};
-    for (const auto& run : mine.runs) {
-      std::unique_ptr<benchmark::Policy> policy = MakePolicy(spec, run, scenes);
+    for (size_t r = 0; r < mine.runs.size(); ++r) {
+      const std::string& run = mine.runs[r];
+      const std::unique_ptr<benchmark::Policy>& policy = policies[a][r];
       // Rows are named by what the runs are (NeoNav or an ablation); seeds of one agent agree.
       MJNAV_CHECK(run == mine.runs[0] || policy->name() == mine.agent,
                   "--agent " << spec.label << ": " << run << " is " << policy->name() << ", " << mine.runs[0] << " is "
@@ -190,6 +200,7 @@ void RunBench(BenchFlags f) {
                        {f.episodes.max_steps, f.threshold_steps, f.episodes.success_angle_deg,
                         SuiteTitle(f.suite, false) + ", stop " + f.stop});
   results::WriteMaps(f.out, scenes.pointers(), scenes.names, tasks, agents, f.maps, f.episodes.success_distance);
+  out.Keep();
   std::printf("%s", md.c_str());
   std::printf("wrote %s/: results.json, tasks.json, table.md, table.csv, curve_steps.svg/.csv%s, maps/\n", f.out.c_str(),
               semantic ? "" : ", curve_threshold.svg/.csv");
@@ -225,10 +236,10 @@ void SetupBenchCommand(CLI::App& app) {
       ->check(CLI::Range(1, 100000))
       ->capture_default_str();
   cmd->add_option("--success-distance", f->episodes.success_distance, "goal region radius, m")
-      ->check(CLI::Range(0.0, 100.0))
+      ->check(FiniteRange(0.0, 100.0))
       ->capture_default_str();
   cmd->add_option("--success-angle", f->episodes.success_angle_deg, "goal region heading tolerance, degrees")
-      ->check(CLI::Range(0.0, 180.0))
+      ->check(FiniteRange(0.0, 180.0))
       ->capture_default_str();
   cmd->add_option("--semantic-steps", f->sampler.semantic_steps,
                   "semantic: success within this many actions of a view of the category (starts lie further)")
@@ -240,7 +251,7 @@ void SetupBenchCommand(CLI::App& app) {
   cmd->add_option("--maps", f->maps, "trajectory maps to draw (the first task of each group)")
       ->check(CLI::Range(0, 1000))
       ->capture_default_str();
-  cmd->add_option("--seed", f->sampler.seed, "seed of the tasks and of stochastic agents")->capture_default_str();
+  cmd->add_option("--seed", f->sampler.seed, "seed of the tasks and of stochastic agents")->check(SeedNumber())->capture_default_str();
   cmd->add_option("--tasks", f->tasks_file,
                   "run the tasks of a tasks.json written by an earlier bench (its suite; checked against the "
                   "data's hashes)");

@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include "cli/commands.h"
+#include "cli/validators.h"
 #include "core/error.h"
 #include "core/progress.h"
 #include "core/rng.h"
@@ -119,7 +120,7 @@ void SetupBenchRenderCommand(CLI::App& app) {
   cmd->add_option("--size", f->size, "image width and height in pixels")
       ->check(CLI::Range(16, 512))
       ->capture_default_str();
-  cmd->add_option("--seed", f->seed, "seed of the house")->capture_default_str();
+  cmd->add_option("--seed", f->seed, "seed of the house")->check(SeedNumber())->capture_default_str();
   cmd->add_option("--jobs", f->jobs, "render threads for mjnav's renderer")
       ->check(CLI::Range(1, 256))
       ->capture_default_str();

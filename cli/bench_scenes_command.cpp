@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include "cli/commands.h"
+#include "cli/validators.h"
 #include "core/error.h"
 #include "core/progress.h"
 #include "core/rng.h"
@@ -89,7 +90,7 @@ void SetupBenchScenesCommand(CLI::App& app) {
       "Time generating + compiling + gridding default houses (model cache warm), and the exact "
       "grid against a ray-fan grid in the same run");
   cmd->add_option("--houses", opt->houses, "houses to time")->check(CLI::Range(1, 1000))->capture_default_str();
-  cmd->add_option("--seed", opt->seed, "seed of the houses")->capture_default_str();
+  cmd->add_option("--seed", opt->seed, "seed of the houses")->check(SeedNumber())->capture_default_str();
   cmd->add_option("--catalog", opt->catalog, "catalog to build from")->capture_default_str();
   cmd->callback([opt] { RunBenchScenes(*opt); });
 }

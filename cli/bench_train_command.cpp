@@ -4,6 +4,7 @@
 
 #include "agent/bench_train.h"
 #include "cli/commands.h"
+#include "cli/validators.h"
 
 namespace mjnav::cli {
 
@@ -15,7 +16,7 @@ void SetupBenchTrainCommand(CLI::App& app) {
       "features (against encoding the images each step), batched inference decisions/s (against\n"
       "one at a time), in the same run");
   cmd->add_option("--batch", o->batch, "training batch")->check(CLI::Range(1, 4096))->capture_default_str();
-  cmd->add_option("--seconds", o->seconds, "time per measurement")->check(CLI::Range(0.1, 600.0))->capture_default_str();
+  cmd->add_option("--seconds", o->seconds, "time per measurement")->check(FiniteRange(0.1, 600.0))->capture_default_str();
   cmd->callback([o] { agent::BenchTrain(*o); });
 }
 

@@ -7,6 +7,7 @@
 #include "cli/commands.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/path_name.h"
 #include "core/progress.h"
 #include "dataset/avd_format.h"
 #include "dataset/dataset_folder.h"
@@ -41,8 +42,9 @@ void RunExport(const ExportFlags& f) {
   ProgressBar bar("exporting " + f.format, int64_t(files.size()), "scenes");
   for (size_t k = 0; k < files.size(); ++k) {
     dataset::Dataset d = dataset::ReadDataset(files[k]);
-    if (f.format == "avd") dataset::ExportAvd(d, int(k) + 1, fs::path(f.out) / d.scene);
-    else dataset::ExportThorH5(d, fs::path(f.out) / (d.scene + ".h5"));
+    const std::string what = files[k].string() + ": attribute 'scene'";
+    if (f.format == "avd") dataset::ExportAvd(d, int(k) + 1, JoinFileName(f.out, d.scene, what));
+    else dataset::ExportThorH5(d, JoinFileName(f.out, d.scene + ".h5", what));
     bar.Add();
   }
   bar.Finish();

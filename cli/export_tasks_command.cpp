@@ -8,6 +8,7 @@
 #include "benchmark/task_sampler.h"
 #include "benchmark/tasks_file.h"
 #include "cli/commands.h"
+#include "cli/validators.h"
 
 namespace mjnav::cli {
 namespace {
@@ -38,7 +39,7 @@ void SetupExportTasksCommand(CLI::App& app) {
   cmd->add_option("--data", f->data, "the dataset folder the tasks were made for")->required();
   cmd->add_option("--split", f->split, "the split the tasks were made for")->required();
   cmd->add_option("--format", f->format, "habitat")->check(CLI::IsMember({"habitat"}))->capture_default_str();
-  cmd->add_option("--radius", f->radius, "goal radius, m")->check(CLI::Range(0.0, 100.0))->capture_default_str();
+  cmd->add_option("--radius", f->radius, "goal radius, m")->check(FiniteRange(0.0, 100.0))->capture_default_str();
   cmd->add_option("--out", f->out, "output file, e.g. test.json.gz")->required();
   cmd->callback([f] { RunExportTasks(*f); });
 }

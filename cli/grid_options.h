@@ -3,6 +3,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "cli/validators.h"
+
 #include "core/nav_graph.h"
 
 namespace mjnav::cli {
@@ -26,17 +28,17 @@ struct GridFlags {
 
 inline void AddGridFlags(CLI::App& cmd, GridFlags& flags) {
   cmd.add_option("--cell", flags.cell, "lattice pitch in metres, 0.25 to 0.5")
-      ->check(CLI::Range(0.25, 0.5))
+      ->check(FiniteRange(0.25, 0.5))
       ->capture_default_str();
   cmd.add_option("--views", flags.views, "headings per grid point K: 4, 6, 8 or 12 (rotations turn by 360/K)")
       ->check(CLI::IsMember({4, 6, 8, 12}))
       ->capture_default_str();
   cmd.add_option("--agent-radius", flags.agent_radius,
                  "agent radius in metres; a grid point is navigable when this cylinder touches nothing")
-      ->check(CLI::Range(0.05, 1.0))
+      ->check(FiniteRange(0.05, 1.0))
       ->capture_default_str();
   cmd.add_option("--camera-height", flags.camera_height, "camera height above the floor, metres")
-      ->check(CLI::Range(0.2, 2.0))
+      ->check(FiniteRange(0.2, 2.0))
       ->capture_default_str();
 }
 

@@ -2,6 +2,8 @@
 
 #include <cstdio>
 #include <exception>
+#include <new>
+#include <string>
 
 #include <mujoco/mujoco.h>
 
@@ -13,6 +15,12 @@ namespace {
 // MuJoCo's default handler exits the process; throw instead, so main reports it.
 void ThrowMujocoError(const char* message) { throw mjnav::Error(std::string("MuJoCo: ") + message); }
 void PrintMujocoWarning(const char* message) { std::fprintf(stderr, "MuJoCo warning: %s\n", message); }
+
+// A message on one line: library texts (torch's backtraces) can span many.
+std::string OneLine(const std::string& text) {
+  std::string line = text.substr(0, text.find('\n'));
+  return line.size() > 2000 ? line.substr(0, 2000) + "..." : line;
+}
 
 }  // namespace
 
@@ -49,12 +57,29 @@ int main(int argc, char** argv) {
   mjnav::cli::SetupBenchTrainCommand(app);
   mjnav::cli::SetupBenchEnvCommand(app);
 
+  // Flag errors read like every other error: one line, "mjnav: error: ...".
+  app.failure_message([](const CLI::App*, const CLI::Error& e) {
+    return std::string("mjnav: error: ") + OneLine(e.what()) + " (see --help)\n";
+  });
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
+  } catch (const mjnav::Error& e) {
+    std::fprintf(stderr, "mjnav: error: %s\n", OneLine(e.what()).c_str());
+    return 1;
+  } catch (const std::bad_alloc&) {
+    // The limits on what inputs claim (core/limits.h) should make this unreachable.
+    std::fprintf(stderr, "mjnav: error: out of memory\n");
+    return 1;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "mjnav: error: %s\n", e.what());
+    // A library's exception that no reader turned into a message of ours: still one line.
+    std::fprintf(stderr, "mjnav: error: %s\n", OneLine(e.what()).c_str());
+    return 1;
+  } catch (...) {
+    // H5::Exception and other library types not derived from std::exception.
+    std::fprintf(stderr, "mjnav: error: a library failed with an unexpected error\n");
     return 1;
   }
   return 0;

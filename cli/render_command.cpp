@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "cli/commands.h"
+#include "cli/validators.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/progress.h"
@@ -78,17 +79,22 @@ void RunRender(const RenderFlags& f) {
     MJNAV_CHECK(names.insert(dir.filename().string()).second,
                 dir.string() << ": two scenes named " << dir.filename().string()
                              << " would write the same file");
+    // Writing into a scene folder would change its content hash, so the next --resume would
+    // refuse its own file.
+    MJNAV_CHECK(!IsSameOrInside(f.out, dir),
+                "--out " << f.out << ": is inside the scene folder " << dir.string()
+                         << "; write the datasets elsewhere");
     if (int(k % shards) == shard) mine.push_back(dir);
   }
-  EnsureWritableDir(f.out, "--out");
-  if (f.resume) RemoveStaleStaging(f.out);
-
   std::vector<int> states;
   int64_t total = 0;
   for (const auto& dir : mine) {
     states.push_back(scenes::LoadSceneFolder(dir).graph.num_states());
     total += states.back();
   }
+  OutputDir out(f.out, "--out");
+  // Only files of runs that died: a render running beside this one keeps its own.
+  if (f.resume) RemoveStaleStaging(f.out);
   std::printf("rendering %zu of %zu scenes (shard %d/%d) at %dx%d, %s, %d jobs into %s\n",
               mine.size(), f.scenes.size(), shard, shards, f.size, f.size,
               modalities.ToString().c_str(), f.jobs, f.out.c_str());
@@ -109,6 +115,7 @@ void RunRender(const RenderFlags& f) {
     before += states[k];
   }
   bar.Finish();
+  out.Keep();
   std::printf("wrote %zu datasets into %s\n", mine.size(), f.out.c_str());
 }
 
@@ -146,7 +153,7 @@ void SetupRenderCommand(CLI::App& app) {
   cmd->add_option("--lod", f->lod,
                   "drop mesh detail that moves a surface by at most this many pixels at 0.5 m "
                   "(0 renders the exact meshes)")
-      ->check(CLI::Range(0.0, 4.0))
+      ->check(FiniteRange(0.0, 4.0))
       ->capture_default_str();
   cmd->callback([f] { RunRender(*f); });
 }

@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "cli/commands.h"
+#include "cli/validators.h"
 #include "cli/grid_options.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -87,7 +88,7 @@ void SetupScenesGenerateCommand(CLI::App& scenes) {
   cmd->add_option("--count", opt->count, "number of scenes")
       ->check(CLI::Range(1, 100000))
       ->capture_default_str();
-  cmd->add_option("--seed", opt->seed, "seed for every random choice; same seed, same bytes")
+  cmd->add_option("--seed", opt->seed, "seed for every random choice; same seed, same bytes")->check(SeedNumber())
       ->capture_default_str();
   cmd->add_option("--kind", opt->kind, "house (3-8 rooms), or one room: kitchen, living_room, bedroom, bathroom")
       ->check(CLI::IsMember({"house", "kitchen", "living_room", "bedroom", "bathroom"}))

@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "cli/commands.h"
+#include "cli/validators.h"
 #include "cli/grid_options.h"
 #include "scenes/mesh_scene_import.h"
 
@@ -41,7 +42,7 @@ void SetupScenesImportCommand(CLI::App& scenes) {
   cmd->add_option("--out", opt->out, "scene folder to write")->required();
   cmd->add_option("--up", opt->up, "the file's up axis")->check(CLI::IsMember({"y", "z"}))->capture_default_str();
   cmd->add_option("--scale", opt->scale, "multiplier from file units to metres")
-      ->check(CLI::PositiveNumber)
+      ->check(FinitePositive())
       ->capture_default_str();
   cmd->add_option("--triangle-budget", opt->triangle_budget, "simplify the mesh to about this many triangles")
       ->check(CLI::Range(100, 20000000))

@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "cli/commands.h"
+#include "cli/validators.h"
 #include "scenes/mujoco_model.h"
 #include "scenes/scene_folder.h"
 #include "scenes/scene_map.h"
@@ -32,7 +33,7 @@ void SetupScenesMapCommand(CLI::App& scenes) {
       "map", "Draw a top-down map: walls, furniture coloured by category with labels, navigable nodes, the exit");
   cmd->add_option("SCENE_DIR", opt->scene, "a scene folder")->required();
   cmd->add_option("--out", opt->out, "PNG file to write")->capture_default_str();
-  cmd->add_option("--pixels-per-metre", opt->ppm, "map scale")->check(CLI::Range(4.0, 400.0))->capture_default_str();
+  cmd->add_option("--pixels-per-metre", opt->ppm, "map scale")->check(FiniteRange(4.0, 400.0))->capture_default_str();
   cmd->callback([opt] { RunMap(*opt); });
 }
 

@@ -6,6 +6,7 @@
 
 #include "benchmark/split.h"
 #include "cli/commands.h"
+#include "cli/validators.h"
 
 namespace mjnav::cli {
 namespace {
@@ -46,7 +47,7 @@ void SetupSplitCommand(CLI::App& app) {
   make->add_option("--targets-per-scene", f->params.targets_per_scene, "target views per training scene")
       ->check(CLI::Range(1, 10000))
       ->capture_default_str();
-  make->add_option("--seed", f->params.seed, "seed of the choice")->capture_default_str();
+  make->add_option("--seed", f->params.seed, "seed of the choice")->check(SeedNumber())->capture_default_str();
   make->add_option("--out", f->out, "the split file to write (JSON)")->required();
   make->callback([f] { RunSplitMake(*f); });
 }

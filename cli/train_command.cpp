@@ -5,6 +5,7 @@
 
 #include "agent/train.h"
 #include "cli/commands.h"
+#include "cli/validators.h"
 #include "core/error.h"
 
 namespace mjnav::cli {
@@ -73,15 +74,19 @@ void SetupTrainCommand(CLI::App& app) {
   cmd->add_option("--optimizer", o.optimizer, "sgd (the paper's, momentum 0.9) or adam")
       ->check(CLI::IsMember({"sgd", "adam"}))
       ->capture_default_str();
-  cmd->add_option("--lr1", o.stage1_lr, "stage 1 learning rate")->check(CLI::PositiveNumber)->capture_default_str();
-  cmd->add_option("--lr2", o.stage2_lr, "stage 2 learning rate")->check(CLI::PositiveNumber)->capture_default_str();
+  cmd->add_option("--lr1", o.stage1_lr, "stage 1 learning rate")->check(FinitePositive())->capture_default_str();
+  cmd->add_option("--lr2", o.stage2_lr, "stage 2 learning rate")->check(FinitePositive())->capture_default_str();
   cmd->add_option("--batch", o.batch, "batch size")->check(CLI::Range(1, 65536))->capture_default_str();
   cmd->add_option("--stage1-accuracy", o.stage1_accuracy, "validation action accuracy that ends stage 1")
-      ->check(CLI::Range(0.0, 1.0))
+      ->check(FiniteRange(0.0, 1.0))
       ->capture_default_str();
   cmd->add_option("--epochs1", o.stage1_epochs, "stage 1 epoch limit")->check(CLI::Range(0, 100000))->capture_default_str();
   cmd->add_option("--epochs2", o.stage2_epochs, "stage 2 epochs")->check(CLI::Range(0, 100000))->capture_default_str();
-  cmd->add_option("--seed", o.seed, "seed of sampling, initialisation and batch order")->capture_default_str();
+  cmd->add_option("--seed", o.seed, "seed of sampling, initialisation and batch order")->check(SeedNumber())->capture_default_str();
+  cmd->add_option("--threads", o.threads,
+                  "torch threads; recorded in the run: the same seed and thread count give the same weights")
+      ->check(CLI::Range(1, 256))
+      ->capture_default_str();
   cmd->add_option("--device", o.device, "cpu or cuda (a CUDA build of LibTorch via Torch_DIR)")
       ->check(CLI::IsMember({"cpu", "cuda"}))
       ->capture_default_str();

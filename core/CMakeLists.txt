@@ -4,6 +4,7 @@ add_library(mjnav_core
   error.cpp
   json_io.cpp
   nav_graph.cpp
+  path_name.cpp
   progress.cpp
 )
 add_library(mjnav::core ALIAS mjnav_core)

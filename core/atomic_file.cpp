@@ -1,5 +1,6 @@
 #include "core/atomic_file.h"
 
+#include <signal.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -42,6 +43,8 @@ void WriteFileAtomic(const fs::path& path, std::string_view bytes) {
 }
 
 std::string ReadFile(const fs::path& path) {
+  std::error_code ec;
+  MJNAV_CHECK(!fs::is_directory(path, ec), path.string() << ": is a folder, expected a file");
   std::ifstream in(path, std::ios::binary);
   MJNAV_CHECK(in.good(), path.string() << ": cannot open: " << std::strerror(errno));
   std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -56,6 +59,24 @@ void EnsureWritableDir(const fs::path& dir, const std::string& what) {
   MJNAV_CHECK(fs::is_directory(dir), what << " " << dir.string() << ": not a directory");
   MJNAV_CHECK(::access(dir.c_str(), W_OK | X_OK) == 0,
               what << " " << dir.string() << ": not writable: " << std::strerror(errno));
+}
+
+OutputDir::OutputDir(fs::path dir, const std::string& what) : dir_(std::move(dir)) {
+  std::error_code ec;
+  for (fs::path p = fs::absolute(dir_, ec); !p.empty() && !fs::exists(p, ec); p = p.parent_path()) {
+    created_.insert(created_.begin(), p);
+    if (p == p.parent_path()) break;
+  }
+  EnsureWritableDir(dir_, what);
+}
+
+OutputDir::~OutputDir() {
+  if (keep_) return;
+  std::error_code ec;
+  for (auto it = created_.rbegin(); it != created_.rend(); ++it) {
+    if (!fs::is_directory(*it, ec) || !fs::is_empty(*it, ec)) break;
+    fs::remove(*it, ec);
+  }
 }
 
 StagingDir::StagingDir(fs::path final_path) : final_(std::move(final_path)) {
@@ -114,12 +135,36 @@ void StagingFile::Commit() {
 int RemoveStaleStaging(const fs::path& dir) {
   int removed = 0;
   std::error_code ec;
+  const std::string marker = ".partial.tmp-";
   for (const auto& entry : fs::directory_iterator(dir, ec)) {
-    if (entry.path().filename().string().find(".partial.tmp-") == std::string::npos) continue;
+    const std::string name = entry.path().filename().string();
+    size_t at = name.rfind(marker);
+    if (at == std::string::npos) continue;
+    const std::string digits = name.substr(at + marker.size());
+    if (digits.empty() || digits.size() > 9 ||
+        digits.find_first_not_of("0123456789") != std::string::npos)
+      continue;  // not a name we write
+    const pid_t pid = pid_t(std::stol(digits));
+    // kill(pid, 0) probes without signalling: ESRCH means no such process.
+    const bool alive = pid != ::getpid() && (::kill(pid, 0) == 0 || errno == EPERM);
+    if (alive) continue;
     fs::remove_all(entry.path(), ec);
     ++removed;
   }
   return removed;
+}
+
+bool IsSameOrInside(const fs::path& path, const fs::path& dir) {
+  std::error_code ec;
+  const fs::path p = fs::weakly_canonical(path, ec);
+  const fs::path d = fs::weakly_canonical(dir, ec);
+  if (ec) return false;
+  auto pi = p.begin();
+  for (auto di = d.begin(); di != d.end(); ++di, ++pi) {
+    if (di->empty()) continue;  // a trailing separator
+    if (pi == p.end() || *pi != *di) return false;
+  }
+  return true;
 }
 
 }  // namespace mjnav

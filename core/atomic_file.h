@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace mjnav {
 
@@ -16,6 +17,26 @@ std::string ReadFile(const std::filesystem::path& path);
 /// Creates `dir` (and its parents) and checks that files can be written in it.
 /// `what` names the flag or field in the error, e.g. "--out".
 void EnsureWritableDir(const std::filesystem::path& dir, const std::string& what);
+
+/// An output folder (a command's --out): created with its parents when missing and checked
+/// writable. Destroyed without Keep() (the command failed), it removes again the folders it
+/// created, if they are still empty, so a refused input leaves the file system as it was.
+class OutputDir {
+ public:
+  OutputDir(std::filesystem::path dir, const std::string& what);
+  ~OutputDir();
+  OutputDir(const OutputDir&) = delete;
+  OutputDir& operator=(const OutputDir&) = delete;
+
+  const std::filesystem::path& path() const { return dir_; }
+  /// The job succeeded: keep the folder.
+  void Keep() { keep_ = true; }
+
+ private:
+  std::filesystem::path dir_;
+  std::vector<std::filesystem::path> created_;  ///< deepest last
+  bool keep_ = false;
+};
 
 /// A folder built under a temporary name beside its final place and renamed into place by
 /// Commit(); destroyed without Commit() it is removed, so an interrupted job leaves nothing
@@ -58,8 +79,11 @@ class StagingFile {
   bool committed_ = false;
 };
 
-/// Removes what interrupted runs left in `dir`: staging files and folders (never complete).
-/// Returns how many were removed.
+/// Removes what interrupted runs left in `dir`: staging files and folders (never complete)
+/// whose writer process is no longer alive (or is this process). Returns how many were removed.
 int RemoveStaleStaging(const std::filesystem::path& dir);
+
+/// True when `path` is `dir` or lies inside it (after resolving links and "..").
+bool IsSameOrInside(const std::filesystem::path& path, const std::filesystem::path& dir);
 
 }  // namespace mjnav

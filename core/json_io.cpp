@@ -1,19 +1,34 @@
 #include "core/json_io.h"
 
 #include <cmath>
+#include <sstream>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
 
 namespace mjnav {
 
-Json ReadJsonFile(const std::filesystem::path& path) {
-  std::string text = ReadFile(path);
+Json ParseJson(const std::string& text, const std::string& source) {
+  // The callback sees the depth of every value before it is built, so deep input stops at once.
+  auto limit_depth = [&](int depth, Json::parse_event_t, Json&) {
+    MJNAV_CHECK(depth <= kMaxJsonDepth,
+                source << ": nested deeper than " << kMaxJsonDepth << " levels");
+    return true;
+  };
   try {
-    return Json::parse(text);
+    return Json::parse(text, limit_depth);
   } catch (const Json::parse_error& e) {
-    MJNAV_FAIL(path.string() << ": not valid JSON at byte " << e.byte);
+    MJNAV_FAIL(source << ": not valid JSON at byte " << e.byte);
+  } catch (const Json::out_of_range& e) {
+    // nlohmann's 406: a number that does not fit a double (1e400).
+    MJNAV_FAIL(source << ": not valid JSON: a number is out of range");
+  } catch (const Json::exception& e) {
+    MJNAV_FAIL(source << ": not valid JSON (" << e.what() << ")");
   }
+}
+
+Json ReadJsonFile(const std::filesystem::path& path) {
+  return ParseJson(ReadFile(path), path.string());
 }
 
 void WriteJsonFile(const std::filesystem::path& path, const Json& j) {
@@ -70,9 +85,39 @@ double JsonField::NonNegativeNumber() const {
   return v;
 }
 
-int JsonField::Int() const {
+double JsonField::NumberIn(double min, double max) const {
+  double v = Number();
+  if (v < min || v > max) {
+    std::ostringstream range;
+    range << "must be in [" << min << ", " << max << "], got " << value_.dump();
+    Fail(range.str());
+  }
+  return v;
+}
+
+int JsonField::Int(int64_t min, int64_t max) const {
   if (!value_.is_number_integer()) Fail("must be an integer");
-  return value_.get<int>();
+  // Compared in 64 bits before narrowing, so 2^32 + 3 is refused instead of read as 3.
+  bool in_range = false;
+  if (value_.is_number_unsigned()) {
+    uint64_t v = value_.get<uint64_t>();
+    in_range = v <= static_cast<uint64_t>(INT64_MAX) && static_cast<int64_t>(v) >= min &&
+               static_cast<int64_t>(v) <= max;
+  } else {
+    int64_t v = value_.get<int64_t>();
+    in_range = v >= min && v <= max;
+  }
+  if (!in_range) {
+    Fail("must be an integer in [" + std::to_string(min) + ", " + std::to_string(max) + "], got " +
+         value_.dump());
+  }
+  return static_cast<int>(value_.get<int64_t>());
+}
+
+uint64_t JsonField::UInt64() const {
+  if (!value_.is_number_integer()) Fail("must be an integer");
+  if (!value_.is_number_unsigned()) Fail("must not be negative, got " + value_.dump());
+  return value_.get<uint64_t>();
 }
 
 std::string JsonField::String() const {

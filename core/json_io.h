@@ -2,6 +2,7 @@
 // Reading JSON files with errors that name the file and the field, and writing them
 // deterministically.
 
+#include <cstdint>
 #include <filesystem>
 #include <initializer_list>
 #include <string>
@@ -11,6 +12,14 @@
 namespace mjnav {
 
 using Json = nlohmann::json;
+
+/// Deepest nesting of arrays and objects a JSON input may have (deeper input is refused
+/// before anything recursive, such as printing or comparing it, can exhaust the stack).
+constexpr int kMaxJsonDepth = 64;
+
+/// Parses JSON text from `source` (a file name for messages); a syntax error, a number out of
+/// range or nesting deeper than kMaxJsonDepth fails naming `source`.
+Json ParseJson(const std::string& text, const std::string& source);
 
 /// Parses a JSON file; a syntax error names the file and the byte offset.
 Json ReadJsonFile(const std::filesystem::path& path);
@@ -35,7 +44,12 @@ class JsonField {
   double Number() const;
   double PositiveNumber() const;
   double NonNegativeNumber() const;
-  int Int() const;
+  /// A finite number in [min, max]; the range is named when it fails.
+  double NumberIn(double min, double max) const;
+  /// An integer in [min, max] (the default: any 32-bit int); the range is named when it fails.
+  int Int(int64_t min = INT32_MIN, int64_t max = INT32_MAX) const;
+  /// A non-negative integer that fits 64 bits (seeds, hashes).
+  uint64_t UInt64() const;
   std::string String() const;
   bool Bool() const;
   const Json& raw() const { return value_; }

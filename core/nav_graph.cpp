@@ -5,6 +5,7 @@
 #include <deque>
 
 #include "core/error.h"
+#include "core/limits.h"
 
 namespace mjnav {
 namespace {
@@ -94,8 +95,15 @@ NavGraph::NavGraph(GridParams params, Eigen::Vector2d origin, std::vector<Node> 
     max_i = std::max(max_i, n.i);
     max_j = std::max(max_j, n.j);
   }
-  span_i_ = max_i - min_i_ + 1;
-  span_j_ = max_j - min_j_ + 1;
+  // In 64 bits: indices from a file may span INT_MIN..INT_MAX.
+  const int64_t span_i = int64_t(max_i) - min_i_ + 1, span_j = int64_t(max_j) - min_j_ + 1;
+  MJNAV_CHECK(span_i <= kMaxLatticePoints && span_j <= kMaxLatticePoints &&
+                  span_i * span_j <= kMaxLatticePoints,
+              "navigation graph: the nodes span " << span_i << " x " << span_j
+                                                  << " lattice points, more than the limit of "
+                                                  << kMaxLatticePoints);
+  span_i_ = int(span_i);
+  span_j_ = int(span_j);
   node_index_.assign(static_cast<size_t>(span_i_) * span_j_, -1);
   for (int k = 0; k < num_nodes(); ++k) {
     int& slot = node_index_[(nodes_[k].j - min_j_) * span_i_ + (nodes_[k].i - min_i_)];
@@ -111,9 +119,9 @@ Eigen::Vector2d NavGraph::NodePosition(int node) const {
 }
 
 int NavGraph::FindNode(int i, int j) const {
-  int di = i - min_i_, dj = j - min_j_;
+  int64_t di = int64_t(i) - min_i_, dj = int64_t(j) - min_j_;
   if (di < 0 || dj < 0 || di >= span_i_ || dj >= span_j_) return -1;
-  return node_index_[dj * span_i_ + di];
+  return node_index_[size_t(dj) * span_i_ + size_t(di)];
 }
 
 int NavGraph::Next(int state, int action) const {
@@ -152,6 +160,8 @@ NavGraph NavGraph::FromJson(const JsonField& field) {
     nodes[k].j = nodes_field[k][1].Int();
   }
   JsonField next_field = field["next"];
+  MJNAV_CHECK(int64_t(nodes.size()) * params.views <= INT32_MAX,
+              nodes_field.path() << ": too many nodes");
   size_t states = nodes.size() * params.views;
   if (next_field.Size() != states) {
     next_field.Fail("has " + std::to_string(next_field.Size()) + " rows, expected " +
@@ -174,7 +184,10 @@ NavGraph BuildLatticeGraph(const GridParams& params, const Eigen::Vector2d& orig
                            int nj, const std::vector<uint8_t>& node_free,
                            const std::function<bool(const Eigen::Vector2d&,
                                                     const Eigen::Vector2d&)>& segment_clear) {
-  MJNAV_CHECK(static_cast<int>(node_free.size()) == ni * nj, "lattice mask size mismatch");
+  MJNAV_CHECK(ni >= 0 && nj >= 0 && int64_t(ni) * nj <= kMaxLatticePoints,
+              "lattice of " << ni << " x " << nj << " points is beyond the limit of "
+                            << kMaxLatticePoints);
+  MJNAV_CHECK(node_free.size() == size_t(ni) * nj, "lattice mask size mismatch");
   const int views = params.views;
   auto point = [&](int i, int j) { return Eigen::Vector2d(origin + params.cell * Eigen::Vector2d(i, j)); };
   auto is_free = [&](int i, int j) {

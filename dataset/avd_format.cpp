@@ -13,6 +13,8 @@
 #include "core/error.h"
 #include "core/hash.h"
 #include "core/json_io.h"
+#include "core/limits.h"
+#include "core/path_name.h"
 #include "dataset/image_io.h"
 #include "dataset/mat_file.h"
 
@@ -131,7 +133,11 @@ Dataset ImportAvd(const fs::path& dir, int width) {
   JsonField root(ann, ann_file.string());
   MJNAV_CHECK(ann.is_object() && !ann.empty(), ann_file.string() << ": expected an object of images");
   std::vector<std::string> names;
-  for (auto it = ann.begin(); it != ann.end(); ++it) names.push_back(it.key());
+  for (auto it = ann.begin(); it != ann.end(); ++it) {
+    // Image names become file names under jpg_rgb/ and high_res_depth/.
+    CheckFileName(it.key(), ann_file.string() + ": image name");
+    names.push_back(it.key());
+  }
   std::sort(names.begin(), names.end());
   std::map<std::string, int> index;
   for (size_t i = 0; i < names.size(); ++i) index[names[i]] = int(i);
@@ -166,7 +172,10 @@ Dataset ImportAvd(const fs::path& dir, int width) {
     MJNAV_CHECK(m.HasField("image_structs", field),
                 mat_file.string() << ": image_structs has no field '" << field << "'");
   const bool clusters = m.HasField("image_structs", "cluster_id");
-  const double to_metres = m.Scalar("scale", 1000.0) / 1000.0;
+  const double scale = m.Scalar("scale", 1000.0);
+  MJNAV_CHECK(std::isfinite(scale) && scale > 0,
+              mat_file.string() << ": scale: must be a positive finite number, got " << scale);
+  const double to_metres = scale / 1000.0;
   std::vector<int> found(s, -1);
   for (size_t e = 0; e < count; ++e) {
     std::string name = m.Text("image_structs", "image_name", e);
@@ -185,6 +194,14 @@ Dataset ImportAvd(const fs::path& dir, int width) {
     auto dir3 = m.Numbers("image_structs", "direction", found[i]);
     MJNAV_CHECK(w.size() == 3 && dir3.size() == 3,
                 mat_file.string() << ": image_structs(" << found[i] + 1 << "): world_pos and direction must be 3 x 1");
+    for (double v : w)
+      MJNAV_CHECK(std::isfinite(v), mat_file.string() << ": image_structs(" << found[i] + 1
+                                                     << ").world_pos: must be finite");
+    for (double v : dir3)
+      MJNAV_CHECK(std::isfinite(v), mat_file.string() << ": image_structs(" << found[i] + 1
+                                                     << ").direction: must be finite");
+    MJNAV_CHECK(dir3[0] != 0 || dir3[1] != 0 || dir3[2] != 0,
+                mat_file.string() << ": image_structs(" << found[i] + 1 << ").direction: is zero");
     Eigen::Vector3d p = FromAvd({w[0], w[1], w[2]});
     d.position[i] = to_metres == 1.0 ? p : Eigen::Vector3d(p * to_metres);
     Eigen::Vector3d f = FromAvd({dir3[0], dir3[1], dir3[2]});
@@ -195,7 +212,10 @@ Dataset ImportAvd(const fs::path& dir, int width) {
     int node;
     if (clusters) {
       auto c = m.Numbers("image_structs", "cluster_id", found[i]);
-      MJNAV_CHECK(c.size() == 1, mat_file.string() << ": image_structs(" << found[i] + 1 << ").cluster_id is not a number");
+      MJNAV_CHECK(c.size() == 1 && std::isfinite(c[0]) && c[0] == std::floor(c[0]) &&
+                      std::abs(c[0]) < 1e9,
+                  mat_file.string() << ": image_structs(" << found[i] + 1
+                                    << ").cluster_id: must be one integer");
       auto [it, fresh] = node_of_cluster.emplace(int(c[0]), int(d.node_position.size()));
       node = it->second;
       if (fresh) d.node_position.emplace_back(d.position[i].x(), d.position[i].y());
@@ -224,19 +244,27 @@ Dataset ImportAvd(const fs::path& dir, int width) {
   for (int i = 0; i < s; ++i) {
     fs::path jpg = dir / "jpg_rgb" / (names[i] + ".jpg"), png = dir / "jpg_rgb" / (names[i] + ".png");
     fs::path dpng = dir / "high_res_depth" / (DepthName(names[i]) + ".png");
+    // Every image of a scan has one size: the boxes and the stored views are scaled by it.
+    auto same_size = [&](const fs::path& file, int w, int h) {
+      if (src_w == 0) src_w = w, src_h = h;
+      MJNAV_CHECK(w == src_w && h == src_h, file.string() << ": image is " << w << " x " << h
+                                                          << " px, the scan's others " << src_w
+                                                          << " x " << src_h);
+    };
     if (fs::exists(jpg) || fs::exists(png)) {
       rgb[i] = ReadRgb(fs::exists(jpg) ? jpg : png);
       any_rgb = true;
-      src_w = rgb[i].width;
-      src_h = rgb[i].height;
+      same_size(fs::exists(jpg) ? jpg : png, rgb[i].width, rgb[i].height);
     }
     if (fs::exists(dpng)) {
       depth[i] = ReadGray16(dpng);
       any_depth = true;
-      src_w = depth[i].width;
-      src_h = depth[i].height;
+      same_size(dpng, depth[i].width, depth[i].height);
     }
   }
+  MJNAV_CHECK(src_w == 0 || (src_h * 4 >= src_w && src_w * 4 >= src_h),
+              dir.string() << ": images are " << src_w << " x " << src_h
+                           << " px; width and height must be within a factor 4 of each other");
   d.modalities = {any_rgb, any_depth, false};
   if (any_rgb || any_depth) {
     d.width = width;
@@ -286,8 +314,11 @@ Dataset ImportAvd(const fs::path& dir, int width) {
       if (box.Size() < 5) box.Fail("expected [xmin, ymin, xmax, ymax, instance_id, difficulty]");
       VisibilityRecord r;
       r.state = i;
-      r.object = box[4].Int();
-      std::array<int, 4> px = {box[0].Int(), box[1].Int(), box[2].Int(), box[3].Int()};
+      r.object = box[4].Int(0, INT32_MAX);
+      // Pixel coordinates of images at most kMaxImageSide wide: the area cannot overflow.
+      std::array<int, 4> px = {box[0].Int(0, kMaxImageSide), box[1].Int(0, kMaxImageSide),
+                               box[2].Int(0, kMaxImageSide), box[3].Int(0, kMaxImageSide)};
+      if (px[2] < px[0] || px[3] < px[1]) box.Fail("xmax < xmin or ymax < ymin");
       r.box = {int(px[0] * sx), int(px[1] * sy), int(px[2] * sx), int(px[3] * sy)};
       double area = double(px[2] - px[0] + 1) * (px[3] - px[1] + 1);
       r.fraction = src_w > 0 ? float(area / (double(src_w) * src_h)) : 0.0f;

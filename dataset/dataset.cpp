@@ -1,8 +1,10 @@
 #include "dataset/dataset.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "core/error.h"
+#include "core/path_name.h"
 
 namespace mjnav::dataset {
 
@@ -18,7 +20,19 @@ void Dataset::Validate(const std::string& where) const {
   same(next.size(), "graph/next");
   same(has_view.size(), "states/has_view");
   MJNAV_CHECK(s > 0, where << ": states/position: no states");
+  // The scene name becomes a file or folder name in exports and imports.
+  CheckFileName(scene, where + ": attribute 'scene'");
+  MJNAV_CHECK(grid.views >= 1 && grid.views <= 360,
+              where << ": views: " << grid.views << " is not in [1, 360]");
+  for (double v : {grid.cell, grid.fov_deg, grid.camera_height, grid.agent_radius,
+                   grid.agent_height, grid.step_height, lattice_origin.x(), lattice_origin.y()})
+    MJNAV_CHECK(std::isfinite(v), where << ": a grid parameter is not finite");
   for (size_t i = 0; i < s; ++i) {
+    MJNAV_CHECK(position[i].allFinite() && position[i].cwiseAbs().maxCoeff() <= 1e6,
+                where << ": states/position[" << i << "]: must be finite, within 1e6 m");
+    MJNAV_CHECK(std::isfinite(heading_deg[i]) && heading_deg[i] >= 0 && heading_deg[i] < 360,
+                where << ": states/heading[" << i << "]: " << heading_deg[i]
+                      << " is not in [0, 360) degrees");
     MJNAV_CHECK(node[i] >= 0 && node[i] < num_nodes(),
                 where << ": states/node[" << i << "]: " << node[i] << " is not a node (0.."
                       << num_nodes() - 1 << ")");
@@ -31,6 +45,9 @@ void Dataset::Validate(const std::string& where) const {
   MJNAV_CHECK(node_lattice.empty() || node_lattice.size() == node_position.size(),
               where << ": nodes/lattice has " << node_lattice.size() << " entries, expected "
                     << node_position.size());
+  for (size_t i = 0; i < node_position.size(); ++i)
+    MJNAV_CHECK(node_position[i].allFinite(),
+                where << ": nodes/position[" << i << "]: must be finite");
   for (size_t i = 0; i < visibility.size(); ++i) {
     MJNAV_CHECK(visibility[i].state >= 0 && visibility[i].state < int(s),
                 where << ": visibility/state[" << i << "]: " << visibility[i].state

@@ -1,5 +1,7 @@
 #include "dataset/h5_util.h"
 
+#include <cmath>
+#include <type_traits>
 
 #include "core/error.h"
 
@@ -143,6 +145,36 @@ void SetAttribute(H5::H5Object& where, const std::string& name, const std::vecto
   a.write(H5::PredType::NATIVE_DOUBLE, v.data());
 }
 
+template <typename T>
+void Reader::CheckStoredType(const H5::DataSet& set, const std::string& name) const {
+  H5T_class_t stored = H5T_NO_CLASS;
+  try {
+    stored = set.getTypeClass();
+  } catch (const H5::Exception&) {
+    MJNAV_FAIL(where_ << ": dataset '" << name << "' has an unreadable type (damaged file)");
+  }
+  // HDF5 converts floats to integers by truncation: 2.7 in graph/next would silently become 2.
+  if (std::is_integral_v<T>) {
+    MJNAV_CHECK(stored == H5T_INTEGER,
+                where_ << ": dataset '" << name << "' must hold integers");
+  } else {
+    MJNAV_CHECK(stored == H5T_INTEGER || stored == H5T_FLOAT,
+                where_ << ": dataset '" << name << "' must hold numbers");
+  }
+}
+
+hsize_t Reader::CheckedCount(const std::vector<hsize_t>& dims, size_t element_bytes,
+                             const std::string& name) const {
+  hsize_t total = 1;
+  for (hsize_t d : dims) {
+    MJNAV_CHECK(d == 0 || total <= kMaxArrayBytes / element_bytes / d,
+                where_ << ": dataset '" << name << "' claims more than "
+                       << (kMaxArrayBytes >> 30) << " GiB");
+    total *= d;
+  }
+  return total;
+}
+
 Reader::Reader(const std::filesystem::path& path) : where_(path.string()), file_(OpenFile(path)) {}
 
 bool Reader::Has(const std::string& name) const {
@@ -192,8 +224,8 @@ std::vector<T> Reader::Array(const std::string& name, const std::vector<hsize_t>
   for (size_t i = 0; ok && i < dims.size(); ++i) ok = expected[i] == 0 || expected[i] == dims[i];
   MJNAV_CHECK(ok, where_ << ": dataset '" << name << "' has shape " << describe(dims)
                          << ", expected " << describe(expected));
-  hsize_t total = 1;
-  for (hsize_t d : dims) total *= d;
+  CheckStoredType<T>(set, name);
+  hsize_t total = CheckedCount(dims, sizeof(T), name);
   std::vector<T> out(total);
   try {
     if (total > 0) set.read(out.data(), TypeOf<T>());
@@ -213,11 +245,11 @@ std::vector<T> Reader::Rows(const std::string& name, hsize_t begin, hsize_t coun
   MJNAV_CHECK(!dims.empty() && begin + count <= dims[0],
               where_ << ": dataset '" << name << "': rows " << begin << ".." << begin + count
                      << " out of range");
+  CheckStoredType<T>(set, name);
   std::vector<hsize_t> start(dims.size(), 0), extent = dims;
   start[0] = begin;
   extent[0] = count;
-  hsize_t total = 1;
-  for (hsize_t d : extent) total *= d;
+  hsize_t total = CheckedCount(extent, sizeof(T), name);
   std::vector<T> out(total);
   if (total == 0) return out;
   space.selectHyperslab(H5S_SELECT_SET, extent.data(), start.data());
@@ -267,12 +299,18 @@ H5::Attribute Reader::OpenAttribute(const std::string& name) const {
 }
 
 std::string Reader::StringAttribute(const std::string& name) const {
-  H5::Attribute a = OpenAttribute(name);
-  MJNAV_CHECK(a.getTypeClass() == H5T_STRING,
-              where_ << ": attribute '" << name << "' is not a string");
-  std::string value;
-  a.read(a.getStrType(), value);
-  return value;
+  try {
+    H5::Attribute a = OpenAttribute(name);
+    // HDF5's read(type, std::string&) reads every element into one string's buffer: with a
+    // variable-length string array that writes several pointers into one.
+    MJNAV_CHECK(a.getTypeClass() == H5T_STRING && a.getSpace().getSimpleExtentNpoints() == 1,
+                where_ << ": attribute '" << name << "' is not one string");
+    std::string value;
+    a.read(a.getStrType(), value);
+    return value;
+  } catch (const H5::Exception&) {
+    MJNAV_FAIL(where_ << ": attribute '" << name << "' cannot be read (damaged file)");
+  }
 }
 
 double Reader::NumberAttribute(const std::string& name) const {
@@ -281,13 +319,36 @@ double Reader::NumberAttribute(const std::string& name) const {
   return v[0];
 }
 
+int Reader::IntAttribute(const std::string& name, int min, int max) const {
+  double v = NumberAttribute(name);
+  MJNAV_CHECK(v == std::floor(v) && v >= min && v <= max,
+              where_ << ": attribute '" << name << "' must be an integer in [" << min << ", "
+                     << max << "], got " << v);
+  return int(v);
+}
+
+hsize_t Reader::Length(const std::string& name) const {
+  std::vector<hsize_t> dims = Shape(name);
+  MJNAV_CHECK(!dims.empty(), where_ << ": dataset '" << name << "' is a scalar, expected rows");
+  return dims[0];
+}
+
 std::vector<double> Reader::NumbersAttribute(const std::string& name) const {
-  H5::Attribute a = OpenAttribute(name);
-  MJNAV_CHECK(a.getTypeClass() == H5T_INTEGER || a.getTypeClass() == H5T_FLOAT,
-              where_ << ": attribute '" << name << "' is not a number");
-  std::vector<double> v(a.getSpace().getSimpleExtentNpoints());
-  a.read(H5::PredType::NATIVE_DOUBLE, v.data());
-  return v;
+  try {
+    H5::Attribute a = OpenAttribute(name);
+    MJNAV_CHECK(a.getTypeClass() == H5T_INTEGER || a.getTypeClass() == H5T_FLOAT,
+                where_ << ": attribute '" << name << "' is not a number");
+    hssize_t points = a.getSpace().getSimpleExtentNpoints();
+    MJNAV_CHECK(points >= 0 && points <= 1'000'000,
+                where_ << ": attribute '" << name << "' has " << points << " values");
+    std::vector<double> v(points);
+    if (points > 0) a.read(H5::PredType::NATIVE_DOUBLE, v.data());
+    for (double x : v)
+      MJNAV_CHECK(std::isfinite(x), where_ << ": attribute '" << name << "' must be finite");
+    return v;
+  } catch (const H5::Exception&) {
+    MJNAV_FAIL(where_ << ": attribute '" << name << "' cannot be read (damaged file)");
+  }
 }
 
 #define MJNAV_H5_INSTANTIATE(T)                                                               \

@@ -12,6 +12,9 @@
 
 namespace mjnav::dataset::h5 {
 
+/// Largest array a reader allocates from what a file claims.
+constexpr hsize_t kMaxArrayBytes = hsize_t(8) << 30;
+
 template <typename T> const H5::PredType& TypeOf();
 
 /// Creates (truncates) `path` with object timestamps off, so equal content gives equal bytes.
@@ -59,11 +62,21 @@ class Reader {
   std::vector<std::string> Strings(const std::string& name, hsize_t expected) const;
   std::string StringAttribute(const std::string& name) const;
   double NumberAttribute(const std::string& name) const;
+  /// One integer in [min, max]; a fraction, NaN or out-of-range value fails naming it.
+  int IntAttribute(const std::string& name, int min, int max) const;
+  /// The first extent of a dataset (its number of rows); a scalar dataset fails.
+  hsize_t Length(const std::string& name) const;
   std::vector<double> NumbersAttribute(const std::string& name) const;
   bool HasAttribute(const std::string& name) const;
 
  private:
   H5::DataSet Open(const std::string& name) const;
+  /// Fails unless the stored type converts to T without losing more than float rounding.
+  template <typename T>
+  void CheckStoredType(const H5::DataSet& set, const std::string& name) const;
+  /// The product of `dims`, failing when the array would take more than kMaxArrayBytes.
+  hsize_t CheckedCount(const std::vector<hsize_t>& dims, size_t element_bytes,
+                       const std::string& name) const;
   H5::Attribute OpenAttribute(const std::string& name) const;
   std::string where_;
   H5::H5File file_;

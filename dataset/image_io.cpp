@@ -8,6 +8,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/limits.h"
 
 namespace mjnav::dataset {
 
@@ -15,6 +16,16 @@ namespace {
 
 void Append(void* context, void* data, int size) {
   static_cast<std::string*>(context)->append(static_cast<const char*>(data), size_t(size));
+}
+
+// Refuses an image whose header claims a size beyond kMaxImageSide, before decoding it.
+void CheckImageSize(const std::filesystem::path& path) {
+  int width = 0, height = 0, channels = 0;
+  MJNAV_CHECK(stbi_info(path.c_str(), &width, &height, &channels),
+              path.string() << ": cannot read image: " << stbi_failure_reason());
+  MJNAV_CHECK(width > 0 && height > 0 && width <= kMaxImageSide && height <= kMaxImageSide,
+              path.string() << ": image is " << width << " x " << height << " px; at most "
+                            << kMaxImageSide << " px a side are read");
 }
 
 }  // namespace
@@ -45,6 +56,7 @@ void WriteGray16Png(const std::filesystem::path& path, int width, int height,
 }
 
 Image8 ReadRgb(const std::filesystem::path& path) {
+  CheckImageSize(path);
   Image8 out;
   int channels = 0;
   unsigned char* p = stbi_load(path.c_str(), &out.width, &out.height, &channels, 3);
@@ -55,6 +67,7 @@ Image8 ReadRgb(const std::filesystem::path& path) {
 }
 
 Image16 ReadGray16(const std::filesystem::path& path) {
+  CheckImageSize(path);
   Image16 out;
   int channels = 0;
   stbi_us* p = stbi_load_16(path.c_str(), &out.width, &out.height, &channels, 1);

@@ -125,7 +125,10 @@ std::vector<double> MatReader::Numbers(const std::string& name, const std::strin
                                        size_t index) {
   MJNAV_CHECK(HasField(name, field), impl_->where << ": " << name << " has no field '" << field << "'");
   matvar_t* f = impl_->Field(name, field, index);
-  MJNAV_CHECK((f->class_type == MAT_C_DOUBLE && f->data != nullptr) || f->nbytes == 0,
+  // A complex matrix keeps its parts in a mat_complex_split_t: reading it as doubles overflows.
+  MJNAV_CHECK(f->isComplex == 0 && ((f->class_type == MAT_C_DOUBLE && f->data != nullptr &&
+                                     f->data_size == sizeof(double)) ||
+                                    f->nbytes == 0),
               impl_->where << ": " << name << "(" << index + 1 << ")." << field << " is not a real matrix");
   size_t n = f->data_size ? f->nbytes / f->data_size : 0;
   const double* p = static_cast<const double*>(f->data);
@@ -135,7 +138,7 @@ std::vector<double> MatReader::Numbers(const std::string& name, const std::strin
 std::string MatReader::Text(const std::string& name, const std::string& field, size_t index) {
   MJNAV_CHECK(HasField(name, field), impl_->where << ": " << name << " has no field '" << field << "'");
   matvar_t* f = impl_->Field(name, field, index);
-  MJNAV_CHECK(f->class_type == MAT_C_CHAR,
+  MJNAV_CHECK(f->class_type == MAT_C_CHAR && f->isComplex == 0,
               impl_->where << ": " << name << "(" << index + 1 << ")." << field << " is not text");
   std::string s;
   if (!f->data) return s;
@@ -151,8 +154,9 @@ std::string MatReader::Text(const std::string& name, const std::string& field, s
 double MatReader::Scalar(const std::string& name, double fallback) {
   matvar_t* v = impl_->Var(name);
   if (!v) return fallback;
-  MJNAV_CHECK(v->class_type == MAT_C_DOUBLE && v->nbytes == sizeof(double),
-              impl_->where << ": '" << name << "' is not a number");
+  MJNAV_CHECK(v->class_type == MAT_C_DOUBLE && v->isComplex == 0 && v->data != nullptr &&
+                  v->data_size == sizeof(double) && v->nbytes == sizeof(double),
+              impl_->where << ": '" << name << "' is not a real number");
   return *static_cast<const double*>(v->data);
 }
 

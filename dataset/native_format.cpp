@@ -4,6 +4,7 @@
 #include <optional>
 
 #include "core/error.h"
+#include "core/limits.h"
 #include "core/json_io.h"
 #include "dataset/h5_util.h"
 
@@ -130,7 +131,7 @@ Dataset ReadTables(const h5::Reader& r) {
   MJNAV_CHECK(r.HasAttribute("format") && r.StringAttribute("format") == kDatasetFormat,
               where << ": attribute 'format' is not '" << kDatasetFormat
                     << "' (not an mjnav dataset; THOR-h5 and other exports are not read back)");
-  int version = int(r.NumberAttribute("format_version"));
+  int version = r.IntAttribute("format_version", 0, 1000000);
   MJNAV_CHECK(version == kDatasetFormatVersion,
               where << ": attribute 'format_version': " << version << " (this mjnav reads "
                     << kDatasetFormatVersion << ")");
@@ -139,15 +140,15 @@ Dataset ReadTables(const h5::Reader& r) {
   d.scene_hash = r.StringAttribute("scene_hash");
   d.software_version = r.StringAttribute("software_version");
   d.source = r.StringAttribute("source");
-  d.grid.views = int(r.NumberAttribute("views"));
+  d.grid.views = r.IntAttribute("views", 1, 360);
   d.grid.cell = r.NumberAttribute("cell");
   d.grid.fov_deg = r.NumberAttribute("fov_deg");
   d.grid.camera_height = r.NumberAttribute("camera_height");
   d.grid.agent_radius = r.NumberAttribute("agent_radius");
   d.grid.agent_height = r.NumberAttribute("agent_height");
   d.grid.step_height = r.NumberAttribute("step_height");
-  d.width = int(r.NumberAttribute("width"));
-  d.height = int(r.NumberAttribute("height"));
+  d.width = r.IntAttribute("width", 0, kMaxImageSide);
+  d.height = r.IntAttribute("height", 0, kMaxImageSide);
   std::string modalities = r.StringAttribute("modalities");
   d.modalities = modalities.empty() ? Modalities{false, false, false}
                                     : Modalities::Parse(modalities, where + ": attribute 'modalities'");
@@ -157,7 +158,7 @@ Dataset ReadTables(const h5::Reader& r) {
   MJNAV_CHECK(origin.size() == 2, where << ": attribute 'lattice_origin' is not 2 numbers");
   d.lattice_origin = {origin[0], origin[1]};
 
-  const hsize_t s = r.Shape("states/position").at(0);
+  const hsize_t s = r.Length("states/position");
   auto pos = r.Array<double>("states/position", {s, 3});
   for (hsize_t i = 0; i < s; ++i) d.position.emplace_back(pos[3 * i], pos[3 * i + 1], pos[3 * i + 2]);
   d.heading_deg = r.Array<double>("states/heading", {s});
@@ -172,7 +173,7 @@ Dataset ReadTables(const h5::Reader& r) {
     d.next.push_back(t);
   }
 
-  const hsize_t n = r.Shape("nodes/position").at(0);
+  const hsize_t n = r.Length("nodes/position");
   auto npos = r.Array<double>("nodes/position", {n, 2});
   for (hsize_t i = 0; i < n; ++i) d.node_position.emplace_back(npos[2 * i], npos[2 * i + 1]);
   if (r.Has("nodes/lattice")) {
@@ -180,7 +181,7 @@ Dataset ReadTables(const h5::Reader& r) {
     for (hsize_t i = 0; i < n; ++i) d.node_lattice.push_back({ij[2 * i], ij[2 * i + 1]});
   }
 
-  const hsize_t o = r.Shape("objects/id").at(0);
+  const hsize_t o = r.Length("objects/id");
   auto id = r.Array<int32_t>("objects/id", {o});
   auto category = r.Strings("objects/category", o);
   auto name = r.Strings("objects/name", o);
@@ -204,7 +205,7 @@ Dataset ReadTables(const h5::Reader& r) {
     d.objects.push_back(x);
   }
 
-  const hsize_t v = r.Shape("visibility/state").at(0);
+  const hsize_t v = r.Length("visibility/state");
   auto vstate = r.Array<int32_t>("visibility/state", {v});
   auto vobject = r.Array<int32_t>("visibility/object", {v});
   auto vfraction = r.Array<float>("visibility/fraction", {v});

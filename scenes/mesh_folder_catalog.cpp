@@ -3,6 +3,7 @@
 #include "core/error.h"
 #include "core/json_io.h"
 #include "scenes/catalog.h"
+#include "core/limits.h"
 #include "scenes/category.h"
 #include "scenes/mesh_import.h"
 #include "scenes/zip_archive.h"
@@ -38,14 +39,15 @@ class MeshFolderCatalog : public Catalog {
       if (!IsCategory(e.category)) m["category"].Fail("unknown category '" + e.category + "'");
       JsonField size = m["size"];
       if (size.Size() != 3) size.Fail("must be [width, depth, height] in metres");
-      e.size = Eigen::Vector3d(size[0].PositiveNumber(), size[1].PositiveNumber(),
-                               size[2].PositiveNumber());
+      e.size = Eigen::Vector3d(size[0].NumberIn(1e-3, kMaxModelSize),
+                               size[1].NumberIn(1e-3, kMaxModelSize),
+                               size[2].NumberIn(1e-3, kMaxModelSize));
       if (m.Has("up")) {
         std::string up = m["up"].String();
         if (up != "y" && up != "z") m["up"].Fail("must be \"y\" or \"z\"");
         e.y_up = up == "y";
       }
-      e.elevation = m.Has("elevation") ? m["elevation"].NonNegativeNumber() : 0.0;
+      e.elevation = m.Has("elevation") ? m["elevation"].NumberIn(0, kMaxModelSize) : 0.0;
       e.creator = m.Has("creator") ? m["creator"].String() : "";
       e.license = m.Has("license") ? m["license"].String() : "";
       e.source = (folder / e.model).string();

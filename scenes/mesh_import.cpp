@@ -1,9 +1,12 @@
 #include "scenes/mesh_import.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
+#include <fstream>
 #include <map>
 #include <memory>
+#include <sstream>
 
 #include <assimp/IOStream.hpp>
 #include <assimp/IOSystem.hpp>
@@ -14,6 +17,7 @@
 #include <meshoptimizer.h>
 
 #include "core/error.h"
+#include "core/limits.h"
 #include "scenes/zip_archive.h"
 
 namespace mjnav::scenes {
@@ -107,7 +111,12 @@ Mesh ConvertScene(const aiScene* scene, const std::string& name, const MeshLimit
     }
     uint32_t base = static_cast<uint32_t>(part.vertices.size());
     for (unsigned v = 0; v < mesh->mNumVertices; ++v)
-      part.vertices.emplace_back(mesh->mVertices[v].x, mesh->mVertices[v].y, mesh->mVertices[v].z);
+    {
+      const aiVector3D& p = mesh->mVertices[v];
+      MJNAV_CHECK(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z),
+                  name << ": vertex " << v << " is not finite");
+      part.vertices.emplace_back(p.x, p.y, p.z);
+    }
     for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
       const aiFace& face = mesh->mFaces[f];
       if (face.mNumIndices != 3) continue;
@@ -138,6 +147,28 @@ Mesh ReadWithAssimp(Assimp::Importer& importer, const std::string& path, const s
   return ConvertScene(scene, name, limits);
 }
 
+// assimp's PLY reader sizes its buffers from the header's element counts and then loops over
+// them: a 200-byte file claiming 1e9 vertices runs for minutes. Each element takes at least one
+// byte of the file, so counts beyond the file's size (or kMaxMeshVertices) are refused first.
+void CheckPlyHeader(const std::filesystem::path& path, uintmax_t file_bytes) {
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  if (!std::getline(in, line) || line.rfind("ply", 0) != 0) return;
+  for (int lines = 0; std::getline(in, line) && lines < 10000; ++lines) {
+    if (line.rfind("end_header", 0) == 0) return;
+    std::istringstream words(line);
+    std::string keyword, element;
+    double count = 0;
+    if (!(words >> keyword) || keyword != "element") continue;
+    MJNAV_CHECK(words >> element >> count && count >= 0,
+                path.string() << ": PLY header: '" << line.substr(0, 60) << "' has no element count");
+    MJNAV_CHECK(count <= double(kMaxMeshVertices) && count <= double(file_bytes),
+                path.string() << ": PLY header: element " << element << " claims " << count
+                              << " entries, more than the file's " << file_bytes
+                              << " bytes can hold (or the limit of " << kMaxMeshVertices << ")");
+  }
+}
+
 }  // namespace
 
 Mesh LoadMeshFile(const std::filesystem::path& path, const MeshLimits& limits) {
@@ -147,6 +178,7 @@ Mesh LoadMeshFile(const std::filesystem::path& path, const MeshLimits& limits) {
   MJNAV_CHECK(size <= limits.max_file_bytes, path.string() << ": " << size
                                                        << " bytes, over the limit of "
                                                        << limits.max_file_bytes);
+  CheckPlyHeader(path, size);
   Assimp::Importer importer;
   return ReadWithAssimp(importer, path.string(), path.string(), limits);
 }

@@ -1,8 +1,10 @@
 #include "scenes/nav_grid.h"
 
 #include <cmath>
+#include <optional>
 
 #include "core/error.h"
+#include "core/limits.h"
 #include "scenes/mujoco_model.h"
 #include "scenes/obstacle_field.h"
 
@@ -20,14 +22,21 @@ NavGraph ComputeNavGraph(const mjModel* model, const GridParams& params,
                          const std::string& scene_name) {
   params.Validate();
   DataPtr data = MakeData(model);
-  ObstacleField field(model, data.get(), params.step_height, params.agent_height, params.cell,
-                      params.agent_radius);
+  std::optional<ObstacleField> built;
+  try {
+    built.emplace(model, data.get(), params.step_height, params.agent_height, params.cell,
+                  params.agent_radius);
+  } catch (const Error& e) {
+    MJNAV_FAIL(scene_name << ": " << e.what());
+  }
+  const ObstacleField& field = *built;
   const double cell = params.cell;
   const LatticeFrame frame = LatticeOver(field.bounds(), cell);
   const Eigen::Vector2d origin = frame.origin;
   const int ni = frame.ni, nj = frame.nj;
-  MJNAV_CHECK(static_cast<long long>(ni) * nj <= 50'000'000LL,
-              scene_name << ": scene is too large for a grid of " << cell << " m");
+  MJNAV_CHECK(static_cast<long long>(ni) * nj <= kMaxLatticePoints,
+              scene_name << ": scene is too large for a grid of " << cell << " m (" << ni << " x "
+                         << nj << " lattice points, the limit is " << kMaxLatticePoints << ")");
 
   std::vector<uint8_t> free(static_cast<size_t>(ni) * nj, 0);
   const mjtNum down[3] = {0, 0, -1};

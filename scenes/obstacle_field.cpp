@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "core/limits.h"
 
 namespace mjnav::scenes {
 namespace {
@@ -147,6 +148,16 @@ ObstacleField::ObstacleField(const mjModel* m, const mjData* d, double z_lo, dou
     }
   }
   MJNAV_CHECK(any, "scene has no geometry to navigate in");
+  // Checked before the lattice and the buckets are sized from the extent.
+  MJNAV_CHECK(std::isfinite(bounds_.width()) && std::isfinite(bounds_.depth()) &&
+                  bounds_.width() <= kMaxSceneExtent && bounds_.depth() <= kMaxSceneExtent,
+              "scene geometry spans " << bounds_.width() << " x " << bounds_.depth()
+                                      << " m; at most " << kMaxSceneExtent << " m a side are gridded");
+  const double cells = (bounds_.width() / bucket_ + 3) * (bounds_.depth() / bucket_ + 3);
+  MJNAV_CHECK(cells <= double(kMaxLatticePoints),
+              "scene geometry spans " << bounds_.width() << " x " << bounds_.depth() << " m: more than "
+                                      << kMaxLatticePoints << " lattice points at a " << bucket_
+                                      << " m cell");
   // Spatial hash: each polygon goes into every bucket its bounds, grown by reach, overlap.
   origin_ = Vec2(bounds_.x0 - reach_ - bucket_, bounds_.y0 - reach_ - bucket_);
   nx_ = static_cast<int>(std::ceil((bounds_.width() + 2 * (reach_ + bucket_)) / bucket_)) + 1;

@@ -3,6 +3,8 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "core/limits.h"
+#include "core/path_name.h"
 #include "scenes/category.h"
 
 namespace mjnav::scenes {
@@ -23,17 +25,21 @@ Rgba ReadColor(const JsonField& f) {
 
 Eigen::Vector2d ReadVec2(const JsonField& f) {
   if (f.Size() != 2) f.Fail("must be [x, y]");
-  return {f[0].Number(), f[1].Number()};
+  return {f[0].NumberIn(-kMaxSceneExtent, kMaxSceneExtent),
+          f[1].NumberIn(-kMaxSceneExtent, kMaxSceneExtent)};
 }
 
 Eigen::Vector3d ReadVec3(const JsonField& f) {
   if (f.Size() != 3) f.Fail("must have 3 numbers");
-  return {f[0].Number(), f[1].Number(), f[2].Number()};
+  return {f[0].NumberIn(-kMaxSceneExtent, kMaxSceneExtent),
+          f[1].NumberIn(-kMaxSceneExtent, kMaxSceneExtent),
+          f[2].NumberIn(-kMaxSceneExtent, kMaxSceneExtent)};
 }
 
 Rect ReadRect(const JsonField& f) {
   if (f.Size() != 4) f.Fail("must be [x0, y0, x1, y1]");
-  Rect r{f[0].Number(), f[1].Number(), f[2].Number(), f[3].Number()};
+  const double e = kMaxSceneExtent / 2;  // so that a room is at most kMaxSceneExtent wide
+  Rect r{f[0].NumberIn(-e, e), f[1].NumberIn(-e, e), f[2].NumberIn(-e, e), f[3].NumberIn(-e, e)};
   if (!(r.x1 > r.x0 && r.y1 > r.y0)) f.Fail("must have x1 > x0 and y1 > y0");
   return r;
 }
@@ -147,17 +153,16 @@ SceneSpec SceneSpec::FromJson(const Json& doc, const std::string& file) {
   if (root["version"].Int() != 1) root["version"].Fail("unsupported version (this mjnav reads 1)");
   SceneSpec s;
   s.name = root["name"].String();
+  CheckFileName(s.name, file + ": name");
   s.kind = root["kind"].String();
   if (s.kind != "house" && s.kind != "imported" && !IsRoomType(s.kind))
     root["kind"].Fail("unknown kind '" + s.kind + "'");
-  if (!root["seed"].raw().is_number_unsigned() && !root["seed"].raw().is_number_integer())
-    root["seed"].Fail("must be a non-negative integer");
-  s.seed = root["seed"].raw().get<uint64_t>();
+  s.seed = root["seed"].UInt64();
   s.catalog = root["catalog"].String();
-  s.triangle_budget = root["triangle_budget"].Int();
-  if (s.triangle_budget < 12) root["triangle_budget"].Fail("must be at least 12");
+  s.triangle_budget = root["triangle_budget"].Int(12, 1000000);
   s.grid = GridParams::FromJson(root["grid"]);
   s.wall_height = root["wall_height"].PositiveNumber();
+  if (s.wall_height > 100) root["wall_height"].Fail("must be at most 100 m");
 
   JsonField rooms = root["rooms"];
   for (size_t k = 0; k < rooms.Size(); ++k) {
@@ -188,8 +193,8 @@ SceneSpec SceneSpec::FromJson(const Json& doc, const std::string& file) {
     w.a = ReadVec2(f["a"]);
     w.b = ReadVec2(f["b"]);
     if ((w.a - w.b).norm() < 1e-6) f["b"].Fail("wall has zero length");
-    w.thickness = f["thickness"].PositiveNumber();
-    w.height = f["height"].PositiveNumber();
+    w.thickness = f["thickness"].NumberIn(1e-3, kMaxModelSize);
+    w.height = f["height"].NumberIn(1e-3, kMaxModelSize);
     w.room = check_room(f["room"], true);
     w.color = ReadColor(f["color"]);
     s.walls.push_back(w);
@@ -201,8 +206,8 @@ SceneSpec SceneSpec::FromJson(const Json& doc, const std::string& file) {
     Door d;
     d.center = ReadVec2(f["center"]);
     d.along_x = f["along_x"].Bool();
-    d.width = f["width"].PositiveNumber();
-    d.height = f["height"].PositiveNumber();
+    d.width = f["width"].NumberIn(1e-3, kMaxModelSize);
+    d.height = f["height"].NumberIn(1e-3, kMaxModelSize);
     if (f["rooms"].Size() != 2) f["rooms"].Fail("must name 2 rooms");
     d.rooms[0] = check_room(f["rooms"][0], false);
     d.rooms[1] = check_room(f["rooms"][1], true);
@@ -223,11 +228,12 @@ SceneSpec SceneSpec::FromJson(const Json& doc, const std::string& file) {
     o.name = f["name"].String();
     o.room = check_room(f["room"], true);
     o.position = ReadVec3(f["position"]);
-    o.yaw_deg = f["yaw_deg"].Number();
+    o.yaw_deg = f["yaw_deg"].NumberIn(-3600, 3600);
     if (std::fabs(std::remainder(o.yaw_deg, 90.0)) > 1e-9) f["yaw_deg"].Fail("must be a multiple of 90");
     JsonField size = f["size"];
     if (size.Size() != 3) size.Fail("must be [width, depth, height]");
-    o.size = {size[0].PositiveNumber(), size[1].PositiveNumber(), size[2].PositiveNumber()};
+    o.size = {size[0].NumberIn(1e-3, kMaxModelSize), size[1].NumberIn(1e-3, kMaxModelSize),
+              size[2].NumberIn(1e-3, kMaxModelSize)};
     o.support = f["support"].Int();
     if (o.support < -1 || o.support >= static_cast<int>(k))
       f["support"].Fail("must be -1 or an earlier object's id");
@@ -242,8 +248,8 @@ SceneSpec SceneSpec::FromJson(const Json& doc, const std::string& file) {
     s.import.file = f["file"].String();
     s.import.up = f["up"].String();
     if (s.import.up != "y" && s.import.up != "z") f["up"].Fail("must be \"y\" or \"z\"");
-    s.import.scale = f["scale"].PositiveNumber();
-    s.import.floor_z = f["floor_z"].Number();
+    s.import.scale = f["scale"].NumberIn(1e-6, 1e6);
+    s.import.floor_z = f["floor_z"].NumberIn(-kMaxSceneExtent, kMaxSceneExtent);
   }
   return s;
 }

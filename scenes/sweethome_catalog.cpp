@@ -1,10 +1,12 @@
 // The Sweet Home 3D furniture catalog: .sh3f zip archives read in-process.
 
+#include <cmath>
 #include <cstdlib>
 #include <map>
 #include <sstream>
 
 #include "core/error.h"
+#include "core/limits.h"
 #include "scenes/catalog.h"
 #include "scenes/category.h"
 #include "scenes/java_properties.h"
@@ -15,6 +17,8 @@ namespace fs = std::filesystem;
 
 namespace mjnav::scenes {
 namespace {
+
+constexpr size_t kMaxNameLength = 200;
 
 constexpr const char* kPropertiesEntry = "PluginFurnitureCatalog.properties";
 
@@ -58,7 +62,8 @@ class SweetHomeCatalog : public Catalog {
       if (!v || v->empty()) return fallback;
       char* end = nullptr;
       double d = std::strtod(v->c_str(), &end);
-      MJNAV_CHECK(end && *end == '\0', file << ": " << key << ": '" << *v << "' is not a number");
+      MJNAV_CHECK(end && *end == '\0' && std::isfinite(d),
+                  file << ": " << key << ": '" << v->substr(0, 40) << "' is not a finite number");
       return d;
     };
     const std::string default_license = get("license") ? *get("license") : "";
@@ -67,6 +72,9 @@ class SweetHomeCatalog : public Catalog {
       if (!get("name" + k)) break;
       CatalogEntry e;
       e.name = *get("name" + k);
+      // Names are matched against the category patterns (std::regex recurses per character).
+      MJNAV_CHECK(e.name.size() <= kMaxNameLength,
+                  file << ": name" << k << ": longer than " << kMaxNameLength << " characters");
       e.id = get("id" + k) ? *get("id" + k) : fs::path(file).stem().string() + "#" + std::to_string(n);
       e.source_category = get("category" + k) ? *get("category" + k) : "";
       e.source = file;
@@ -76,18 +84,23 @@ class SweetHomeCatalog : public Catalog {
                                          << "' is not in the archive");
       for (const char* dim : {"width", "depth", "height"}) {
         double cm = number(dim + k, -1);
-        MJNAV_CHECK(cm > 0, file << ": " << dim << k << ": must be a positive size in cm");
+        MJNAV_CHECK(cm > 0 && cm <= kMaxModelSize * 100,
+                    file << ": " << dim << k << ": must be a size in (0, " << kMaxModelSize * 100
+                         << "] cm, got " << cm);
       }
       e.size = Eigen::Vector3d(number("width" + k, 0), number("depth" + k, 0),
                                number("height" + k, 0)) / 100.0;
       e.elevation = number("elevation" + k, 0) / 100.0;
+      MJNAV_CHECK(std::abs(e.elevation) <= kMaxModelSize,
+                  file << ": elevation" << k << ": beyond " << kMaxModelSize << " m");
       e.door_or_window = get("doorOrWindow" + k) && *get("doorOrWindow" + k) == "true";
       if (const std::string* rot = get("modelRotation" + k)) {
         std::istringstream in(*rot);
         for (int r = 0; r < 3; ++r)
           for (int c = 0; c < 3; ++c) {
-            MJNAV_CHECK(static_cast<bool>(in >> e.model_rotation(r, c)),
-                        file << ": modelRotation" << k << ": needs 9 numbers");
+            MJNAV_CHECK(static_cast<bool>(in >> e.model_rotation(r, c)) &&
+                            std::isfinite(e.model_rotation(r, c)),
+                        file << ": modelRotation" << k << ": needs 9 finite numbers");
           }
       }
       e.creator = get("creator" + k) ? *get("creator" + k) : "";

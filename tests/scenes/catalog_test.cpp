@@ -77,7 +77,7 @@ TEST_CASE("mesh folder manifests are checked field by field", "[scenes]") {
   write(R"({"models": [{"id": "crate", "file": "box.obj", "category": "Cabinet", "size": [0.8, -0.4, 0.9], "colour": 1}]})");
   REQUIRE_THROWS_WITH(OpenCatalog(dir.string()), m + ": models[0].colour: unknown field");
   write(R"({"models": [{"id": "crate", "file": "box.obj", "category": "Cabinet", "size": [0.8, -0.4, 0.9]}]})");
-  REQUIRE_THROWS_WITH(OpenCatalog(dir.string()), m + ": models[0].size[1]: must be positive, got -0.4");
+  REQUIRE_THROWS_WITH(OpenCatalog(dir.string()), m + ": models[0].size[1]: must be in [0.001, 100], got -0.4");
   write(R"({"models": [{"id": "crate", "file": "../box.obj", "category": "Cabinet", "size": [1, 1, 1]}]})");
   REQUIRE_THROWS_WITH(OpenCatalog(dir.string()), Catch::Contains("escapes the archive"));
   write(R"({"models": [{"id": "crate", "file": "/etc/passwd", "category": "Cabinet", "size": [1, 1, 1]}]})");

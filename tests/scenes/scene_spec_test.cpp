@@ -58,7 +58,7 @@ TEST_CASE("a scene.json with a bad field names the file and the field", "[scenes
   };
   Json bad = j;
   bad["objects"][0]["size"][1] = -1;
-  expect(bad, "scene.json: objects[0].size[1]: must be positive, got -1");
+  expect(bad, "scene.json: objects[0].size[1]: must be in [0.001, 100], got -1");
   bad = j;
   bad["objects"][0]["category"] = "Spaceship";
   expect(bad, "scene.json: objects[0].category: unknown category 'Spaceship'");

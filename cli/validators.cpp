@@ -1,0 +1,64 @@
+#include "cli/validators.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
+
+namespace mjnav::cli {
+namespace {
+
+// The whole string as a double, or false.
+bool ParseDouble(const std::string& text, double& value) {
+  if (text.empty()) return false;
+  char* end = nullptr;
+  errno = 0;
+  value = std::strtod(text.c_str(), &end);
+  return end == text.c_str() + text.size() && errno != ERANGE;
+}
+
+}  // namespace
+
+CLI::Validator FiniteRange(double min, double max) {
+  std::ostringstream description;
+  description << "FLOAT in [" << min << " - " << max << "]";
+  return CLI::Validator(
+      [min, max](std::string& text) -> std::string {
+        double v = 0;
+        if (!ParseDouble(text, v) || !std::isfinite(v)) return "'" + text + "' is not a finite number";
+        if (v < min || v > max) {
+          std::ostringstream out;
+          out << "Value " << text << " not in range [" << min << " - " << max << "]";
+          return out.str();
+        }
+        return "";
+      },
+      description.str());
+}
+
+CLI::Validator FinitePositive() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        double v = 0;
+        if (!ParseDouble(text, v) || !std::isfinite(v)) return "'" + text + "' is not a finite number";
+        if (!(v > 0)) return "Value " + text + " is not positive";
+        return "";
+      },
+      "POSITIVE");
+}
+
+CLI::Validator SeedNumber() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        bool digits = !text.empty() && text.size() <= 20;
+        for (char c : text) digits = digits && c >= '0' && c <= '9';
+        if (!digits) return "'" + text + "' is not a seed (an integer in [0, 2^64 - 1])";
+        errno = 0;
+        std::strtoull(text.c_str(), nullptr, 10);
+        if (errno == ERANGE) return "'" + text + "' is larger than 2^64 - 1";
+        return "";
+      },
+      "UINT64");
+}
+
+}  // namespace mjnav::cli

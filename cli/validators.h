@@ -1,0 +1,16 @@
+#pragma once
+// Flag checks shared by the subcommands, stricter than CLI11's own: CLI::Range lets "nan"
+// through (every comparison with NaN is false) and an unsigned option takes "-1" as 2^64 - 1.
+
+#include <CLI/CLI.hpp>
+
+namespace mjnav::cli {
+
+/// A real number in [min, max]; NaN and infinities are refused.
+CLI::Validator FiniteRange(double min, double max);
+/// A finite real number > 0.
+CLI::Validator FinitePositive();
+/// A seed: a decimal integer in [0, 2^64 - 1], no sign.
+CLI::Validator SeedNumber();
+
+}  // namespace mjnav::cli
