@@ -17,6 +17,17 @@ endif()
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
+# AddressSanitizer + UndefinedBehaviorSanitizer (docs/RELIABILITY.md): a second build folder
+# for the corpus and the core, scenes and dataset tests. Every finding stops the program.
+# vptr is off: LibTorch's and HDF5's classes cross shared-library boundaries without the
+# instrumented type info.
+option(MJNAV_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(MJNAV_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize=vptr -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize=vptr)
+endif()
+
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(nlohmann_json REQUIRED)
 find_package(mujoco REQUIRED)

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# mjnav's one entry point: ./run.sh build | test | demo
+# mjnav's one entry point: ./run.sh build | test | sanitize | demo
 # Works as root on a fresh Debian 12 machine: installs what is missing, then builds.
 set -euo pipefail
 cd "$(dirname "$0")"
@@ -46,6 +46,27 @@ run_tests() {
   build
   say "Running the tests (ctest)"
   ctest --test-dir build --output-on-failure -j "$JOBS"
+}
+
+# A second build with AddressSanitizer + UndefinedBehaviorSanitizer (build-asan/): the CLI under
+# the bad-input corpus, and the unit tests of core, scenes and dataset. Any finding fails.
+sanitize() {
+  install_packages
+  say "Configuring the sanitizer build (ASan + UBSan) in build-asan/"
+  cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMJNAV_SANITIZE=ON \
+    > build-asan.log 2>&1 || { cat build-asan.log; exit 1; }
+  say "Building mjnav and the core, scenes and dataset tests with $JOBS jobs"
+  cmake --build build-asan -j "$JOBS" --target mjnav core_tests scenes_tests dataset_tests
+  # Leaks are not checked: OSMesa and MuJoCo keep process-lifetime allocations.
+  export ASAN_OPTIONS=detect_leaks=0:abort_on_error=0:halt_on_error=1
+  export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+  export MJNAV_SOURCE_DIR="$PWD"
+  for t in core_tests scenes_tests dataset_tests; do
+    say "Sanitizer run: $t"
+    "build-asan/bin/$t"
+  done
+  say "Sanitizer run: the bad-input corpus"
+  /usr/bin/python3 tests/corpus/corpus.py build-asan/bin/mjnav build-asan/corpus
 }
 
 demo() {
@@ -96,11 +117,14 @@ demo() {
 case "${1:-}" in
   build) build ;;
   test) run_tests ;;
+  sanitize) sanitize ;;
   demo) demo ;;
   *)
-    echo "usage: ./run.sh build | test | demo" >&2
+    echo "usage: ./run.sh build | test | sanitize | demo" >&2
     echo "  build  install missing Debian packages (apt-get), configure and build (Release)" >&2
     echo "  test   build, then run every test through ctest" >&2
+    echo "  sanitize  build with ASan + UBSan (build-asan/), run the corpus and the core, scenes and" >&2
+    echo "         dataset tests under it" >&2
     echo "  demo   build, then run the default job (8 houses, maps, rendered datasets, a contact sheet," >&2
     echo "         a split, a trained cpu NeoNav, scores, curves, maps and a report into results/latest/)" >&2
     exit 2 ;;

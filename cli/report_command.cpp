@@ -18,8 +18,10 @@ struct ReportFlags {
 void RunReport(const ReportFlags& f) {
   std::vector<std::filesystem::path> dirs(f.dirs.begin(), f.dirs.end());
   const std::filesystem::path parent = std::filesystem::path(f.out).parent_path();
-  if (!parent.empty()) EnsureWritableDir(parent, "--out");
-  WriteFileAtomic(f.out, results::BuildReport(dirs, f.out));
+  const std::string page = results::BuildReport(dirs, f.out);
+  OutputDir out(parent.empty() ? std::filesystem::path(".") : parent, "--out");
+  WriteFileAtomic(f.out, page);
+  out.Keep();
   std::printf("wrote %s (%zu results folders)\n", f.out.c_str(), dirs.size());
 }
 

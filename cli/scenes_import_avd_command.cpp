@@ -6,6 +6,7 @@
 
 #include "cli/commands.h"
 #include "core/atomic_file.h"
+#include "core/path_name.h"
 #include "core/progress.h"
 #include "dataset/avd_format.h"
 #include "dataset/native_format.h"
@@ -22,11 +23,11 @@ struct ImportAvdFlags {
 };
 
 void RunImportAvd(const ImportAvdFlags& f) {
-  EnsureWritableDir(f.out, "--out");
+  OutputDir out(f.out, "--out");
   ProgressBar bar("importing AVD scans", int64_t(f.scans.size()), "scans");
   for (const auto& scan : f.scans) {
     dataset::Dataset d = dataset::ImportAvd(scan, f.size);
-    fs::path file = fs::path(f.out) / (d.scene + ".h5");
+    fs::path file = JoinFileName(f.out, d.scene + ".h5", scan + ": scan name");
     dataset::WriteDatasetFile(file, d);
     bar.Add();
     int with = 0;
@@ -35,6 +36,7 @@ void RunImportAvd(const ImportAvdFlags& f) {
                 d.num_states(), d.num_nodes(), with, d.visibility.size(), file.c_str());
   }
   bar.Finish();
+  out.Keep();
 }
 
 }  // namespace

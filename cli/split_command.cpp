@@ -7,6 +7,7 @@
 #include "benchmark/split.h"
 #include "cli/commands.h"
 #include "cli/validators.h"
+#include "core/atomic_file.h"
 
 namespace mjnav::cli {
 namespace {
@@ -19,7 +20,10 @@ struct SplitFlags {
 
 void RunSplitMake(const SplitFlags& f) {
   benchmark::Split split = benchmark::MakeSplit(f.data, f.params);
+  const std::filesystem::path parent = std::filesystem::path(f.out).parent_path();
+  OutputDir out(parent.empty() ? std::filesystem::path(".") : parent, "--out");
   benchmark::WriteSplit(f.out, split);
+  out.Keep();
   std::printf("wrote %s: %zu train, %zu test scenes\n", f.out.c_str(), split.train.size(),
               split.test.size());
   for (const auto& [scene, views] : split.targets) {

@@ -177,7 +177,11 @@ NavGraph NavGraph::FromJson(const JsonField& field) {
       next[s][a] = to;
     }
   }
-  return NavGraph(params, origin, std::move(nodes), std::move(next));
+  try {
+    return NavGraph(params, origin, std::move(nodes), std::move(next));
+  } catch (const Error& e) {
+    field.Fail(e.what());
+  }
 }
 
 NavGraph BuildLatticeGraph(const GridParams& params, const Eigen::Vector2d& origin, int ni,

@@ -2,11 +2,13 @@
 
 #include <cmath>
 #include <map>
+#include <optional>
 
 #include <Eigen/Geometry>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/limits.h"
 #include "scenes/mesh_import.h"
 #include "scenes/scene_folder.h"
 
@@ -51,6 +53,13 @@ NavGraph ImportMeshScene(const fs::path& mesh_file, const MeshImportParams& para
   }
   mesh.ScaleAndShift(Eigen::Vector3f::Zero(), Eigen::Vector3f::Constant(static_cast<float>(params.scale)),
                      Eigen::Vector3f::Zero());
+  // Checked before anything is sized from the extent (a 1e30 scale overflows floats to inf).
+  auto [lo, hi] = mesh.Bounds();
+  const Eigen::Vector3f extent = hi - lo;
+  MJNAV_CHECK(lo.allFinite() && hi.allFinite() && extent.maxCoeff() <= kMaxSceneExtent,
+              mesh_file.string() << ": spans " << extent.x() << " x " << extent.y() << " x "
+                                 << extent.z() << " m after --scale " << params.scale << "; at most "
+                                 << kMaxSceneExtent << " m a side are imported");
   SimplifyMesh(mesh, params.triangle_budget);
   double floor_z = 0;
   try {
@@ -76,10 +85,17 @@ NavGraph ImportMeshScene(const fs::path& mesh_file, const MeshImportParams& para
   spec.import.scale = params.scale;
   spec.import.floor_z = floor_z;
 
-  if (out_dir.has_parent_path()) EnsureWritableDir(out_dir.parent_path(), "--out");
+  std::optional<OutputDir> parent;
+  if (out_dir.has_parent_path()) parent.emplace(out_dir.parent_path(), "--out");
   StagingDir staging(out_dir);
-  NavGraph graph = WriteSceneFiles(spec, {}, mesh, staging.path());
+  NavGraph graph;
+  try {
+    graph = WriteSceneFiles(spec, {}, mesh, staging.path());
+  } catch (const Error& e) {
+    MJNAV_FAIL(mesh_file.string() << ": " << e.what());
+  }
   staging.Commit();
+  if (parent) parent->Keep();
   return graph;
 }
 

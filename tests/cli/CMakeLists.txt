@@ -34,5 +34,11 @@ mjnav_cli_failure(export_not_hdf5 "not_hdf5.h5: not an HDF5 file"
                   export ${OUT}/fixtures/not_hdf5.h5 --format avd --out ${OUT}/e0)
 mjnav_cli_failure(import_avd_not_a_scan "no_scene_xml: no annotations.json"
                   scenes import-avd ${OUT}/fixtures/no_scene_xml --out ${OUT}/i0)
+# The bad-input corpus (docs/RELIABILITY.md): every reader and command, 350+ cases.
+add_test(NAME cli.bad_input_corpus
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/corpus/corpus.py $<TARGET_FILE:mjnav> ${OUT}/corpus)
+set_tests_properties(cli.bad_input_corpus PROPERTIES TIMEOUT 1800)
+add_test(NAME cli.train_reproducible
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/train_reproducible.sh $<TARGET_FILE:mjnav> ${OUT}/reproducible)
 add_test(NAME cli.render_pipeline
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render_pipeline.sh $<TARGET_FILE:mjnav> ${OUT}/pipeline ${PROJECT_SOURCE_DIR})

@@ -15,6 +15,13 @@ rm "$work/part/kitchen_0001.h5"
 touch "$work/part/kitchen_0001.h5.partial.tmp-99999"
 out=$("$mjnav" render "${scenes[@]}" --out "$work/part" --size 32 --resume 2>&1)
 diff -r "$work/full" "$work/part"
+# A render running beside a resumed one keeps its staging file (only dead runs' files go).
+sleep 60 & other=$!
+touch "$work/part/kitchen_0001.h5.partial.tmp-$other"
+"$mjnav" render "${scenes[@]}" --out "$work/part" --size 32 --resume >/dev/null 2>&1
+[ -f "$work/part/kitchen_0001.h5.partial.tmp-$other" ] || { echo "a live render's partial file was removed"; exit 1; }
+kill "$other"; wait "$other" 2>/dev/null || true
+rm "$work/part/kitchen_0001.h5.partial.tmp-$other"
 # Two shards cover the set with the same bytes.
 "$mjnav" render "${scenes[@]}" --out "$work/shards" --size 32 --shard 0/2 >/dev/null 2>&1
 [ -f "$work/shards/kitchen_0000.h5" ] && [ ! -f "$work/shards/kitchen_0001.h5" ]

@@ -1,0 +1,988 @@
+#!/usr/bin/env python3
+"""The bad-input corpus: every reader and command of mjnav fed inputs it must refuse.
+
+usage: corpus.py MJNAV WORK_DIR [--only SUBSTRING] [--list]
+
+Builds valid fixtures with mjnav itself (three primitive houses, their 64 px datasets, a split,
+a tasks.json, a one-epoch NeoNav run, an AVD export), then writes each case's inputs into its
+own folder WORK_DIR/cases/NAME by mutating copies of the fixtures (json, h5py, scipy.io, zipfile)
+or from the small files below, and runs mjnav there. A bad case passes when mjnav
+  - exits non-zero, by exit() and not by a signal, within 30 s;
+  - prints exactly one line starting "mjnav: error:", as the last line of stderr, and that line
+    names the file (and the field, where there is one) the case expects;
+  - leaves the case folder exactly as it was (every file's bytes, every folder): no output, no
+    temporary file, no input changed or deleted, nothing written outside --out.
+A control case (valid input) passes when mjnav exits 0.
+"""
+
+import argparse
+import hashlib
+import json
+import os
+import shutil
+import signal
+import struct
+import subprocess
+import sys
+import time
+import zipfile
+import zlib
+
+import h5py
+import numpy as np
+import scipy.io
+
+TIMEOUT_S = 30
+ERROR_PREFIX = "mjnav: error:"
+
+
+class Case:
+    def __init__(self, name, args, expect=(), setup=None, control=False):
+        self.name = name
+        self.args = args          # mjnav arguments; "{W}" is the case folder
+        self.expect = list(expect)  # substrings the error line must hold
+        self.setup = setup        # fn(case_dir) that writes the inputs
+        self.control = control
+
+
+CASES = []
+
+
+def case(name, args, expect=(), setup=None, control=False):
+    assert all(c.name != name for c in CASES), name
+    CASES.append(Case(name, args, expect, setup, control))
+
+
+# ---------------------------------------------------------------- fixtures
+
+FIX = None  # the fixtures folder, set in main()
+
+
+def run_mjnav(mjnav, args, cwd):
+    r = subprocess.run([mjnav] + args, cwd=cwd, capture_output=True, text=True)
+    if r.returncode != 0:
+        sys.exit("fixture failed: mjnav %s\n%s" % (" ".join(args), r.stderr[-2000:]))
+
+
+def build_fixtures(mjnav, fix):
+    if os.path.exists(os.path.join(fix, "done")):
+        return
+    shutil.rmtree(fix, ignore_errors=True)
+    os.makedirs(fix)
+    run_mjnav(mjnav, ["scenes", "generate", "--out", "scenes", "--count", "3", "--seed", "1",
+                      "--catalog", "primitives", "--rooms", "3:3"], fix)
+    run_mjnav(mjnav, ["render"] + ["scenes/house_%04d" % k for k in range(3)] +
+              ["--out", "data", "--size", "64"], fix)
+    run_mjnav(mjnav, ["split", "make", "data", "--train", "2", "--test", "1",
+                      "--targets-per-scene", "2", "--out", "split.json"], fix)
+    run_mjnav(mjnav, ["bench", "--data", "data", "--split", "split.json", "--agent", "random",
+                      "--tasks-per-group", "3", "--out", "bench"], fix)
+    run_mjnav(mjnav, ["train", "--data", "data", "--split", "split.json", "--preset", "cpu",
+                      "--epochs1", "1", "--epochs2", "1", "--optimizer", "adam", "--out", "run"], fix)
+    run_mjnav(mjnav, ["export", "data/house_0000.h5", "--format", "avd", "--out", "avd"], fix)
+    write(os.path.join(fix, "room.obj"), room_obj(4, 3))
+    open(os.path.join(fix, "done"), "w").close()
+
+
+def copy(what, case_dir, as_name=None):
+    src = os.path.join(FIX, what)
+    dst = os.path.join(case_dir, as_name or os.path.basename(what))
+    if os.path.isdir(src):
+        shutil.copytree(src, dst)
+    else:
+        os.makedirs(os.path.dirname(dst), exist_ok=True)
+        shutil.copyfile(src, dst)
+    return dst
+
+
+def write(path, content):
+    os.makedirs(os.path.dirname(path) or ".", exist_ok=True)
+    with open(path, "wb") as f:
+        f.write(content.encode() if isinstance(content, str) else content)
+
+
+# ---------------------------------------------------------------- small files
+
+def room_obj(w, d, z=0.0):
+    """A floor and four walls, as an OBJ."""
+    v = ["v 0 0 %g" % z, "v %g 0 %g" % (w, z), "v %g %g %g" % (w, d, z), "v 0 %g %g" % (d, z)]
+    f = ["f 1 2 3", "f 1 3 4"]
+    base = 5
+    for (x0, y0, x1, y1) in [(0, 0, w, 0), (w, 0, w, d), (w, d, 0, d), (0, d, 0, 0)]:
+        v += ["v %g %g 0" % (x0, y0), "v %g %g 0" % (x1, y1), "v %g %g 2.5" % (x1, y1),
+              "v %g %g 2.5" % (x0, y0)]
+        f += ["f %d %d %d" % (base, base + 1, base + 2), "f %d %d %d" % (base, base + 2, base + 3)]
+        base += 4
+    return "\n".join(v + f) + "\n"
+
+
+def box_obj(extra=""):
+    return ("v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n" + extra +
+            "f 1 2 3\nf 1 3 4\nf 5 6 7\nf 5 7 8\nf 1 2 6\nf 1 6 5\n")
+
+
+def png_bytes(width, height, gray16=False):
+    """A minimal PNG (8-bit RGB or 16-bit grey) of zeros, without PIL."""
+    depth, colour, bpp = (16, 0, 2) if gray16 else (8, 2, 3)
+    raw = b"".join(b"\x00" + b"\x00" * (width * bpp) for _ in range(height))
+
+    def chunk(kind, data):
+        return struct.pack(">I", len(data)) + kind + data + struct.pack(">I", zlib.crc32(kind + data))
+    return (b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", width, height, depth, colour, 0, 0, 0)) +
+            chunk(b"IDAT", zlib.compress(raw)) + chunk(b"IEND", b""))
+
+
+def sh3f(path, props, entries=None, raw_entries=None):
+    """A Sweet Home 3D catalog archive with PluginFurnitureCatalog.properties."""
+    with zipfile.ZipFile(path, "w") as z:
+        if props is not None:
+            z.writestr("PluginFurnitureCatalog.properties", props)
+        for name, data in (entries if entries is not None else {"box.obj": box_obj()}).items():
+            z.writestr(name, data)
+        for info, data in raw_entries or []:
+            z.writestr(info, data)
+
+
+SH3F_OK = ("name#1=Dining table\ncategory#1=Kitchen\nmodel#1=box.obj\nwidth#1=120\ndepth#1=80\n"
+           "height#1=75\ncreator#1=someone\nlicense=CC0\n")
+
+
+def deep_json(depth):
+    return "[" * depth + "]" * depth
+
+
+# ---------------------------------------------------------------- mutations
+
+def json_edit(rel, fn, also=()):
+    """Setup: copy the fixture holding `rel` (and the fixtures `also`), then fn(parsed json)
+    edits it (returns the new document or text, or None)."""
+    def setup(w):
+        for other in also:
+            copy(other, w)
+        top = rel.split("/")[0]
+        copy(top, w)
+        path = os.path.join(w, rel)
+        with open(path) as f:
+            doc = json.load(f)
+        out = fn(doc)
+        doc = doc if out is None else out
+        with open(path, "w") as f:
+            f.write(doc if isinstance(doc, str) else json.dumps(doc))
+    return setup
+
+
+def set_path(doc, path, value):
+    """doc[path] = value, with path like 'objects.0.size.1'; '-' deletes the key."""
+    keys = path.split(".")
+    cur = doc
+    for k in keys[:-1]:
+        cur = cur[int(k)] if isinstance(cur, list) else cur[k]
+    last = keys[-1]
+    if value == "-":
+        del cur[int(last) if isinstance(cur, list) else last]
+    elif isinstance(cur, list):
+        cur[int(last)] = value
+    else:
+        cur[last] = value
+
+
+class Raw:
+    """A JSON value written verbatim (1e400, NaN)."""
+    def __init__(self, text):
+        self.text = text
+
+
+def json_field(rel, path, value):
+    def fn(doc):
+        if isinstance(value, Raw):
+            set_path(doc, path, "__RAW__")
+            return json.dumps(doc).replace('"__RAW__"', value.text)
+        set_path(doc, path, value)
+    return json_edit(rel, fn)
+
+
+def text_file(rel, content, base=None):
+    def setup(w):
+        if base:
+            copy(base, w)
+        write(os.path.join(w, rel), content)
+    return setup
+
+
+def h5_edit(fn, name="d.h5", src="data/house_0000.h5"):
+    def setup(w):
+        path = copy(src, w, name)
+        with h5py.File(path, "r+") as f:
+            fn(f, w)
+    return setup
+
+
+def h5_replace(dataset, make):
+    def fn(f, w):
+        old = f[dataset][()]
+        del f[dataset]
+        f.create_dataset(dataset, data=make(old))
+    return h5_edit(fn)
+
+
+def h5_attr(name, value):
+    def fn(f, w):
+        f.attrs[name] = value
+    return h5_edit(fn)
+
+
+def avd_json(fn):
+    def setup(w):
+        copy("avd/house_0000", w, "scan")
+        path = os.path.join(w, "scan", "annotations.json")
+        with open(path) as f:
+            doc = json.load(f)
+        doc = fn(doc) or doc
+        with open(path, "w") as f:
+            f.write(doc if isinstance(doc, str) else json.dumps(doc))
+    return setup
+
+
+def first_image(doc):
+    return sorted(doc)[0]
+
+
+def avd_mat(fn):
+    def setup(w):
+        copy("avd/house_0000", w, "scan")
+        path = os.path.join(w, "scan", "image_structs.mat")
+        m = scipy.io.loadmat(path)
+        out = {"image_structs": m["image_structs"], "scale": m["scale"]}
+        fn(out)
+        scipy.io.savemat(path, out)
+    return setup
+
+
+def mat_field(field, value):
+    def fn(m):
+        s = m["image_structs"]
+        s[0, 0][field] = value
+    return fn
+
+
+def checkpoint_meta(fn):
+    """Setup: the fixture run with its checkpoint's meta JSON rewritten by fn(meta) -> text."""
+    def setup(w):
+        run = copy("run", w)
+        path = os.path.join(run, "checkpoint.pt")
+        with zipfile.ZipFile(path) as z:
+            items = [(i, z.read(i.filename)) for i in z.infolist()]
+        out = []
+        for info, data in items:
+            if info.filename.endswith("data.pkl"):
+                data = replace_pickled_meta(data, fn)
+            out.append((info, data))
+        with zipfile.ZipFile(path, "w", zipfile.ZIP_STORED) as z:
+            for info, data in out:
+                z.writestr(info.filename, data)
+    return setup
+
+
+def replace_pickled_meta(pkl, fn):
+    """Replaces the BINUNICODE string holding the meta JSON in a torch archive's data.pkl.
+    Pickle memo references are by index, not offset, so one op can change length."""
+    marker = b"mjnav-neonav-checkpoint"
+    at = pkl.find(marker)
+    assert at >= 0, "no meta in the checkpoint"
+    op = pkl.rfind(b"X", 0, at)  # BINUNICODE: 'X' + uint32 length + utf-8
+    while True:
+        length = struct.unpack("<I", pkl[op + 1:op + 5])[0]
+        if op + 5 <= at < op + 5 + length:
+            break
+        op = pkl.rfind(b"X", 0, op)
+    text = pkl[op + 5:op + 5 + length].decode()
+    new = fn(json.loads(text)).encode()
+    return pkl[:op] + b"X" + struct.pack("<I", len(new)) + new + pkl[op + 5 + length:]
+
+
+def meta_set(path, value):
+    def fn(meta):
+        if value == "-":
+            set_path(meta, path, "-")
+        else:
+            set_path(meta, path, value)
+        return json.dumps(meta)
+    return fn
+
+
+# ---------------------------------------------------------------- the cases
+
+def cli_cases():
+    gen = ["scenes", "generate", "--out", "{W}/out", "--catalog", "primitives", "--kind", "kitchen"]
+    for flag, value in [("--cell", "0.6"), ("--cell", "nan"), ("--cell", "inf"), ("--cell", "-0.3"),
+                        ("--views", "5"), ("--views", "0"), ("--count", "0"), ("--count", "-1"),
+                        ("--count", "1e3"), ("--seed", "-1"), ("--seed", "1.5"),
+                        ("--seed", "18446744073709551616"), ("--seed", "abc"), ("--rooms", "2:9"),
+                        ("--rooms", "5:3"), ("--rooms", "x"), ("--kind", "castle"),
+                        ("--agent-radius", "nan"), ("--agent-radius", "0"), ("--agent-radius", "5"),
+                        ("--camera-height", "nan"), ("--camera-height", "-1"),
+                        ("--triangle-budget", "5"), ("--triangle-budget", "4294967299"),
+                        ("--catalog", "/nonexistent")]:
+        case("flag_generate%s_%s" % (flag.replace("-", "_"), value), gen + [flag, value], [flag])
+    render = ["render", "{W}/scenes/house_0000", "--out", "{W}/out"]
+    for flag, value in [("--size", "0"), ("--size", "5000"), ("--size", "nan"), ("--jobs", "0"),
+                        ("--jobs", "1000"), ("--compression", "10"), ("--compression", "-1"),
+                        ("--lod", "nan"), ("--lod", "-1"), ("--lod", "inf"), ("--shard", "2/2"),
+                        ("--shard", "1/0"), ("--shard", "a/b"), ("--modalities", "normals"),
+                        ("--modalities", "")]:
+        case("flag_render%s_%s" % (flag.replace("-", "_"), value or "empty"), render + [flag, value], [flag],
+             setup=lambda w: copy("scenes", w))
+    bench = ["bench", "--data", "{W}/data", "--split", "{W}/split.json", "--agent", "random",
+             "--tasks-per-group", "3", "--out", "{W}/out"]
+    def bench_inputs(w):
+        copy("data", w)
+        copy("split.json", w)
+    for flag, value in [("--success-distance", "nan"), ("--success-distance", "inf"),
+                        ("--success-distance", "-1"), ("--success-angle", "nan"),
+                        ("--success-angle", "200"), ("--max-steps", "0"), ("--tasks-per-group", "0"),
+                        ("--seed", "-1"), ("--stop", "maybe"), ("--suite", "nope"), ("--agent", "bogus"),
+                        ("--semantic-steps", "-1"), ("--threshold-steps", "0"), ("--maps", "-1")]:
+        case("flag_bench%s_%s" % (flag.replace("-", "_"), value), bench + [flag, value], [flag],
+             setup=bench_inputs)
+    case("flag_bench_agent_missing_run", bench + ["--agent", "neonav:{W}/nonexistent"],
+         ["nonexistent"], setup=bench_inputs)
+    train = ["train", "--data", "{W}/data", "--split", "{W}/split.json", "--preset", "cpu",
+             "--epochs1", "1", "--epochs2", "1", "--out", "{W}/out"]
+    for flag, value in [("--stage1-accuracy", "nan"), ("--stage1-accuracy", "1.5"), ("--lr1", "nan"),
+                        ("--lr1", "0"), ("--lr2", "-1"), ("--lr2", "inf"), ("--batch", "0"),
+                        ("--epochs1", "-3"), ("--threads", "0"), ("--seed", "-1"), ("--views", "13"),
+                        ("--modality", "x"), ("--preset", "huge"), ("--optimizer", "x"),
+                        ("--device", "tpu"), ("--stop-label", "x"), ("--prior", "x")]:
+        case("flag_train%s_%s" % (flag.replace("-", "_"), value), train + [flag, value], [flag],
+             setup=bench_inputs)
+    split = ["split", "make", "{W}/data", "--out", "{W}/out/split.json"]
+    for flag, value in [("--train", "0"), ("--test", "-1"), ("--targets-per-scene", "0"),
+                        ("--seed", "-5"), ("--train", "1e9")]:
+        case("flag_split%s_%s" % (flag.replace("-", "_"), value), split + [flag, value], [flag],
+             setup=lambda w: copy("data", w))
+    case("split_more_scenes_than_data", split + ["--train", "3", "--test", "2"], ["data"],
+         setup=lambda w: copy("data", w))
+    imp = ["scenes", "import", "{W}/room.obj", "--out", "{W}/out/room"]
+    for flag, value in [("--scale", "nan"), ("--scale", "0"), ("--scale", "-2"), ("--up", "x"),
+                        ("--triangle-budget", "1"), ("--cell", "nan")]:
+        case("flag_import%s_%s" % (flag.replace("-", "_"), value), imp + [flag, value], [flag],
+             setup=lambda w: copy("room.obj", w))
+    case("import_scale_1e30", imp + ["--scale", "1e30"], ["room.obj"], setup=lambda w: copy("room.obj", w))
+    case("import_scale_1e4_floor", imp + ["--scale", "1e4"], ["room.obj"], setup=lambda w: copy("room.obj", w))
+    et = ["export-tasks", "{W}/bench/tasks.json", "--data", "{W}/data", "--split", "{W}/split.json",
+          "--out", "{W}/out/t.json.gz"]
+    def et_inputs(w):
+        bench_inputs(w)
+        copy("bench", w)
+    for flag, value in [("--radius", "nan"), ("--radius", "-1"), ("--format", "x")]:
+        case("flag_export_tasks%s_%s" % (flag.replace("-", "_"), value), et + [flag, value], [flag],
+             setup=et_inputs)
+    case("flag_map_ppm_nan", ["scenes", "map", "{W}/scenes/house_0000", "--out", "{W}/out/m.png",
+                              "--pixels-per-metre", "nan"], ["--pixels-per-metre"], setup=lambda w: copy("scenes", w))
+    case("flag_import_avd_size", ["scenes", "import-avd", "{W}/avd/house_0000", "--out", "{W}/out",
+                                  "--size", "5"], ["--size"], setup=lambda w: copy("avd", w))
+    for state in ["-1", "999999", "x"]:
+        case("flag_dataset_show_state_%s" % state, ["dataset", "show", "{W}/data/house_0000.h5", "--state",
+                                                   state, "--out", "{W}/out/s.png"], ["--state"],
+             setup=lambda w: copy("data", w))
+    case("flag_export_format", ["export", "{W}/data", "--format", "x", "--out", "{W}/out"], ["--format"],
+         setup=lambda w: copy("data", w))
+    case("flag_unknown_command", ["frobnicate"], ["subcommand"])
+    case("flag_unknown_option", ["scenes", "info", "{W}/x", "--bogus"], ["--bogus"])
+
+
+def scene_json_cases():
+    info = ["scenes", "info", "{W}/scenes/house_0000"]
+    sj = "scenes/house_0000/scene.json"
+    for name, path, value, field in [
+            ("format", "format", "other", "format"), ("version_2", "version", 2, "version"),
+            ("version_wraps", "version", 4294967297, "version"), ("name_dotdot", "name", "../x", "name"),
+            ("name_empty", "name", "", "name"), ("name_slash", "name", "a/b", "name"),
+            ("kind", "kind", "castle", "kind"), ("seed_negative", "seed", -1, "seed"),
+            ("seed_fraction", "seed", 1.5, "seed"), ("budget_wraps", "triangle_budget", 4294967299, "triangle_budget"),
+            ("budget_small", "triangle_budget", 5, "triangle_budget"), ("wall_height_negative", "wall_height", -1, "wall_height"),
+            ("wall_height_huge", "wall_height", 1e300, "wall_height"), ("number_overflow", "wall_height", Raw("1e400"), "scene.json"),
+            ("grid_cell", "grid.cell", 0.7, "grid"), ("grid_views", "grid.views", 5, "grid"),
+            ("grid_views_wraps", "grid.views", 4294967300, "grid.views"), ("grid_fov_string", "grid.fov_deg", "wide", "grid.fov_deg"),
+            ("room_rect_huge", "rooms.0.rect.2", 1e30, "rooms[0].rect[2]"), ("room_rect_inverted", "rooms.0.rect.0", 100.0, "rooms[0].rect"),
+            ("room_id", "rooms.0.id", 5, "rooms[0].id"), ("room_type", "rooms.0.type", "garage", "rooms[0].type"),
+            ("room_colour", "rooms.0.floor_color", [1, 2], "rooms[0].floor_color"), ("wall_point_string", "walls.0.a.0", "x", "walls[0].a[0]"),
+            ("wall_thickness_huge", "walls.0.thickness", 1e300, "walls[0].thickness"), ("wall_room", "walls.0.room", 99, "walls[0].room"),
+            ("wall_zero_length", "walls.0.b", None, "walls[0].b"),
+            ("door_rooms", "doors.0.rooms", [0], "doors[0].rooms"), ("door_width_inf", "doors.0.width", 1e308 * 10 if False else 1e300, "doors[0].width"),
+            ("object_size_huge", "objects.0.size.1", 1e300, "objects[0].size[1]"), ("object_size_negative", "objects.0.size.1", -1, "objects[0].size[1]"),
+            ("object_yaw", "objects.0.yaw_deg", 45, "objects[0].yaw_deg"), ("object_yaw_huge", "objects.0.yaw_deg", 9e18, "objects[0].yaw_deg"),
+            ("object_category", "objects.0.category", "Spaceship", "objects[0].category"), ("object_support", "objects.0.support", 5, "objects[0].support"),
+            ("object_id_wraps", "objects.0.id", 2147483648, "objects[0].id"), ("object_position_missing", "objects.0.position", "-", "objects[0].position"),
+            ("object_position_huge", "objects.0.position.0", 1e12, "objects[0].position[0]"), ("unknown_field", "colour", "red", "colour"),
+            ("rooms_not_array", "rooms", {"a": 1}, "rooms")]:
+        if name == "wall_zero_length":
+            setup = json_edit(sj, lambda d: set_path(d, "walls.0.b", list(d["walls"][0]["a"])))
+        else:
+            setup = json_field(sj, path, value)
+        case("scene_json_" + name, info, ["scene.json", field], setup=setup)
+    case("scene_json_not_json", info, ["scene.json", "not valid JSON"], setup=text_file(sj, "{\"format\": ", "scenes"))
+    case("scene_json_empty", info, ["scene.json"], setup=text_file(sj, "", "scenes"))
+    case("scene_json_deep", info, ["scene.json", "nested deeper"], setup=text_file(sj, deep_json(100000), "scenes"))
+    case("scene_json_binary", info, ["scene.json"], setup=text_file(sj, b"\xff\xfe\x00\x01garbage", "scenes"))
+    def scene_json_dir(w):
+        copy("scenes", w)
+        os.remove(os.path.join(w, sj))
+        os.makedirs(os.path.join(w, sj))
+    case("scene_json_is_a_folder", info, ["scene.json"], setup=scene_json_dir)
+    def no_scene_json(w):
+        copy("scenes", w)
+        os.remove(os.path.join(w, sj))
+    case("scene_json_missing", info, ["house_0000"], setup=no_scene_json)
+    case("scene_folder_is_a_file", ["scenes", "info", "{W}/file"], ["file"], setup=text_file("file", "x"))
+    case("scene_render_is_a_folder", ["render", "{W}/scenes/house_0000", "--out", "{W}/out"], ["scene.json"],
+         setup=scene_json_dir)
+
+
+def navgraph_cases():
+    info = ["scenes", "info", "{W}/scenes/house_0000"]
+    ng = "scenes/house_0000/navgraph.json"
+    for name, path, value, field in [
+            ("node_wraps", "nodes.0.0", 4294967299, "nodes[0][0]"), ("node_fraction", "nodes.0.0", 1.5, "nodes[0][0]"),
+            ("next_out_of_range", "next.0.0", 99999999, "next[0][0]"), ("next_below", "next.0.0", -2, "next[0][0]"),
+            ("next_wraps", "next.0.0", 4294967299, "next[0][0]"), ("next_row_short", "next.0", [1, 2], "next[0]"),
+            ("params_views", "params.views", 5, "params"), ("params_cell_string", "params.cell", "x", "params.cell"),
+            ("origin_missing", "origin", "-", "origin"), ("unknown_field", "extra", 1, "extra"),
+            ("nodes_not_array", "nodes", 3, "nodes"), ("next_missing", "next", "-", "next")]:
+        case("navgraph_" + name, info, ["navgraph.json", field], setup=json_field(ng, path, value))
+    def extreme_nodes(d):
+        d["nodes"][0] = [-2147483648, -2147483648]
+        d["nodes"][1] = [2147483647, 2147483647]
+    case("navgraph_int_min_max", info, ["navgraph.json", "lattice points"], setup=json_edit(ng, extreme_nodes))
+    def wide_nodes(d):
+        d["nodes"][1] = [3000000, 0]
+    case("navgraph_wide_span", info, ["navgraph.json", "lattice points"], setup=json_edit(ng, wide_nodes))
+    def repeated_node(d):
+        d["nodes"][1] = list(d["nodes"][0])
+    case("navgraph_repeated_node", info, ["navgraph.json", "repeats"], setup=json_edit(ng, repeated_node))
+    def fewer_rows(d):
+        d["next"] = d["next"][:-1]
+    case("navgraph_fewer_rows", info, ["navgraph.json", "next"], setup=json_edit(ng, fewer_rows))
+    case("navgraph_not_json", info, ["navgraph.json", "not valid JSON"], setup=text_file(ng, "[1, 2", "scenes"))
+    case("navgraph_deep", info, ["navgraph.json", "nested deeper"], setup=text_file(ng, deep_json(200000), "scenes"))
+    case("navgraph_number_overflow", info, ["navgraph.json"],
+         setup=json_field(ng, "origin.0", Raw("-1e400")))
+
+
+def catalog_cases():
+    lst = ["catalog", "list", "--catalog", "{W}/cat"]
+    def manifest(models, files=None):
+        def setup(w):
+            write(os.path.join(w, "cat", "manifest.json"), models if isinstance(models, str) else json.dumps({"models": models}))
+            for name, data in (files if files is not None else {"box.obj": box_obj()}).items():
+                write(os.path.join(w, "cat", name), data)
+        return setup
+    good = {"id": "t", "file": "box.obj", "category": "Table", "size": [1, 1, 1], "creator": "me", "license": "CC0"}
+    def model(**kw):
+        m = dict(good)
+        for k, v in kw.items():
+            if v == "-":
+                del m[k]
+            else:
+                m[k] = v
+        return [m]
+    for name, models, field in [
+            ("size_huge", model(size=[1, 1e300, 1]), "models[0].size[1]"), ("size_short", model(size=[1, 1]), "models[0].size"),
+            ("size_negative", model(size=[1, -1, 1]), "models[0].size[1]"), ("category", model(category="Spaceship"), "models[0].category"),
+            ("file_dotdot", model(file="../x.obj"), "models[0].file"), ("file_absolute", model(file="/etc/passwd"), "models[0].file"),
+            ("file_missing", model(file="nothere.obj"), "nothere.obj"), ("unknown_field", model(colour="red"), "models[0].colour"),
+            ("elevation_negative", model(elevation=-1), "models[0].elevation"), ("id_missing", model(id="-"), "models[0].id"),
+            ("id_repeated", model() + model(), "models[1].id"), ("models_not_array", {"a": 1}, "models")]:
+        case("manifest_" + name, lst, ["manifest.json", field], setup=manifest(models))
+    case("manifest_not_json", lst, ["manifest.json", "not valid JSON"], setup=manifest("{\"models\": ["))
+    case("manifest_deep", lst, ["manifest.json", "nested deeper"], setup=manifest(deep_json(50000)))
+    for name, data, expect in [
+            ("points_only", "v 0 0 0\nv 1 0 0\nv 0 1 0\np 1\np 2\n", "no triangles"),
+            ("empty", "", "box.obj"), ("inf_vertex", box_obj().replace("v 1 1 1", "v 1e39 1 1"), "box.obj"),
+            ("garbage", "\x00\x01\x02 not a mesh \xff", "box.obj")]:
+        case("manifest_mesh_" + name, lst, ["box.obj"], setup=manifest(model(), {"box.obj": data}))
+    case("manifest_mesh_ply_claims", lst, ["box.ply", "claims"],
+         setup=manifest(model(file="box.ply"), {"box.ply": "ply\nformat ascii 1.0\nelement vertex 1000000000\n"
+                                                "property float x\nproperty float y\nproperty float z\n"
+                                                "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n"}))
+    case("catalog_missing", ["catalog", "list", "--catalog", "{W}/nothing"], ["nothing"])
+
+
+def sh3f_cases():
+    lst = ["catalog", "list", "--catalog", "{W}/c.sh3f"]
+    def props(text, entries=None, raw=None):
+        return lambda w: sh3f(os.path.join(w, "c.sh3f"), text, entries, raw)
+    for name, text, field in [
+            ("name_30000", SH3F_OK.replace("Dining table", "t" * 30000), "name#1"),
+            ("width_huge", SH3F_OK.replace("width#1=120", "width#1=1e300"), "width#1"),
+            ("width_inf", SH3F_OK.replace("width#1=120", "width#1=inf"), "width#1"),
+            ("width_nan", SH3F_OK.replace("width#1=120", "width#1=NaN"), "width#1"),
+            ("width_negative", SH3F_OK.replace("width#1=120", "width#1=-5"), "width#1"),
+            ("width_text", SH3F_OK.replace("width#1=120", "width#1=wide"), "width#1"),
+            ("width_missing", SH3F_OK.replace("width#1=120\n", ""), "width#1"),
+            ("model_dotdot", SH3F_OK.replace("model#1=box.obj", "model#1=../../etc/passwd"), "model#1"),
+            ("model_absolute", SH3F_OK.replace("model#1=box.obj", "model#1=/etc/passwd"), "model#1"),
+            ("model_not_in_archive", SH3F_OK.replace("model#1=box.obj", "model#1=other.obj"), "model#1"),
+            ("model_missing", SH3F_OK.replace("model#1=box.obj\n", ""), "model#1"),
+            ("rotation_short", SH3F_OK + "modelRotation#1=1 0 0\n", "modelRotation#1"),
+            ("rotation_nan", SH3F_OK + "modelRotation#1=1 0 0 0 nan 0 0 0 1\n", "modelRotation#1"),
+            ("elevation_huge", SH3F_OK + "elevation#1=1e300\n", "elevation#1"),
+            ("no_entries", "license=CC0\n", "no furniture")]:
+        case("sh3f_" + name, lst, ["c.sh3f", field], setup=props(text))
+    case("sh3f_no_properties", lst, ["c.sh3f"], setup=props(None))
+    case("sh3f_not_a_zip", lst, ["c.sh3f"], setup=text_file("c.sh3f", "PK\x03\x04 this is not a zip"))
+    case("sh3f_empty_file", lst, ["c.sh3f"], setup=text_file("c.sh3f", ""))
+    case("sh3f_entry_escapes", lst, ["c.sh3f"],
+         setup=props(SH3F_OK.replace("model#1=box.obj", "model#1=../box.obj"), {"../box.obj": box_obj()}))
+    case("sh3f_model_no_triangles", lst, ["c.sh3f", "box.obj"],
+         setup=props(SH3F_OK, {"box.obj": "v 0 0 0\nv 1 0 0\nl 1 2\n"}))
+    case("sh3f_model_garbage", lst, ["c.sh3f", "box.obj"], setup=props(SH3F_OK, {"box.obj": "\x00\xff" * 100}))
+
+
+def mesh_import_cases():
+    def imp(name, data, expect, scale=None):
+        args = ["scenes", "import", "{W}/" + name, "--out", "{W}/out/room"] + (["--scale", scale] if scale else [])
+        case("mesh_" + name.replace(".", "_") + ("_scale" if scale else ""), args, expect,
+             setup=text_file(name, data))
+    imp("claims.ply", "ply\nformat ascii 1.0\nelement vertex 1000000000\nproperty float x\nproperty float y\n"
+        "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n",
+        ["claims.ply", "claims"])
+    imp("binary_claims.ply", b"ply\nformat binary_little_endian 1.0\nelement vertex 4294967295\nproperty float x\n"
+        b"property float y\nproperty float z\nend_header\n" + b"\x00" * 12, ["binary_claims.ply", "claims"])
+    imp("truncated.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+        "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n",
+        ["truncated.ply"])
+    imp("empty.obj", "", ["empty.obj"])
+    imp("garbage.obj", "\x00\x01\x02 not a mesh", ["garbage.obj"])
+    imp("points.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\np 1\np 2\np 3\n", ["points.obj"])
+    imp("inf.obj", room_obj(4, 3).replace("v 0 0 0", "v 1e39 0 0", 1), ["inf.obj"])
+    imp("floor_3km.obj", room_obj(3000, 3000), ["floor_3km.obj"])
+    imp("floor_1e12.obj", room_obj(1e12, 4), ["floor_1e12.obj"])
+    imp("garbage.glb", b"glTF\x02\x00\x00\x00" + b"\xff" * 40, ["garbage.glb"])
+    imp("garbage.fbx", "Kaydara FBX Binary  \x00" + "\x01" * 30, ["garbage.fbx"])
+    case("mesh_missing_file", ["scenes", "import", "{W}/nothere.obj", "--out", "{W}/out/room"], ["nothere.obj"])
+    case("mesh_is_a_folder", ["scenes", "import", "{W}/folder", "--out", "{W}/out/room"], ["folder"],
+         setup=lambda w: os.makedirs(os.path.join(w, "folder")))
+
+
+def hdf5_cases():
+    info = ["dataset", "info", "{W}/d.h5"]
+    def victim(w):
+        write(os.path.join(w, "victim", "user_file.txt"), "a user's file, to be kept\n")
+    def scene_attr(value, out_sub):
+        def fn(f, w):
+            victim(w)
+            f.attrs["scene"] = value.replace("{W}", w)
+        return h5_edit(fn)
+    case("h5_scene_absolute_avd", ["export", "{W}/d.h5", "--format", "avd", "--out", "{W}/exp"],
+         ["d.h5", "attribute 'scene'"], setup=scene_attr("{W}/victim", "exp"))
+    case("h5_scene_absolute_thor", ["export", "{W}/d.h5", "--format", "thor-h5", "--out", "{W}/exp"],
+         ["d.h5", "attribute 'scene'"], setup=scene_attr("{W}/victim", "exp"))
+    case("h5_scene_dotdot_thor", ["export", "{W}/d.h5", "--format", "thor-h5", "--out", "{W}/a/b/exp"],
+         ["d.h5", "attribute 'scene'"], setup=scene_attr("../../x", "a/b/exp"))
+    case("h5_scene_dotdot_avd", ["export", "{W}/d.h5", "--format", "avd", "--out", "{W}/a/b/exp"],
+         ["d.h5", "attribute 'scene'"], setup=scene_attr("../../victim", "a/b/exp"))
+    for name, value in [("empty", ""), ("dot", "."), ("slash", "a/b"), ("newline", "a\nb")]:
+        case("h5_scene_" + name, info, ["d.h5", "attribute 'scene'"], setup=h5_attr("scene", value))
+    def vlen_array(f, w):
+        del f.attrs["scene"]
+        f.attrs.create("scene", np.array(["a", "b"], dtype=h5py.string_dtype()))
+    case("h5_scene_string_array", info, ["d.h5", "attribute 'scene'"], setup=h5_edit(vlen_array))
+    def scene_number(f, w):
+        f.attrs["scene"] = 5
+    case("h5_scene_number", info, ["d.h5", "attribute 'scene'"], setup=h5_edit(scene_number))
+    for name, attr, value in [("format", "format", "other"), ("format_version", "format_version", 2),
+                              ("format_version_nan", "format_version", float("nan")), ("views_fraction", "views", 5.5),
+                              ("views_huge", "views", 1e300), ("width_huge", "width", 1e9), ("width_negative", "width", -1),
+                              ("cell_string", "cell", "wide"), ("cell_nan", "cell", float("nan")),
+                              ("origin_three", "lattice_origin", np.array([1.0, 2.0, 3.0])),
+                              ("modalities", "modalities", "rgb,normals")]:
+        case("h5_attr_" + name, info, ["d.h5", attr], setup=h5_attr(attr, value))
+    case("h5_position_scalar", info, ["d.h5", "states/position"], setup=h5_replace("states/position", lambda a: 1.0))
+    case("h5_position_2d", info, ["d.h5", "states/position"], setup=h5_replace("states/position", lambda a: a[:, :2]))
+    case("h5_position_inf", info, ["d.h5", "states/position"],
+         setup=h5_replace("states/position", lambda a: np.where(np.arange(a.size).reshape(a.shape) == 0, np.inf, a)))
+    case("h5_heading_nan", info, ["d.h5", "states/heading"],
+         setup=h5_replace("states/heading", lambda a: np.concatenate([[np.nan], a[1:]])))
+    case("h5_heading_400", info, ["d.h5", "states/heading"],
+         setup=h5_replace("states/heading", lambda a: np.concatenate([[400.0], a[1:]])))
+    case("h5_next_float", info, ["d.h5", "graph/next"], setup=h5_replace("graph/next", lambda a: a.astype(np.float64) + 0.5))
+    case("h5_next_out_of_range", info, ["d.h5", "graph/next"],
+         setup=h5_replace("graph/next", lambda a: np.where(np.arange(a.size).reshape(a.shape) == 0, 99999, a)))
+    case("h5_next_short_rows", info, ["d.h5", "graph/next"], setup=h5_replace("graph/next", lambda a: a[:, :4]))
+    case("h5_node_out_of_range", info, ["d.h5", "states/node"],
+         setup=h5_replace("states/node", lambda a: np.concatenate([[123456], a[1:]]).astype(np.int32)))
+    case("h5_node_strings", info, ["d.h5", "states/node"],
+         setup=h5_replace("states/node", lambda a: np.array([b"x"] * len(a))))
+    case("h5_names_numbers", info, ["d.h5", "states/name"], setup=h5_replace("states/name", lambda a: np.zeros(len(a))))
+    case("h5_visibility_state", info, ["d.h5", "visibility/state"],
+         setup=h5_replace("visibility/state", lambda a: np.concatenate([[999999], a[1:]]).astype(np.int32)))
+    case("h5_rgb_shape", info, ["d.h5", "views/rgb"], setup=h5_replace("views/rgb", lambda a: a[:, :32]))
+    for ds in ["graph/next", "states/heading", "objects/id", "nodes/position"]:
+        def drop(f, w, ds=ds):
+            del f[ds]
+        case("h5_missing_" + ds.replace("/", "_"), info, ["d.h5", ds], setup=h5_edit(drop))
+    def truncate(w):
+        path = copy("data/house_0000.h5", w, "d.h5")
+        size = os.path.getsize(path)
+        with open(path, "r+b") as f:
+            f.truncate(size // 2)
+    case("h5_truncated", info, ["d.h5"], setup=truncate)
+    case("h5_truncated_export", ["export", "{W}/d.h5", "--format", "thor-h5", "--out", "{W}/exp"], ["d.h5"],
+         setup=truncate)
+    case("h5_text_file", info, ["d.h5", "not an HDF5 file"], setup=text_file("d.h5", "not hdf5\n"))
+    case("h5_empty_file", info, ["d.h5"], setup=text_file("d.h5", ""))
+    case("h5_foreign", info, ["d.h5", "format"], setup=lambda w: h5py.File(os.path.join(w, "d.h5"), "w").close())
+    def split_of_bad_data(w):
+        copy("data", w)
+        with h5py.File(os.path.join(w, "data", "house_0001.h5"), "r+") as f:
+            f.attrs["scene"] = "../escape"
+    case("h5_split_make_bad_scene", ["split", "make", "{W}/data", "--train", "2", "--test", "1",
+                                     "--targets-per-scene", "2", "--out", "{W}/out/split.json"],
+         ["house_0001.h5", "attribute 'scene'"], setup=split_of_bad_data)
+
+
+def avd_cases():
+    imp = ["scenes", "import-avd", "{W}/scan", "--out", "{W}/out"]
+    def rename_key(doc, new):
+        k = first_image(doc)
+        doc[new] = doc.pop(k)
+    for name, new in [("dotdot", "../../etc/passwd"), ("slash", "jpg_rgb/x"), ("empty", ""), ("dot", "..")]:
+        case("avd_image_name_" + name, imp, ["annotations.json", "image name"],
+             setup=avd_json(lambda d, new=new: rename_key(d, new)))
+    def link_missing(doc):
+        doc[first_image(doc)]["forward"] = "nothere"
+    case("avd_link_missing", imp, ["annotations.json", "nothere"], setup=avd_json(link_missing))
+    def box(values):
+        def fn(doc):
+            doc[first_image(doc)]["bounding_boxes"] = [values]
+        return fn
+    for name, values, field in [("overflow", [0, 0, 2147483647, 2147483647, 1, 1], "bounding_boxes[0]"),
+                                ("negative", [-5, 0, 10, 10, 1, 1], "bounding_boxes[0][0]"),
+                                ("inverted", [10, 10, 5, 5, 1, 1], "bounding_boxes[0]"),
+                                ("short", [0, 0, 1], "bounding_boxes[0]"),
+                                ("instance_negative", [0, 0, 5, 5, -1, 1], "bounding_boxes[0][4]"),
+                                ("fraction", [0.5, 0, 5, 5, 1, 1], "bounding_boxes[0][0]")]:
+        case("avd_box_" + name, imp, ["annotations.json", field], setup=avd_json(box(values)))
+    case("avd_annotations_not_json", imp, ["annotations.json", "not valid JSON"],
+         setup=avd_json(lambda d: "{\"a\": "))
+    case("avd_annotations_empty", imp, ["annotations.json"], setup=avd_json(lambda d: "{}"))
+    case("avd_annotations_deep", imp, ["annotations.json", "nested"], setup=avd_json(lambda d: deep_json(100000)))
+    case("avd_world_pos_complex", imp, ["image_structs.mat", "world_pos"],
+         setup=avd_mat(mat_field("world_pos", np.array([[1 + 2j], [0j], [3j]]))))
+    case("avd_world_pos_short", imp, ["image_structs.mat", "world_pos"],
+         setup=avd_mat(mat_field("world_pos", np.array([[1.0], [2.0]]))))
+    case("avd_world_pos_nan", imp, ["image_structs.mat", "world_pos"],
+         setup=avd_mat(mat_field("world_pos", np.array([[np.nan], [0.0], [1.0]]))))
+    case("avd_direction_zero", imp, ["image_structs.mat", "direction"],
+         setup=avd_mat(mat_field("direction", np.zeros((3, 1)))))
+    case("avd_cluster_nan", imp, ["image_structs.mat", "cluster_id"],
+         setup=avd_mat(mat_field("cluster_id", np.array([[np.nan]]))))
+    case("avd_cluster_fraction", imp, ["image_structs.mat", "cluster_id"],
+         setup=avd_mat(mat_field("cluster_id", np.array([[1.5]]))))
+    def scale(value):
+        def fn(m):
+            m["scale"] = value
+        return fn
+    case("avd_scale_nan", imp, ["image_structs.mat", "scale"], setup=avd_mat(scale(np.array([[np.nan]]))))
+    case("avd_scale_negative", imp, ["image_structs.mat", "scale"], setup=avd_mat(scale(np.array([[-1.0]]))))
+    case("avd_scale_text", imp, ["image_structs.mat", "scale"], setup=avd_mat(scale("big")))
+    case("avd_scale_complex", imp, ["image_structs.mat", "scale"], setup=avd_mat(scale(np.array([[1 + 1j]]))))
+    case("avd_image_name_number", imp, ["image_structs.mat"],
+         setup=avd_mat(mat_field("image_name", np.array([[5.0]]))))
+    case("avd_mat_not_matlab", imp, ["image_structs.mat"],
+         setup=lambda w: (copy("avd/house_0000", w, "scan"),
+                          write(os.path.join(w, "scan", "image_structs.mat"), "not a mat file")))
+    def no_mat(w):
+        copy("avd/house_0000", w, "scan")
+        os.remove(os.path.join(w, "scan", "image_structs.mat"))
+    case("avd_mat_missing", imp, ["scan", "image_structs.mat"], setup=no_mat)
+    def image(name_fn, data):
+        def setup(w):
+            copy("avd/house_0000", w, "scan")
+            with open(os.path.join(w, "scan", "annotations.json")) as f:
+                doc = json.load(f)
+            write(os.path.join(w, "scan", name_fn(first_image(doc))), data)
+        return setup
+    case("avd_image_1x20000", imp, ["jpg_rgb", "20000"],
+         setup=image(lambda n: "jpg_rgb/%s.jpg" % n, png_bytes(1, 20000)))
+    case("avd_image_other_size", imp, ["px"],
+         setup=image(lambda n: "jpg_rgb/%s.jpg" % n, png_bytes(32, 32)))
+    case("avd_image_corrupt", imp, ["jpg_rgb"], setup=image(lambda n: "jpg_rgb/%s.jpg" % n, b"\xff\xd8\xff garbage"))
+    case("avd_depth_corrupt", imp, ["high_res_depth"],
+         setup=image(lambda n: "high_res_depth/%s03.png" % n[:-2], b"\x89PNG garbage"))
+    case("avd_scan_json_grid", imp, ["mjnav_scan.json", "grid"],
+         setup=lambda w: (copy("avd/house_0000", w, "scan"),
+                          write(os.path.join(w, "scan", "mjnav_scan.json"), json.dumps({"grid": {"cell": 9}}))))
+
+
+def split_cases():
+    bench = ["bench", "--data", "{W}/data", "--split", "{W}/split.json", "--agent", "random",
+             "--tasks-per-group", "3", "--out", "{W}/out"]
+    def with_data(fn):
+        return json_edit("split.json", fn, also=["data"])
+    def field(path, value):
+        return with_data(lambda d: set_path(d, path, value))
+    for name, path, value, expect in [
+            ("format", "format", "x", "format"), ("seed_negative", "seed", -1, "seed"), ("seed_fraction", "seed", 1.5, "seed"),
+            ("train_empty", "train", [], "train"), ("train_duplicate", "train", ["house_0000", "house_0000"], "train"),
+            ("train_unknown", "train", ["house_0000", "house_9999"], "house_9999"), ("unknown_field", "extra", 1, "extra"),
+            ("hash", "scene_hash.house_0000", "0" * 16, "house_0000")]:
+        case("split_" + name, bench, ["split.json", expect], setup=field(path, value))
+    def target(key, value):
+        def fn(d):
+            scene = d["train"][0]
+            d["targets"][scene][0][key] = value
+        return with_data(fn)
+    for name, key, value in [("state_wraps", "state", 4294967299), ("state_negative", "state", -1),
+                             ("state_out_of_range", "state", 999999), ("object_negative", "object", -1),
+                             ("category_number", "category", 5)]:
+        case("split_target_" + name, bench, ["split.json", key], setup=target(key, value))
+    def drop_targets(d):
+        del d["targets"][d["train"][0]]
+    case("split_targets_missing", bench, ["split.json", "targets"], setup=with_data(drop_targets))
+    case("split_not_json", bench, ["split.json", "not valid JSON"], setup=with_data(lambda d: "{"))
+    case("split_deep", bench, ["split.json", "nested"], setup=with_data(lambda d: deep_json(100000)))
+    case("split_missing", bench, ["split.json"], setup=lambda w: copy("data", w))
+    case("split_train_bad", ["train", "--data", "{W}/data", "--split", "{W}/split.json", "--preset", "cpu",
+                             "--out", "{W}/out"], ["split.json", "seed"], setup=field("seed", -1))
+
+
+def tasks_cases():
+    bench = ["bench", "--data", "{W}/data", "--split", "{W}/split.json", "--agent", "random",
+             "--tasks", "{W}/bench/tasks.json", "--out", "{W}/out"]
+    def with_inputs(fn):
+        return json_edit("bench/tasks.json", fn, also=["data", "split.json"])
+    def task(key, value):
+        return with_inputs(lambda d: set_path(d, "tasks.0." + key, value))
+    for name, key, value in [("start_wraps", "start", 4294967299), ("start_negative", "start", -1),
+                             ("target_out_of_range", "target", 999999), ("scene_unknown", "scene", "house_9999"),
+                             ("group_missing", "group", "-"), ("goal_on_cross_scene", "goal", "Couch"),
+                             ("goal_unknown", "goal", "Spaceship"), ("start_fraction", "start", 1.5)]:
+        case("tasks_" + name, bench, ["tasks.json", key if key != "scene" else "house_9999"], setup=task(key, value))
+    case("tasks_empty", bench, ["tasks.json", "tasks"], setup=with_inputs(lambda d: set_path(d, "tasks", [])))
+    def semantic_without_goals(d):
+        d["suite"] = "semantic"
+    case("tasks_semantic_without_goal", bench, ["tasks.json", "goal"], setup=with_inputs(semantic_without_goals))
+    case("tasks_suite_unknown", bench, ["tasks.json", "suite"], setup=with_inputs(lambda d: set_path(d, "suite", "x")))
+    def hash_mismatch(d):
+        scene = d["tasks"][0]["scene"]
+        d["scene_hash"][scene] = "0" * 16
+    case("tasks_hash", bench, ["tasks.json", "scene_hash"], setup=with_inputs(hash_mismatch))
+    case("tasks_not_array", bench, ["tasks.json", "tasks"], setup=with_inputs(lambda d: set_path(d, "tasks", 3)))
+    case("tasks_not_json", bench, ["tasks.json", "not valid JSON"], setup=with_inputs(lambda d: "[{"))
+    case("tasks_number_overflow", bench, ["tasks.json"],
+         setup=with_inputs(lambda d: json.dumps(d).replace('"start": ', '"start": 1e400, "x": ', 1)))
+    case("tasks_export_habitat_empty", ["export-tasks", "{W}/bench/tasks.json", "--data", "{W}/data", "--split",
+                                        "{W}/split.json", "--out", "{W}/out/t.json.gz"],
+         ["tasks.json", "tasks"], setup=with_inputs(lambda d: set_path(d, "tasks", [])))
+
+
+def checkpoint_cases():
+    bench = ["bench", "--data", "{W}/data", "--split", "{W}/split.json", "--agent", "neonav:{W}/run",
+             "--tasks-per-group", "3", "--out", "{W}/out"]
+    # The fixture run was trained from its folder with these relative paths: --resume needs the same.
+    resume = ["train", "--data", "data", "--split", "split.json", "--preset", "cpu", "--epochs1", "1",
+              "--epochs2", "1", "--optimizer", "adam", "--out", "run", "--resume"]
+    def inputs(fn):
+        def setup(w):
+            copy("data", w)
+            copy("split.json", w)
+            fn(w)
+        return setup
+    def ckpt_file(data):
+        return inputs(lambda w: (copy("run", w), write(os.path.join(w, "run", "checkpoint.pt"), data)))
+    def truncated(w):
+        copy("run", w)
+        path = os.path.join(w, "run", "checkpoint.pt")
+        with open(path, "r+b") as f:
+            f.truncate(os.path.getsize(path) // 2)
+    for cmd_name, args in [("bench", bench), ("resume", resume)]:
+        case("ckpt_%s_not_torch" % cmd_name, args, ["checkpoint.pt"], setup=ckpt_file("not a checkpoint"))
+        case("ckpt_%s_empty" % cmd_name, args, ["checkpoint.pt"], setup=ckpt_file(""))
+        case("ckpt_%s_truncated" % cmd_name, args, ["checkpoint.pt"], setup=inputs(truncated))
+        case("ckpt_%s_meta_not_json" % cmd_name, args, ["checkpoint.pt"],
+             setup=inputs(checkpoint_meta(lambda m: "{ mjnav-neonav-checkpoint")))
+        case("ckpt_%s_options_missing" % cmd_name, args, ["checkpoint.pt", "options"],
+             setup=inputs(checkpoint_meta(meta_set("options", "-"))))
+        case("ckpt_%s_model_feature_int_max" % cmd_name, args, ["checkpoint.pt", "model"],
+             setup=inputs(checkpoint_meta(meta_set("model.feature", 2147483647))))
+        def deep(meta):
+            meta["options"]["nest"] = "__DEEP__"
+            return json.dumps(meta).replace('"__DEEP__"', deep_json(200000))
+        case("ckpt_%s_options_deep" % cmd_name, args, ["checkpoint.pt", "nested"],
+             setup=inputs(checkpoint_meta(deep)))
+    case("ckpt_resume_stage_7", resume, ["checkpoint.pt", "stage"], setup=inputs(checkpoint_meta(meta_set("stage", 7))))
+    case("ckpt_resume_epoch_negative", resume, ["checkpoint.pt", "epoch"],
+         setup=inputs(checkpoint_meta(meta_set("epoch", -3))))
+    case("ckpt_resume_accuracy_nan_text", resume, ["checkpoint.pt", "stage1_accuracy"],
+         setup=inputs(checkpoint_meta(meta_set("stage1_accuracy", "x"))))
+    case("ckpt_resume_other_options", resume + ["--lr1", "0.5"], ["checkpoint.pt", "stage1_lr"],
+         setup=inputs(lambda w: copy("run", w)))
+    case("ckpt_bench_modality_unknown", bench, ["modality"],
+         setup=inputs(checkpoint_meta(meta_set("options.modality", "sonar"))))
+    case("ckpt_bench_format", bench, ["checkpoint.pt"],
+         setup=inputs(checkpoint_meta(meta_set("format", "other"))))
+    case("ckpt_bench_no_checkpoint", bench, ["run", "checkpoint.pt"],
+         setup=inputs(lambda w: os.makedirs(os.path.join(w, "run"))))
+
+
+def misc_cases():
+    case("render_out_is_scene", ["render", "{W}/scenes/house_0000", "--out", "{W}/scenes/house_0000"],
+         ["--out", "house_0000"], setup=lambda w: copy("scenes", w))
+    case("render_out_inside_scene", ["render", "{W}/scenes/house_0000", "--out", "{W}/scenes/house_0000/data"],
+         ["--out", "house_0000"], setup=lambda w: copy("scenes", w))
+    case("render_duplicate_names", ["render", "{W}/scenes/house_0000", "{W}/other/house_0000", "--out", "{W}/out"],
+         ["house_0000"], setup=lambda w: (copy("scenes", w), copy("scenes/house_0000", w, "other/house_0000")))
+    case("report_not_bench", ["report", "{W}/nothing", "--out", "{W}/out/report.md"], ["nothing"],
+         setup=lambda w: os.makedirs(os.path.join(w, "nothing")))
+    case("export_missing_data", ["export", "{W}/nothing", "--format", "avd", "--out", "{W}/out"], ["nothing"])
+    case("train_data_missing", ["train", "--data", "{W}/nothing", "--split", "{W}/split.json", "--out", "{W}/out"],
+         ["nothing"], setup=lambda w: copy("split.json", w))
+    case("bench_out_is_a_file", ["bench", "--data", "{W}/data", "--split", "{W}/split.json", "--agent", "random",
+                                 "--tasks-per-group", "3", "--out", "{W}/file/out"], ["--out"],
+         setup=lambda w: (copy("data", w), copy("split.json", w), write(os.path.join(w, "file"), "x")))
+
+
+def control_cases():
+    case("ok_scenes_info", ["scenes", "info", "{W}/scenes/house_0000"], setup=lambda w: copy("scenes", w), control=True)
+    case("ok_dataset_info", ["dataset", "info", "{W}/data/house_0000.h5"], setup=lambda w: copy("data", w), control=True)
+    case("ok_export_avd", ["export", "{W}/data/house_0000.h5", "--format", "avd", "--out", "{W}/out"],
+         setup=lambda w: copy("data", w), control=True)
+    case("ok_export_thor", ["export", "{W}/data/house_0000.h5", "--format", "thor-h5", "--out", "{W}/out"],
+         setup=lambda w: copy("data", w), control=True)
+    case("ok_catalog_primitives", ["catalog", "list", "--catalog", "primitives"], control=True)
+    case("ok_catalog_sh3f", ["catalog", "list", "--catalog", "{W}/c.sh3f"],
+         setup=lambda w: sh3f(os.path.join(w, "c.sh3f"), SH3F_OK), control=True)
+    case("ok_catalog_manifest", ["catalog", "list", "--catalog", "{W}/cat"], control=True,
+         setup=lambda w: (write(os.path.join(w, "cat", "manifest.json"), json.dumps({"models": [
+             {"id": "t", "file": "box.obj", "category": "Table", "size": [1, 1, 1]}]})),
+             write(os.path.join(w, "cat", "box.obj"), box_obj())))
+    case("ok_import_avd", ["scenes", "import-avd", "{W}/avd/house_0000", "--out", "{W}/out"],
+         setup=lambda w: copy("avd", w), control=True)
+    case("ok_scenes_import", ["scenes", "import", "{W}/room.obj", "--out", "{W}/out/room"],
+         setup=lambda w: copy("room.obj", w), control=True)
+    case("ok_bench_tasks", ["bench", "--data", "{W}/data", "--split", "{W}/split.json", "--agent", "random",
+                            "--tasks", "{W}/bench/tasks.json", "--out", "{W}/out"], control=True,
+         setup=lambda w: (copy("data", w), copy("split.json", w), copy("bench", w)))
+    case("ok_bench_neonav", ["bench", "--data", "{W}/data", "--split", "{W}/split.json", "--agent",
+                             "neonav:{W}/run", "--tasks", "{W}/bench/tasks.json", "--out", "{W}/out"], control=True,
+         setup=lambda w: (copy("data", w), copy("split.json", w), copy("bench", w), copy("run", w)))
+    case("ok_train_resume_done", ["train", "--data", "data", "--split", "split.json", "--preset", "cpu",
+                                  "--epochs1", "1", "--epochs2", "1", "--optimizer", "adam", "--out", "run",
+                                  "--resume"], control=True,
+         setup=lambda w: (copy("data", w), copy("split.json", w), copy("run", w)))
+    case("ok_split_make", ["split", "make", "{W}/data", "--train", "2", "--test", "1", "--targets-per-scene", "2",
+                           "--out", "{W}/out/split.json"], setup=lambda w: copy("data", w), control=True)
+    case("ok_seed_max", ["scenes", "generate", "--out", "{W}/out", "--catalog", "primitives", "--kind", "kitchen",
+                         "--seed", "18446744073709551615"], control=True)
+
+
+# ---------------------------------------------------------------- running
+
+def snapshot(root):
+    """Every path under root with its kind and content hash."""
+    out = {}
+    for base, dirs, files in os.walk(root):
+        for d in dirs:
+            out[os.path.relpath(os.path.join(base, d), root)] = "dir"
+        for f in files:
+            p = os.path.join(base, f)
+            if os.path.islink(p):
+                out[os.path.relpath(p, root)] = "link"
+                continue
+            h = hashlib.sha1()
+            with open(p, "rb") as fh:
+                for block in iter(lambda: fh.read(1 << 20), b""):
+                    h.update(block)
+            out[os.path.relpath(p, root)] = h.hexdigest()
+    return out
+
+
+def run_case(mjnav, c, cases_dir):
+    w = os.path.join(cases_dir, c.name)
+    shutil.rmtree(w, ignore_errors=True)
+    os.makedirs(w)
+    if c.setup:
+        c.setup(w)
+    before = snapshot(w)
+    args = [a.replace("{W}", w) for a in c.args]
+    env = dict(os.environ, MJNAV_CACHE_DIR=os.path.join(cases_dir, "..", "cache"))
+    t0 = time.time()
+    try:
+        r = subprocess.run([mjnav] + args, cwd=w, capture_output=True, timeout=TIMEOUT_S, env=env)
+    except subprocess.TimeoutExpired:
+        return "hang: no exit within %d s" % TIMEOUT_S
+    seconds = time.time() - t0
+    stderr = r.stderr.decode(errors="replace")
+    if r.returncode < 0:
+        return "crash: signal %s\n%s" % (signal.Signals(-r.returncode).name, stderr[-1500:])
+    if "ERROR: AddressSanitizer" in stderr or "runtime error:" in stderr or "LeakSanitizer" in stderr:
+        return "sanitizer finding:\n%s" % stderr[-3000:]
+    if c.control:
+        return None if r.returncode == 0 else "control failed (exit %d):\n%s" % (r.returncode, stderr[-1500:])
+    problems = []
+    if r.returncode == 0:
+        problems.append("exit 0 on bad input")
+    lines = [l for l in stderr.replace("\r", "\n").split("\n") if l.strip()]
+    errors = [l for l in lines if l.startswith(ERROR_PREFIX)]
+    if len(errors) != 1:
+        problems.append("%d lines start with '%s'" % (len(errors), ERROR_PREFIX))
+    elif lines[-1] != errors[0]:
+        problems.append("the error line is not the last line of stderr")
+    line = errors[0] if errors else ""
+    for want in c.expect:
+        if want not in line.replace(w + "/", ""):
+            problems.append("the error line lacks '%s'" % want)
+    after = snapshot(w)
+    if after != before:
+        added = sorted(set(after) - set(before))
+        removed = sorted(set(before) - set(after))
+        changed = sorted(k for k in before if k in after and before[k] != after[k])
+        problems.append("the case folder changed: added %s, removed %s, changed %s" % (added[:5], removed[:5], changed[:5]))
+    if problems:
+        return "; ".join(problems) + "\n    stderr: " + "\n    ".join(lines[-3:])
+    shutil.rmtree(w, ignore_errors=True)  # keep only failing cases for a look
+    return None
+
+
+def main():
+    global FIX
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("mjnav")
+    parser.add_argument("work")
+    parser.add_argument("--only", default="")
+    parser.add_argument("--list", action="store_true")
+    a = parser.parse_args()
+    for make in [cli_cases, scene_json_cases, navgraph_cases, catalog_cases, sh3f_cases, mesh_import_cases,
+                 hdf5_cases, avd_cases, split_cases, tasks_cases, checkpoint_cases, misc_cases, control_cases]:
+        make()
+    bad = [c for c in CASES if not c.control]
+    print("corpus: %d bad-input cases, %d valid controls" % (len(bad), len(CASES) - len(bad)))
+    if a.list:
+        for c in CASES:
+            print(c.name)
+        return 0
+    mjnav = os.path.abspath(a.mjnav)
+    FIX = os.path.join(os.path.abspath(a.work), "fixtures")
+    build_fixtures(mjnav, FIX)
+    cases_dir = os.path.join(os.path.abspath(a.work), "cases")
+    os.makedirs(cases_dir, exist_ok=True)
+    failures = []
+    selected = [c for c in CASES if a.only in c.name]
+    for k, c in enumerate(selected):
+        problem = run_case(mjnav, c, cases_dir)
+        status = "ok" if problem is None else "FAIL"
+        print("[%3d/%3d] %-4s %s" % (k + 1, len(selected), status, c.name), flush=True)
+        if problem:
+            print("    " + problem, flush=True)
+            failures.append(c.name)
+    print("corpus: %d of %d cases passed" % (len(selected) - len(failures), len(selected)))
+    if failures:
+        print("failed: " + " ".join(failures))
+        return 1
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
