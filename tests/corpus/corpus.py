@@ -49,6 +49,7 @@ CASES = []
 
 
 def case(name, args, expect=(), setup=None, control=False):
+    name = name.replace("/", "_")  # a case is a folder
     assert all(c.name != name for c in CASES), name
     CASES.append(Case(name, args, expect, setup, control))
 
