@@ -28,6 +28,18 @@ if(MJNAV_SANITIZE)
   add_link_options(-fsanitize=address,undefined -fno-sanitize=vptr)
 endif()
 
+# libFuzzer (docs/RELIABILITY.md): a clang build folder for the fuzz targets in tests/fuzz, with
+# every library instrumented for coverage, ASan and UBSan.
+option(MJNAV_FUZZ "Build the libFuzzer targets (clang)" OFF)
+if(MJNAV_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "MJNAV_FUZZ needs clang: -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize=vptr
+                      -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize=vptr)
+endif()
+
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(nlohmann_json REQUIRED)
 find_package(mujoco REQUIRED)
@@ -63,4 +75,7 @@ if(MJNAV_BUILD_TESTS)
   find_package(Catch2 2 REQUIRED)
   include(Catch)
   add_subdirectory(tests)
+endif()
+if(MJNAV_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

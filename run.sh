@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# mjnav's one entry point: ./run.sh build | test | sanitize | demo
+# mjnav's one entry point: ./run.sh build | test | sanitize | fuzz [SECONDS] | demo
 # Works as root on a fresh Debian 12 machine: installs what is missing, then builds.
 set -euo pipefail
 cd "$(dirname "$0")"
@@ -13,17 +13,19 @@ PACKAGES=(
   libtorch-dev libopenblas0-pthread
   sweethome3d-furniture
 )
+# Only for ./run.sh fuzz: clang and its libFuzzer runtime.
+FUZZ_PACKAGES=(clang libclang-rt-14-dev)
 JOBS="${MJNAV_JOBS:-2}"
 
 say() { printf '\n==> %s\n' "$*"; }
 
 install_packages() {
-  local missing=()
-  for p in "${PACKAGES[@]}"; do
+  local missing=() wanted=("${PACKAGES[@]}" "$@")
+  for p in "${wanted[@]}"; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
   done
   if [ ${#missing[@]} -eq 0 ]; then
-    say "All ${#PACKAGES[@]} Debian packages are installed"
+    say "All ${#wanted[@]} Debian packages are installed"
     return
   fi
   say "Installing missing Debian packages: ${missing[*]}"
@@ -53,7 +55,9 @@ run_tests() {
 sanitize() {
   install_packages
   say "Configuring the sanitizer build (ASan + UBSan) in build-asan/"
+  # -O1 and line tables only (-g1): symbolised reports at a fraction of a -O2 -g build's time.
   cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMJNAV_SANITIZE=ON \
+    -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
     > build-asan.log 2>&1 || { cat build-asan.log; exit 1; }
   say "Building mjnav and the core, scenes and dataset tests with $JOBS jobs"
   cmake --build build-asan -j "$JOBS" --target mjnav core_tests scenes_tests dataset_tests
@@ -65,8 +69,27 @@ sanitize() {
     say "Sanitizer run: $t"
     "build-asan/bin/$t"
   done
-  say "Sanitizer run: the bad-input corpus"
-  /usr/bin/python3 tests/corpus/corpus.py build-asan/bin/mjnav build-asan/corpus
+  say "Sanitizer run: the bad-input corpus ($JOBS cases at a time)"
+  /usr/bin/python3 tests/corpus/corpus.py build-asan/bin/mjnav build-asan/corpus --jobs "$JOBS"
+}
+
+# libFuzzer targets of the readers (tests/fuzz, a clang build in build-fuzz/), seeded from the
+# bad-input corpus, each for SECONDS (default 600); two run at a time. Any finding fails.
+fuzz() {
+  local seconds="${1:-600}"
+  build
+  install_packages "${FUZZ_PACKAGES[@]}"
+  say "Configuring the fuzz build (clang, libFuzzer, ASan + UBSan) in build-fuzz/"
+  CC=clang CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" -DMJNAV_FUZZ=ON -DMJNAV_BUILD_TESTS=OFF \
+    > build-fuzz.log 2>&1 || { cat build-fuzz.log; exit 1; }
+  cmake --build build-fuzz -j "$JOBS" --target fuzzers
+  say "Fuzzing each reader for $seconds s"
+  # The seeds come from the corpus's fixtures: those of the test run when it made them.
+  mkdir -p build/fuzz
+  [ -e build/fuzz/fixtures ] || ln -s ../cli_test_out/corpus/fixtures build/fuzz/fixtures
+  mkdir -p build/cli_test_out/corpus/fixtures
+  tests/fuzz/run_fuzzers.sh build-fuzz/bin build/bin/mjnav build/fuzz "$seconds"
 }
 
 demo() {
@@ -118,13 +141,16 @@ case "${1:-}" in
   build) build ;;
   test) run_tests ;;
   sanitize) sanitize ;;
+  fuzz) fuzz "${2:-600}" ;;
   demo) demo ;;
   *)
-    echo "usage: ./run.sh build | test | sanitize | demo" >&2
+    echo "usage: ./run.sh build | test | sanitize | fuzz [SECONDS] | demo" >&2
     echo "  build  install missing Debian packages (apt-get), configure and build (Release)" >&2
     echo "  test   build, then run every test through ctest" >&2
     echo "  sanitize  build with ASan + UBSan (build-asan/), run the corpus and the core, scenes and" >&2
     echo "         dataset tests under it" >&2
+    echo "  fuzz [SECONDS]  build the libFuzzer targets with clang (build-fuzz/) and fuzz each reader" >&2
+    echo "         for SECONDS (default 600), seeded from the bad-input corpus" >&2
     echo "  demo   build, then run the default job (8 houses, maps, rendered datasets, a contact sheet," >&2
     echo "         a split, a trained cpu NeoNav, scores, curves, maps and a report into results/latest/)" >&2
     exit 2 ;;

@@ -2,9 +2,11 @@
 
 #include <dlfcn.h>
 
+#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 
@@ -107,6 +109,8 @@ class Trainer {
   std::unique_ptr<torch::optim::Optimizer> MakeOptimizer(std::vector<torch::Tensor> params, double lr);
   void Log(const Progress& p, int64_t step, const LossTerms& t, double accuracy);
   void TrimLog(const Progress& p, bool resumed);
+  /// Fails naming log.csv when a write to it failed (a full disk).
+  void CheckLog();
   [[noreturn]] void FailNotFinite(const Progress& p, int64_t step, const LossTerms& t);
 
   // One stage-1 epoch over `order`; returns the training accuracy.
@@ -342,6 +346,11 @@ void Trainer::Log(const Progress& p, int64_t step, const LossTerms& t, double ac
                 static_cast<long long>(step), t.total.item<double>(), t.recon.item<double>(),
                 t.kl.item<double>(), t.ce.item<double>(), t.pixel.item<double>(), accuracy);
   log << line;
+  CheckLog();
+}
+
+void Trainer::CheckLog() {
+  if (!log_.good()) throw WriteError((run_ / kLog).string() + ": write failed: " + std::strerror(errno));
 }
 
 void Trainer::TrimLog(const Progress& p, bool resumed) {
@@ -353,6 +362,7 @@ void Trainer::TrimLog(const Progress& p, bool resumed) {
   while (resumed && std::getline(in, line)) {
     int stage = 0, epoch = 0;
     if (std::sscanf(line.c_str(), "%d,%d", &stage, &epoch) != 2) continue;
+    if (in.eof()) break;  // no newline: cut short by a full disk or a kill
     bool done = stage < p.stage || (stage == p.stage && epoch <= p.epoch);
     if (done) kept += line + "\n";
   }
@@ -380,10 +390,15 @@ void Trainer::SaveCheckpoint(const torch::optim::Optimizer& optimizer, const Pro
   archive.write("heads", heads);
   archive.write("optimizer", optim);
   archive.write("meta", c10::IValue(meta.dump()));
-  if (log_.is_open()) log_.flush();
-  StagingFile staging(run_ / kCheckpoint);
-  archive.save_to(staging.path().string());
-  staging.Commit();
+  if (log_.is_open()) {
+    log_.flush();
+    CheckLog();
+  }
+  // Serialised in memory, then written like every other file: LibTorch's file writer throws
+  // from its destructor when the disk is full.
+  std::ostringstream bytes;
+  archive.save_to(bytes);
+  WriteFileAtomic(run_ / kCheckpoint, bytes.str());
   WriteJsonFile(run_ / kRunJson, meta);
 }
 

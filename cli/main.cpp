@@ -1,6 +1,7 @@
 // The mjnav executable: wires the subcommands and turns errors into one line and exit 1.
 
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <new>
 #include <string>
@@ -20,6 +21,15 @@ void PrintMujocoWarning(const char* message) { std::fprintf(stderr, "MuJoCo warn
 std::string OneLine(const std::string& text) {
   std::string line = text.substr(0, text.find('\n'));
   return line.size() > 2000 ? line.substr(0, 2000) + "..." : line;
+}
+
+// Prints the error and exits 1 without the libraries' teardown: by then every output was
+// closed or removed (destructors ran while the error unwound), and HDF5 1.10 crashes in its
+// teardown closing a file a failed write left open (a full disk; dataset/h5_util.h).
+[[noreturn]] void Fail(const std::string& message) {
+  std::fprintf(stderr, "mjnav: error: %s\n", OneLine(message).c_str());
+  std::fflush(nullptr);
+  std::_Exit(1);
 }
 
 }  // namespace
@@ -67,20 +77,16 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
   } catch (const mjnav::Error& e) {
-    std::fprintf(stderr, "mjnav: error: %s\n", OneLine(e.what()).c_str());
-    return 1;
+    Fail(e.what());
   } catch (const std::bad_alloc&) {
     // The limits on what inputs claim (core/limits.h) should make this unreachable.
-    std::fprintf(stderr, "mjnav: error: out of memory\n");
-    return 1;
+    Fail("out of memory");
   } catch (const std::exception& e) {
     // A library's exception that no reader turned into a message of ours: still one line.
-    std::fprintf(stderr, "mjnav: error: %s\n", OneLine(e.what()).c_str());
-    return 1;
+    Fail(e.what());
   } catch (...) {
     // H5::Exception and other library types not derived from std::exception.
-    std::fprintf(stderr, "mjnav: error: a library failed with an unexpected error\n");
-    return 1;
+    Fail("a library failed with an unexpected error");
   }
   return 0;
 }

@@ -17,6 +17,12 @@ bool ParseDouble(const std::string& text, double& value) {
   return end == text.c_str() + text.size() && errno != ERANGE;
 }
 
+// "" when `text` is a finite number (into `value`), else the problem.
+std::string FiniteNumber(const std::string& text, double& value) {
+  if (!ParseDouble(text, value) || !std::isfinite(value)) return "'" + text + "' is not a finite number";
+  return "";
+}
+
 }  // namespace
 
 CLI::Validator FiniteRange(double min, double max) {
@@ -25,7 +31,7 @@ CLI::Validator FiniteRange(double min, double max) {
   return CLI::Validator(
       [min, max](std::string& text) -> std::string {
         double v = 0;
-        if (!ParseDouble(text, v) || !std::isfinite(v)) return "'" + text + "' is not a finite number";
+        if (std::string problem = FiniteNumber(text, v); !problem.empty()) return problem;
         if (v < min || v > max) {
           std::ostringstream out;
           out << "Value " << text << " not in range [" << min << " - " << max << "]";
@@ -40,7 +46,7 @@ CLI::Validator FinitePositive() {
   return CLI::Validator(
       [](std::string& text) -> std::string {
         double v = 0;
-        if (!ParseDouble(text, v) || !std::isfinite(v)) return "'" + text + "' is not a finite number";
+        if (std::string problem = FiniteNumber(text, v); !problem.empty()) return problem;
         if (!(v > 0)) return "Value " + text + " is not positive";
         return "";
       },

@@ -25,20 +25,24 @@ void WriteFileAtomic(const fs::path& path, std::string_view bytes) {
   temp += UniqueSuffix();
   {
     std::FILE* f = std::fopen(temp.c_str(), "wb");
-    MJNAV_CHECK(f != nullptr, path.string() << ": cannot write: " << std::strerror(errno));
+    if (f == nullptr) throw WriteError(path.string() + ": cannot write: " + std::strerror(errno));
     size_t written = std::fwrite(bytes.data(), 1, bytes.size(), f);
     bool ok = written == bytes.size() && std::fflush(f) == 0;
-    ok = (std::fclose(f) == 0) && ok;
+    int error = errno;
+    if (std::fclose(f) != 0 && ok) {
+      ok = false;
+      error = errno;
+    }
     if (!ok) {
       std::remove(temp.c_str());
-      MJNAV_FAIL(path.string() << ": write failed: " << std::strerror(errno));
+      throw WriteError(path.string() + ": write failed: " + std::strerror(error));
     }
   }
   std::error_code ec;
   fs::rename(temp, path, ec);
   if (ec) {
     std::remove(temp.c_str());
-    MJNAV_FAIL(path.string() << ": cannot rename into place: " << ec.message());
+    throw WriteError(path.string() + ": cannot rename into place: " + ec.message());
   }
 }
 

@@ -14,6 +14,13 @@ class Error : public std::runtime_error {
   explicit Error(const std::string& message) : std::runtime_error(message) {}
 };
 
+/// A file that could not be written (a full disk, no permission): the machine's problem, not
+/// the input's, so callers that retry on bad input (the house generator) stop at once.
+class WriteError : public Error {
+ public:
+  explicit WriteError(const std::string& message) : Error(message) {}
+};
+
 namespace internal {
 [[noreturn]] void ThrowError(const std::string& message);
 }  // namespace internal

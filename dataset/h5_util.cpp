@@ -9,9 +9,38 @@ namespace mjnav::dataset::h5 {
 
 namespace {
 
-// HDF5 prints its error stack to stderr by default; our errors say what went wrong instead.
+// The reason of the last failure, recorded by HDF5's automatic error handler.
+thread_local std::string last_reason;
+
+struct ErrorWalk {
+  std::string system;     // "error message = '...'" of a failed system call
+  std::string innermost;  // the deepest description
+};
+
+herr_t VisitError(unsigned, const H5E_error2_t* e, void* data) {
+  auto& walk = *static_cast<ErrorWalk*>(data);
+  const std::string desc = e->desc ? e->desc : "";
+  const std::string key = "error message = '";
+  const size_t k = desc.find(key);
+  if (k != std::string::npos && walk.system.empty()) {
+    const size_t end = desc.find('\'', k + key.size());
+    walk.system = desc.substr(k + key.size(), end == std::string::npos ? end : end - k - key.size());
+  }
+  if (!desc.empty()) walk.innermost = desc;
+  return 0;
+}
+
+herr_t RecordError(hid_t stack, void*) {
+  ErrorWalk walk;
+  H5Ewalk2(stack, H5E_WALK_DOWNWARD, VisitError, &walk);
+  last_reason = walk.system.empty() ? walk.innermost : walk.system;
+  return 0;
+}
+
+// HDF5 prints its error stack to stderr by default; our errors say what went wrong instead,
+// with the reason recorded here.
 struct QuietHdf5 {
-  QuietHdf5() { H5::Exception::dontPrint(); }
+  QuietHdf5() { H5Eset_auto2(H5E_DEFAULT, RecordError, nullptr); }
 };
 const QuietHdf5 kQuiet;
 
@@ -29,14 +58,53 @@ template <> const H5::PredType& TypeOf<int32_t>() { return H5::PredType::NATIVE_
 template <> const H5::PredType& TypeOf<float>() { return H5::PredType::NATIVE_FLOAT; }
 template <> const H5::PredType& TypeOf<double>() { return H5::PredType::NATIVE_DOUBLE; }
 
-H5::H5File CreateFile(const std::filesystem::path& path) {
+std::string LastErrorReason() { return last_reason.empty() ? "HDF5 gave no reason" : last_reason; }
+
+void ForgetLastError() { last_reason.clear(); }
+
+FileWriter::FileWriter(const std::filesystem::path& staging, std::string final_name)
+    : name_(std::move(final_name)) {
   H5::FileCreatPropList create;
   H5Pset_obj_track_times(create.getId(), false);
   try {
-    return H5::H5File(path.string(), H5F_ACC_TRUNC, create);
+    file_ = std::make_unique<H5::H5File>(staging.string(), H5F_ACC_TRUNC, create);
   } catch (const H5::Exception&) {
-    MJNAV_FAIL(path.string() << ": cannot create the HDF5 file");
+    MJNAV_FAIL(name_ << ": cannot create the HDF5 file: " << LastErrorReason());
   }
+}
+
+FileWriter::~FileWriter() {
+  if (!failed_ && !closed_) {
+    try {
+      Close();
+    } catch (...) {
+    }
+  }
+  if (failed_) {
+    for (auto& set : held_) (void)set.release();
+    (void)file_.release();
+  }
+}
+
+H5::DataSet& FileWriter::Hold(H5::DataSet set) {
+  held_.push_back(std::make_unique<H5::DataSet>(std::move(set)));
+  return *held_.back();
+}
+
+void FileWriter::Close() {
+  Guard([&] {
+    // Flushed first, with everything still open, so that a full disk shows here and not in
+    // H5Fclose; after a good flush, closing writes nothing more.
+    if (H5Fflush(file_->getId(), H5F_SCOPE_LOCAL) < 0) throw H5::FileIException("H5Fflush", "flush failed");
+    for (auto& set : held_) set->close();
+    file_->close();
+  });
+  closed_ = true;
+}
+
+void FileWriter::Failed() {
+  failed_ = true;
+  throw WriteError(name_ + ": cannot write: " + LastErrorReason());
 }
 
 H5::H5File OpenFile(const std::filesystem::path& path) {
@@ -55,7 +123,7 @@ void CreateGroup(H5::H5File& file, const std::string& name) {
   H5Pset_obj_track_times(props, false);
   hid_t group = H5Gcreate2(file.getId(), name.c_str(), H5P_DEFAULT, props, H5P_DEFAULT);
   H5Pclose(props);
-  MJNAV_CHECK(group >= 0, file.getFileName() << ": cannot create group '" << name << "'");
+  if (group < 0) throw H5::GroupIException("CreateGroup", "cannot create group '" + name + "'");
   H5Gclose(group);
 }
 

@@ -5,10 +5,13 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include <H5Cpp.h>
+
+#include "core/error.h"
 
 namespace mjnav::dataset::h5 {
 
@@ -17,8 +20,58 @@ constexpr hsize_t kMaxArrayBytes = hsize_t(8) << 30;
 
 template <typename T> const H5::PredType& TypeOf();
 
-/// Creates (truncates) `path` with object timestamps off, so equal content gives equal bytes.
-H5::H5File CreateFile(const std::filesystem::path& path);
+/// Why the last HDF5 call failed, from HDF5's error stack: the system's message where a read
+/// or write failed ("No space left on device"), else HDF5's innermost description.
+std::string LastErrorReason();
+/// Forgets the recorded reason (before a new series of calls).
+void ForgetLastError();
+
+/// An HDF5 file being written (under a staging name; `final_name` is what errors name), created
+/// (truncated) with object timestamps off, so equal content gives equal bytes. An HDF5 failure
+/// inside Guard or Close becomes one WriteError "FINAL: cannot write: REASON" (a full disk:
+/// "No space left on device"). After a failure the file and the datasets it holds are
+/// abandoned, never closed: HDF5 1.10 crashes closing a file a failed write left behind (in its
+/// teardown at exit too, which mjnav's main skips after an error), and its C++ destructors print
+/// to stderr. The staged file itself is removed by its StagingFile.
+class FileWriter {
+ public:
+  FileWriter(const std::filesystem::path& staging, std::string final_name);
+  /// Closes a healthy file (a failed close is ignored here: call Close to see it).
+  ~FileWriter();
+  FileWriter(const FileWriter&) = delete;
+  FileWriter& operator=(const FileWriter&) = delete;
+
+  H5::H5File& file() { return *file_; }
+  /// Keeps `set` open between Guard calls (row arrays written piece by piece).
+  H5::DataSet& Hold(H5::DataSet set);
+  /// Runs `write`, which uses file() and held datasets; an HDF5 failure fails naming the file.
+  template <class Write>
+  void Guard(Write&& write);
+  /// Closes the held datasets and the file; a failed flush fails naming the file.
+  void Close();
+
+ private:
+  [[noreturn]] void Failed();
+  std::string name_;
+  std::unique_ptr<H5::H5File> file_;
+  std::vector<std::unique_ptr<H5::DataSet>> held_;
+  bool failed_ = false;
+  bool closed_ = false;
+};
+
+template <class Write>
+void FileWriter::Guard(Write&& write) {
+  MJNAV_CHECK(!failed_ && !closed_, name_ << ": written after it failed or was closed");
+  ForgetLastError();
+  try {
+    write();
+  } catch (const H5::Exception&) {
+    Failed();
+  } catch (...) {
+    failed_ = true;
+    throw;
+  }
+}
 /// Opens for reading; a missing, truncated or foreign file fails naming `path`.
 H5::H5File OpenFile(const std::filesystem::path& path);
 

@@ -1,5 +1,8 @@
 #include "dataset/mat_file.h"
 
+#include <cerrno>
+#include <cstring>
+
 #include <matio.h>
 
 #include <map>
@@ -63,8 +66,13 @@ void WriteMatFile(const std::filesystem::path& path, const std::string& name,
     ok = ok && Mat_VarWrite(file, v, MAT_COMPRESSION_NONE) == 0;
     Mat_VarFree(v);
   }
-  Mat_Close(file);
-  MJNAV_CHECK(ok, path.string() << ": writing the MAT file failed");
+  int error = errno;
+  // Mat_Close flushes the last buffered bytes: a full disk can show only here.
+  if (Mat_Close(file) != 0 && ok) {
+    ok = false;
+    error = errno;
+  }
+  if (!ok) throw WriteError(path.string() + ": write failed: " + std::strerror(error));
   staging.Commit();
 }
 

@@ -1,7 +1,6 @@
 #include "dataset/native_format.h"
 
 #include <map>
-#include <optional>
 
 #include "core/error.h"
 #include "core/limits.h"
@@ -240,52 +239,47 @@ Dataset ReadTables(const h5::Reader& r) {
 }  // namespace
 
 struct DatasetWriter::File {
-  StagingFile staging;
-  H5::H5File h5;
+  StagingFile staging;  // removed after h5 is closed or abandoned
+  h5::FileWriter h5;
   int states, width, height;
   Modalities modalities;
-  std::optional<H5::DataSet> rgb, depth, semantic;
-  explicit File(const fs::path& path) : staging(path) {}
+  H5::DataSet *rgb = nullptr, *depth = nullptr, *semantic = nullptr;  // held by h5
+  explicit File(const fs::path& path) : staging(path), h5(staging.path(), path.string()) {}
 };
 
 DatasetWriter::DatasetWriter(const fs::path& path, int num_states, int width, int height,
                              const Modalities& modalities, int compression)
     : file_(std::make_unique<File>(path)) {
   File& f = *file_;
-  f.h5 = h5::CreateFile(f.staging.path());
   f.states = num_states;
   f.width = width;
   f.height = height;
   f.modalities = modalities;
-  h5::CreateGroup(f.h5, "views");
-  if (modalities.rgb)
-    f.rgb = h5::CreateRowArray<uint8_t>(f.h5, "views/rgb", ViewShape(num_states, width, height, 3), compression);
-  if (modalities.depth)
-    f.depth = h5::CreateRowArray<float>(f.h5, "views/depth", ViewShape(num_states, width, height, 1), compression);
-  if (modalities.semantic)
-    f.semantic = h5::CreateRowArray<int32_t>(f.h5, "views/semantic", ViewShape(num_states, width, height, 1), compression);
+  f.h5.Guard([&] {
+    h5::CreateGroup(f.h5.file(), "views");
+    auto row_array = [&](auto type, const char* name, int channels) {
+      using T = decltype(type);
+      return &f.h5.Hold(h5::CreateRowArray<T>(f.h5.file(), name, ViewShape(num_states, width, height, channels),
+                                              compression));
+    };
+    if (modalities.rgb) f.rgb = row_array(uint8_t{}, "views/rgb", 3);
+    if (modalities.depth) f.depth = row_array(float{}, "views/depth", 1);
+    if (modalities.semantic) f.semantic = row_array(int32_t{}, "views/semantic", 1);
+  });
 }
 
-DatasetWriter::~DatasetWriter() {
-  if (file_) {
-    try {
-      file_->rgb.reset();
-      file_->depth.reset();
-      file_->semantic.reset();
-      file_->h5.close();
-    } catch (...) {
-    }
-  }
-}
+DatasetWriter::~DatasetWriter() = default;
 
 void DatasetWriter::WriteViews(int begin, const Views& views) {
   File& f = *file_;
   MJNAV_CHECK(views.width == f.width && views.height == f.height && begin >= 0 &&
                   begin + views.count <= f.states,
               f.staging.final_path().string() << ": views do not fit the dataset being written");
-  if (f.rgb) h5::WriteRows(*f.rgb, begin, views.count, views.rgb.data());
-  if (f.depth) h5::WriteRows(*f.depth, begin, views.count, views.depth.data());
-  if (f.semantic) h5::WriteRows(*f.semantic, begin, views.count, views.semantic.data());
+  f.h5.Guard([&] {
+    if (f.rgb) h5::WriteRows(*f.rgb, begin, views.count, views.rgb.data());
+    if (f.depth) h5::WriteRows(*f.depth, begin, views.count, views.depth.data());
+    if (f.semantic) h5::WriteRows(*f.semantic, begin, views.count, views.semantic.data());
+  });
 }
 
 void DatasetWriter::Commit(const Dataset& data) {
@@ -294,15 +288,8 @@ void DatasetWriter::Commit(const Dataset& data) {
   MJNAV_CHECK(data.num_states() == f.states && data.width == f.width && data.height == f.height &&
                   data.modalities == f.modalities,
               f.staging.final_path().string() << ": tables do not match the views written");
-  try {
-    WriteTables(f.h5, data);
-    f.rgb.reset();
-    f.depth.reset();
-    f.semantic.reset();
-    f.h5.close();
-  } catch (const H5::Exception& e) {
-    MJNAV_FAIL(f.staging.final_path().string() << ": HDF5 write failed: " << e.getDetailMsg());
-  }
+  f.h5.Guard([&] { WriteTables(f.h5.file(), data); });
+  f.h5.Close();
   f.staging.Commit();
 }
 

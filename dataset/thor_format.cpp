@@ -30,9 +30,10 @@ std::vector<int32_t> AllPairsSteps(const Dataset& data) {
 void ExportThorH5(const Dataset& d, const std::filesystem::path& path) {
   MJNAV_CHECK(d.modalities.rgb && d.views.count == d.num_states(),
               d.scene << ": THOR-h5 needs RGB views ('observation'); render with rgb");
-  StagingFile staging(path);
-  try {
-    H5::H5File f = h5::CreateFile(staging.path());
+  StagingFile staging(path);  // removed after the writer is closed or abandoned
+  h5::FileWriter writer(staging.path(), path.string());
+  writer.Guard([&] {
+    H5::H5File& f = writer.file();
     const hsize_t s = d.num_states();
     h5::WriteArray(f, "observation", {s, hsize_t(d.height), hsize_t(d.width), 3}, d.views.rgb.data(), 1);
     std::vector<double> location;
@@ -48,12 +49,8 @@ void ExportThorH5(const Dataset& d, const std::filesystem::path& path) {
     h5::SetAttribute(f, "scene", d.scene);
     h5::SetAttribute(f, "scene_hash", d.scene_hash);
     h5::SetAttribute(f, "written_by", std::string("mjnav ") + MJNAV_VERSION);
-    // Closed here, not in the destructor, so a failed flush (a full disk) is an error.
-    f.close();
-  } catch (const H5::Exception& e) {
-    MJNAV_FAIL(path.string() << ": writing the HDF5 file failed (" << e.getDetailMsg()
-                             << "; is the disk full?)");
-  }
+  });
+  writer.Close();
   staging.Commit();
 }
 

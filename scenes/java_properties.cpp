@@ -7,13 +7,19 @@ namespace mjnav::scenes {
 namespace {
 
 void AppendUtf8(std::string& out, uint32_t cp) {
+  if (cp >= 0xD800 && cp <= 0xDFFF) cp = 0xFFFD;  // a lone surrogate is no character
   if (cp < 0x80) {
     out += static_cast<char>(cp);
   } else if (cp < 0x800) {
     out += static_cast<char>(0xC0 | (cp >> 6));
     out += static_cast<char>(0x80 | (cp & 0x3F));
-  } else {
+  } else if (cp < 0x10000) {
     out += static_cast<char>(0xE0 | (cp >> 12));
+    out += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
+    out += static_cast<char>(0x80 | (cp & 0x3F));
+  } else {
+    out += static_cast<char>(0xF0 | (cp >> 18));
+    out += static_cast<char>(0x80 | ((cp >> 12) & 0x3F));
     out += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
     out += static_cast<char>(0x80 | (cp & 0x3F));
   }
@@ -24,6 +30,17 @@ int HexValue(char c) {
   if (c >= 'a' && c <= 'f') return c - 'a' + 10;
   if (c >= 'A' && c <= 'F') return c - 'A' + 10;
   return -1;
+}
+
+// The code unit of a \uXXXX escape starting at s[k] (the 'u'), advancing k past its digits.
+uint32_t CodeUnit(const std::string& s, size_t& k) {
+  uint32_t unit = 0;
+  int digits = 0;
+  while (digits < 4 && k + 1 < s.size() && HexValue(s[k + 1]) >= 0) {
+    unit = unit * 16 + HexValue(s[++k]);
+    ++digits;
+  }
+  return unit;
 }
 
 // Joins continued lines into logical lines (escapes still in place).
@@ -76,11 +93,15 @@ std::string Unescape(const std::string& s) {
       case 'r': out += '\r'; break;
       case 'f': out += '\f'; break;
       case 'u': {
-        uint32_t cp = 0;
-        int digits = 0;
-        while (digits < 4 && k + 1 < s.size() && HexValue(s[k + 1]) >= 0) {
-          cp = cp * 16 + HexValue(s[++k]);
-          ++digits;
+        // Java strings are UTF-16: a high surrogate and a low one make one character.
+        uint32_t cp = CodeUnit(s, k);
+        if (cp >= 0xD800 && cp <= 0xDBFF && k + 2 < s.size() && s[k + 1] == '\\' && s[k + 2] == 'u') {
+          size_t next = k + 2;
+          const uint32_t low = CodeUnit(s, next);
+          if (low >= 0xDC00 && low <= 0xDFFF) {
+            cp = 0x10000 + ((cp - 0xD800) << 10) + (low - 0xDC00);
+            k = next;
+          }
         }
         AppendUtf8(out, cp);
         break;

@@ -64,6 +64,8 @@ GeneratedScene GenerateSceneFolder(const GeneratorParams& params, const Catalog&
     auto prepared = PrepareModels(out.spec, catalog, models);
     try {
       out.graph = WriteSceneFiles(out.spec, prepared, Mesh{}, staging.path());
+    } catch (const WriteError&) {
+      throw;  // a full disk is no reason to try another layout
     } catch (const Error& e) {
       last_problem = e.what();
       continue;

@@ -42,3 +42,8 @@ add_test(NAME cli.train_reproducible
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/train_reproducible.sh $<TARGET_FILE:mjnav> ${OUT}/reproducible)
 add_test(NAME cli.render_pipeline
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render_pipeline.sh $<TARGET_FILE:mjnav> ${OUT}/pipeline ${PROJECT_SOURCE_DIR})
+# Every writer on a full disk (a small tmpfs; needs root, else skipped): one clear line, no
+# partial file, and a rerun after freeing space gives the reference bytes.
+add_test(NAME cli.full_disk
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/full_disk.py $<TARGET_FILE:mjnav> ${OUT}/full_disk)
+set_tests_properties(cli.full_disk PROPERTIES TIMEOUT 1800 SKIP_RETURN_CODE 77)

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """The bad-input corpus: every reader and command of mjnav fed inputs it must refuse.
 
-usage: corpus.py MJNAV WORK_DIR [--only SUBSTRING] [--list]
+usage: corpus.py MJNAV WORK_DIR [--only SUBSTRING] [--list] [--seeds DIR] [--jobs N]
 
 Builds valid fixtures with mjnav itself (three primitive houses, their 64 px datasets, a split,
 a tasks.json, a one-epoch NeoNav run, an AVD export), then writes each case's inputs into its
@@ -13,9 +13,15 @@ or from the small files below, and runs mjnav there. A bad case passes when mjna
   - leaves the case folder exactly as it was (every file's bytes, every folder): no output, no
     temporary file, no input changed or deleted, nothing written outside --out.
 A control case (valid input) passes when mjnav exits 0.
+
+--seeds DIR writes the inputs of the reader cases (scene.json, navgraph.json, split.json,
+tasks.json, AVD annotations.json, Sweet Home 3D .properties) and the valid fixtures into
+DIR/<reader>/ as seeds for the libFuzzer targets (tests/fuzz/run_fuzzers.sh), without running mjnav
+on them.
 """
 
 import argparse
+import concurrent.futures
 import hashlib
 import json
 import os
@@ -38,6 +44,7 @@ ERROR_PREFIX = "mjnav: error:"
 
 class Case:
     def __init__(self, name, args, expect=(), setup=None, control=False):
+        self.group = None         # the function that made it (set in main)
         self.name = name
         self.args = args          # mjnav arguments; "{W}" is the case folder
         self.expect = list(expect)  # substrings the error line must hold
@@ -57,6 +64,7 @@ def case(name, args, expect=(), setup=None, control=False):
 # ---------------------------------------------------------------- fixtures
 
 FIX = None  # the fixtures folder, set in main()
+FIXTURES_DONE = "done.v2"  # a new name when the fixtures change, so old folders are rebuilt
 
 
 def run_mjnav(mjnav, args, cwd):
@@ -66,10 +74,10 @@ def run_mjnav(mjnav, args, cwd):
 
 
 def build_fixtures(mjnav, fix):
-    if os.path.exists(os.path.join(fix, "done")):
+    if os.path.exists(os.path.join(fix, FIXTURES_DONE)):
         return
-    shutil.rmtree(fix, ignore_errors=True)
-    os.makedirs(fix)
+    shutil.rmtree(os.path.realpath(fix), ignore_errors=True)  # fix may be a link (./run.sh fuzz)
+    os.makedirs(os.path.realpath(fix))
     run_mjnav(mjnav, ["scenes", "generate", "--out", "scenes", "--count", "3", "--seed", "1",
                       "--catalog", "primitives", "--rooms", "3:3"], fix)
     run_mjnav(mjnav, ["render"] + ["scenes/house_%04d" % k for k in range(3)] +
@@ -82,7 +90,12 @@ def build_fixtures(mjnav, fix):
                       "--epochs1", "1", "--epochs2", "1", "--optimizer", "adam", "--out", "run"], fix)
     run_mjnav(mjnav, ["export", "data/house_0000.h5", "--format", "avd", "--out", "avd"], fix)
     write(os.path.join(fix, "room.obj"), room_obj(4, 3))
-    open(os.path.join(fix, "done"), "w").close()
+    # A one-room scan, small enough (tens of kB of annotations) for the AVD fuzz target.
+    run_mjnav(mjnav, ["scenes", "generate", "--out", "small", "--kind", "bathroom", "--seed", "1",
+                      "--catalog", "primitives"], fix)
+    run_mjnav(mjnav, ["render", "small/bathroom_0000", "--out", "small_data", "--size", "16"], fix)
+    run_mjnav(mjnav, ["export", "small_data/bathroom_0000.h5", "--format", "avd", "--out", "avd_small"], fix)
+    open(os.path.join(fix, FIXTURES_DONE), "w").close()
 
 
 def copy(what, case_dir, as_name=None):
@@ -947,6 +960,71 @@ def run_case(mjnav, c, cases_dir):
     return None
 
 
+# ---------------------------------------------------------------- fuzz seeds
+
+# reader -> (the corpus groups whose inputs seed it, the file name it reads, the valid fixtures)
+SEED_READERS = {
+    "scene_json": (["scene_json_cases"], "scene.json", ["scenes/house_0000/scene.json", "small/bathroom_0000/scene.json"]),
+    "navgraph_json": (["navgraph_cases"], "navgraph.json",
+                      ["scenes/house_0000/navgraph.json", "small/bathroom_0000/navgraph.json"]),
+    "split_json": (["split_cases"], "split.json", ["split.json"]),
+    "tasks_json": (["tasks_cases"], "tasks.json", ["bench/tasks.json"]),
+    "avd_annotations": (["avd_cases"], "annotations.json", ["avd_small/bathroom_0000/annotations.json"]),
+    "java_properties": (["sh3f_cases"], ".sh3f", []),
+}
+MAX_SEED_BYTES = 1 << 16  # the fuzzers' -max_len
+
+
+def seed_bytes(path, name):
+    if name != ".sh3f":
+        with open(path, "rb") as f:
+            return [f.read()]
+    try:
+        with zipfile.ZipFile(path) as z:
+            return [z.read("PluginFurnitureCatalog.properties")]
+    except (zipfile.BadZipFile, KeyError):
+        return []
+
+
+def write_seeds(out):
+    scratch = os.path.join(out, "scratch")
+    for reader, (groups, name, fixtures) in SEED_READERS.items():
+        seeds = set()
+        for rel in fixtures:
+            seeds.update(seed_bytes(os.path.join(FIX, rel), name))
+        if reader == "java_properties":
+            seeds.add(SH3F_OK.encode())
+            for f in sorted(os.listdir("/usr/share/sweethome3d/furniture")):
+                seeds.update(seed_bytes(os.path.join("/usr/share/sweethome3d/furniture", f), name))
+        for c in CASES:
+            if c.group not in groups or not c.setup:
+                continue
+            shutil.rmtree(scratch, ignore_errors=True)
+            os.makedirs(scratch)
+            c.setup(scratch)
+            for base, _, files in os.walk(scratch):
+                for f in files:
+                    if f == name or (name.startswith(".") and f.endswith(name)):
+                        seeds.update(seed_bytes(os.path.join(base, f), name))
+        folder = os.path.join(out, reader)
+        os.makedirs(folder, exist_ok=True)
+        kept = [s for s in seeds if len(s) <= MAX_SEED_BYTES]
+        for s in kept:
+            with open(os.path.join(folder, hashlib.sha1(s).hexdigest()), "wb") as f:
+                f.write(s)
+        print("seeds: %-16s %3d files (%d over %d bytes left out)" % (reader, len(kept), len(seeds) - len(kept),
+                                                                      MAX_SEED_BYTES))
+    shutil.rmtree(scratch, ignore_errors=True)
+
+
+def report(k, total, c, problem, failures):
+    status = "ok" if problem is None else "FAIL"
+    print("[%3d/%3d] %-4s %s" % (k + 1, total, status, c.name), flush=True)
+    if problem:
+        print("    " + problem, flush=True)
+        failures.append(c.name)
+
+
 def main():
     global FIX
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
@@ -954,10 +1032,15 @@ def main():
     parser.add_argument("work")
     parser.add_argument("--only", default="")
     parser.add_argument("--list", action="store_true")
+    parser.add_argument("--seeds", default="", help="write fuzz seeds into this folder instead of running")
+    parser.add_argument("--jobs", type=int, default=1, help="cases run at a time")
     a = parser.parse_args()
     for make in [cli_cases, scene_json_cases, navgraph_cases, catalog_cases, sh3f_cases, mesh_import_cases,
                  hdf5_cases, avd_cases, split_cases, tasks_cases, checkpoint_cases, misc_cases, control_cases]:
+        first = len(CASES)
         make()
+        for c in CASES[first:]:
+            c.group = make.__name__
     bad = [c for c in CASES if not c.control]
     print("corpus: %d bad-input cases, %d valid controls" % (len(bad), len(CASES) - len(bad)))
     if a.list:
@@ -967,17 +1050,17 @@ def main():
     mjnav = os.path.abspath(a.mjnav)
     FIX = os.path.join(os.path.abspath(a.work), "fixtures")
     build_fixtures(mjnav, FIX)
+    if a.seeds:
+        write_seeds(os.path.abspath(a.seeds))
+        return 0
     cases_dir = os.path.join(os.path.abspath(a.work), "cases")
     os.makedirs(cases_dir, exist_ok=True)
     failures = []
     selected = [c for c in CASES if a.only in c.name]
-    for k, c in enumerate(selected):
-        problem = run_case(mjnav, c, cases_dir)
-        status = "ok" if problem is None else "FAIL"
-        print("[%3d/%3d] %-4s %s" % (k + 1, len(selected), status, c.name), flush=True)
-        if problem:
-            print("    " + problem, flush=True)
-            failures.append(c.name)
+    with concurrent.futures.ThreadPoolExecutor(max(1, a.jobs)) as pool:
+        problems = pool.map(lambda c: run_case(mjnav, c, cases_dir), selected)
+        for k, (c, problem) in enumerate(zip(selected, problems)):
+            report(k, len(selected), c, problem, failures)
     print("corpus: %d of %d cases passed" % (len(selected) - len(failures), len(selected)))
     if failures:
         print("failed: " + " ".join(failures))

@@ -18,3 +18,12 @@ TEST_CASE("Java properties: separators, comments, escapes, continuations, Latin-
   CHECK(p.at("empty").empty());
   CHECK(p.count("# comment") == 0);
 }
+
+TEST_CASE("Java properties: UTF-16 surrogate pairs become one character, lone ones U+FFFD", "[scenes]") {
+  // Sweet Home 3D writes characters beyond U+FFFF as two \u escapes; a name goes into scene.json,
+  // which must be valid UTF-8.
+  auto p = ParseJavaProperties("pair=sofa \\uD83D\\uDECB\nlone=a\\uD83Db\nlow=\\uDC00\n");
+  CHECK(p.at("pair") == "sofa \xF0\x9F\x9B\x8B");
+  CHECK(p.at("lone") == "a\xEF\xBF\xBD" "b");
+  CHECK(p.at("low") == "\xEF\xBF\xBD");
+}
