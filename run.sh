@@ -87,7 +87,9 @@ fuzz() {
   say "Fuzzing each reader for $seconds s"
   # The seeds come from the corpus's fixtures: those of the test run when it made them.
   mkdir -p build/fuzz
-  [ -e build/fuzz/fixtures ] || ln -s ../cli_test_out/corpus/fixtures build/fuzz/fixtures
+  if [ -L build/fuzz/fixtures ] || [ ! -e build/fuzz/fixtures ]; then
+    ln -sfn ../cli_test_out/corpus/fixtures build/fuzz/fixtures
+  fi
   mkdir -p build/cli_test_out/corpus/fixtures
   tests/fuzz/run_fuzzers.sh build-fuzz/bin build/bin/mjnav build/fuzz "$seconds"
 }

@@ -68,14 +68,16 @@ constexpr const char* kRunJson = "run.json";
 constexpr const char* kLog = "log.csv";
 constexpr const char* kLogHeader = "stage,epoch,step,loss,recon,kl,ce,pixel,accuracy\n";
 
-/// Torch's intra-op threads and, when torch runs on OpenBLAS, OpenBLAS's own pool, which
-/// reads OMP_NUM_THREADS at start and splits its kernels by it (1 and 2 threads gave other
-/// weights). Looked up at run time: another BLAS has no such symbol.
+/// Torch's intra-op threads, and, when torch runs on OpenBLAS, OpenBLAS's own pool at one
+/// thread. That pool reads OMP_NUM_THREADS at start and splits its kernels by it (1 and 2
+/// threads gave other weights), so it is fixed here and the weights depend on --threads only;
+/// at one thread, because on top of torch's threads it oversubscribes the cores (2 cores,
+/// --threads 2: stage 2 at 2,400 samples/s with OpenBLAS at 2, 5,500 at 1; docs/PERFORMANCE.md).
+/// Looked up at run time: another BLAS has no such symbol.
 void SetComputeThreads(int threads) {
   torch::set_num_threads(threads);
   using SetThreads = void (*)(int);
-  if (auto set = reinterpret_cast<SetThreads>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads")))
-    set(threads);
+  if (auto set = reinterpret_cast<SetThreads>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads"))) set(1);
 }
 
 /// Where training stands: stage 1 or 2, epochs finished in it.
