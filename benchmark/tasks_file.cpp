@@ -21,15 +21,23 @@ Json TasksJson(const std::vector<Task>& tasks, const std::vector<std::string>& n
   return {{"format", "mjnav-tasks"}, {"suite", suite}, {"scene_hash", hashes}, {"tasks", list}};
 }
 
-std::string TasksFileSuite(const std::string& file) {
-  Json j = ReadJsonFile(file);
-  JsonField root(j, file);
+namespace {
+
+// The suite a parsed tasks.json names (cross-scene when it does not say).
+std::string SuiteOf(const JsonField& root) {
   if (!root.Has("suite")) return "cross-scene";
   const std::string suite = root["suite"].String();
   const auto& known = SuiteNames();
   if (std::find(known.begin(), known.end(), suite) == known.end())
     root["suite"].Fail("'" + suite + "' is not a suite (cross-scene, cross-target, reversed, semantic)");
   return suite;
+}
+
+}  // namespace
+
+std::string TasksFileSuite(const std::string& file) {
+  Json j = ReadJsonFile(file);
+  return SuiteOf(JsonField(j, file));
 }
 
 std::vector<Task> ReadTasksFile(const std::string& file, const std::vector<std::string>& names,
@@ -42,7 +50,7 @@ std::vector<Task> ReadTasksFile(const std::string& file, const std::vector<std::
   std::vector<Task> tasks;
   JsonField list = root["tasks"];
   if (list.Size() == 0) list.Fail("has no tasks");
-  const bool semantic = TasksFileSuite(file) == "semantic";
+  const bool semantic = SuiteOf(root) == "semantic";
   for (size_t i = 0; i < list.Size(); ++i) {
     JsonField t = list[i];
     std::string scene = t["scene"].String();

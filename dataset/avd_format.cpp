@@ -194,12 +194,10 @@ Dataset ImportAvd(const fs::path& dir, int width) {
     auto dir3 = m.Numbers("image_structs", "direction", found[i]);
     MJNAV_CHECK(w.size() == 3 && dir3.size() == 3,
                 mat_file.string() << ": image_structs(" << found[i] + 1 << "): world_pos and direction must be 3 x 1");
-    for (double v : w)
-      MJNAV_CHECK(std::isfinite(v), mat_file.string() << ": image_structs(" << found[i] + 1
-                                                     << ").world_pos: must be finite");
-    for (double v : dir3)
-      MJNAV_CHECK(std::isfinite(v), mat_file.string() << ": image_structs(" << found[i] + 1
-                                                     << ").direction: must be finite");
+    for (const auto& [field, values] : {std::pair{"world_pos", &w}, std::pair{"direction", &dir3}})
+      for (double v : *values)
+        MJNAV_CHECK(std::isfinite(v), mat_file.string() << ": image_structs(" << found[i] + 1 << ")."
+                                                       << field << ": must be finite");
     MJNAV_CHECK(dir3[0] != 0 || dir3[1] != 0 || dir3[2] != 0,
                 mat_file.string() << ": image_structs(" << found[i] + 1 << ").direction: is zero");
     Eigen::Vector3d p = FromAvd({w[0], w[1], w[2]});

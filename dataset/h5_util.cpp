@@ -69,7 +69,7 @@ FileWriter::FileWriter(const std::filesystem::path& staging, std::string final_n
   try {
     file_ = std::make_unique<H5::H5File>(staging.string(), H5F_ACC_TRUNC, create);
   } catch (const H5::Exception&) {
-    MJNAV_FAIL(name_ << ": cannot create the HDF5 file: " << LastErrorReason());
+    throw WriteError(name_ + ": cannot create the HDF5 file: " + LastErrorReason());
   }
 }
 

@@ -149,7 +149,8 @@ def check_writer(mjnav, work, fix, env, name, args, resume, may_differ):
             if rc != 0:
                 problems.append("%s: the rerun after freeing space failed: %s" % (what, err[-1] if err else rc))
             elif listing(disk) != ref:
-                diff = sorted(k for k in set(ref) | set(listing(disk)) if ref.get(k) != listing(disk).get(k))
+                got = listing(disk)
+                diff = sorted(k for k in set(ref) | set(got) if ref.get(k) != got.get(k))
                 problems.append("%s: the rerun's output differs from the reference: %s" % (what, diff[:5]))
         finally:
             umount(disk)
