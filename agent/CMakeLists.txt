@@ -11,6 +11,7 @@ add_library(mjnav_agent
   neonav_policy.cpp
   trainer.cpp
   training_samples.cpp
+  view_features.cpp
 )
 add_library(mjnav::agent ALIAS mjnav_agent)
 target_link_libraries(mjnav_agent PUBLIC mjnav::benchmark mjnav::dataset mjnav::core PRIVATE ${TORCH_LIBRARIES})

@@ -21,8 +21,8 @@ ImaginedView Imagine(const std::filesystem::path& run_dir, const std::filesystem
   ImaginedView v;
   v.modality = run.modality;
   torch::Tensor images = ModelInputs(d, v.modality, dataset_file.string());
-  std::vector<int> views = NodeViews(d, state, d.grid.views);
-  views.resize(config.views);
+  CheckModelViews(d, config.views, dataset_file.string());
+  std::vector<int> views = NodeViews(d, state, config.views);
   std::vector<int64_t> idx(views.begin(), views.end());
   idx.push_back(target);
   torch::Tensor f = run.encoder->forward(images.index_select(0, torch::tensor(idx, torch::kLong)));

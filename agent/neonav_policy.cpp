@@ -21,14 +21,10 @@ class NeoNavPolicy : public benchmark::Policy {
     heads_ = run.heads;
     for (const auto& f : files) {
       dataset::Dataset d = dataset::ReadDataset(f);
-      MJNAV_CHECK(d.grid.views >= config_.views, f.string() << ": " << d.grid.views
-                                                            << " views per node, the run takes " << config_.views);
+      CheckModelViews(d, config_.views, f.string());
       features_.push_back(EncodeAll(run.encoder, ModelInputs(d, run.modality, f.string()), device_));
       std::vector<std::vector<int>> views(d.num_states());
-      for (int s = 0; s < d.num_states(); ++s) {
-        views[s] = NodeViews(d, s, d.grid.views);
-        views[s].resize(config_.views);
-      }
+      for (int s = 0; s < d.num_states(); ++s) views[s] = NodeViews(d, s, config_.views);
       views_.push_back(std::move(views));
     }
   }

@@ -161,9 +161,7 @@ void Trainer::LoadData() {
   for (size_t k = 0; k < split.train.size(); ++k) {
     const std::string& scene = split.train[k];
     dataset::Dataset d = dataset::ReadDataset(files[scene]);
-    MJNAV_CHECK(d.grid.views == opt_.model.views || opt_.model.views == 1,
-                files[scene].string() << ": " << d.grid.views << " views per node, the model takes "
-                                      << opt_.model.views);
+    CheckModelViews(d, opt_.model.views, files[scene].string());
     images.push_back(ModelInputs(d, opt_.modality, files[scene].string()));
     offset_.push_back(total);
     std::vector<int> targets;
@@ -172,8 +170,7 @@ void Trainer::LoadData() {
     SampleOptions sampling;
     sampling.stop_in_goal_region = opt_.stop_label == "goal-region";
     for (const TrainingSample& x : MakeTrainingSamples(d, int(k), targets, sampling, rng)) {
-      std::vector<int> views = NodeViews(d, x.state, d.grid.views);
-      views.resize(opt_.model.views);  // FrontView keeps view 0
+      std::vector<int> views = NodeViews(d, x.state, opt_.model.views);  // FrontView: view 0
       for (int& v : views) v += int(total);
       samples_.push_back(x);
       sample_views_.push_back(views);
@@ -525,8 +522,9 @@ TrainReport Trainer::Run() {
 
 TrainReport Train(const TrainOptions& options) {
   TrainOptions o = options;
+  benchmark::Split split = benchmark::ReadSplit(o.split_file);
+  MJNAV_CHECK(!split.train.empty(), o.split_file << ": no training scenes (a test-only split)");
   if (o.model.views == 0) {  // K of the data
-    benchmark::Split split = benchmark::ReadSplit(o.split_file);
     auto files = dataset::ListDatasetFiles(o.data_dir);
     MJNAV_CHECK(files.count(split.train.front()),
                 o.split_file << ": scene '" << split.train.front() << "' is not in " << o.data_dir);

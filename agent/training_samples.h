@@ -27,8 +27,13 @@ struct TrainingSample {
   bool IsOptimal(int action) const { return (optimal >> action) & 1; }
 };
 
-/// The states at `state`'s node ordered counter-clockwise from `state` (view 0 = its heading),
-/// following rotate_ccw links; exactly `k` of them.
+/// Fails naming `where` unless a model of `k` views can take the data's views per node: k must
+/// divide them (12 views per AVD location feed K = 1, 2, 3, 4, 6 or 12).
+void CheckModelViews(const dataset::Dataset& data, int k, const std::string& where);
+
+/// The `k` views a model takes at `state`'s node: counter-clockwise from `state` (view 0 = its
+/// heading), every (views per node / k)-th rotate_ccw step, so 360/k degrees apart (AVD's 12
+/// views, 30 degrees apart, give the paper's 6 views 60 degrees apart for k = 6).
 std::vector<int> NodeViews(const dataset::Dataset& data, int state, int k);
 
 struct SampleOptions {

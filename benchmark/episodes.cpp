@@ -135,7 +135,9 @@ std::vector<EpisodeResult> RunEpisodes(const std::vector<const dataset::Dataset*
         r.states.push_back(state[i]);
         continue;  // the episode ends either way
       }
-      r.path_m += (d.position[next].head<2>() - d.position[state[i]].head<2>()).norm();
+      // Between locations, as L is: AVD's images of one location lie up to 12 cm apart, and a
+      // turn on the spot travels nothing.
+      r.path_m += (d.node_position[d.node[next]] - d.node_position[d.node[state[i]]]).norm();
       state[i] = next;
       r.states.push_back(next);
       if (!settings.stop && inside[size_t(next)]) {

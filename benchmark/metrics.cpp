@@ -14,6 +14,8 @@ Scores Score(const std::vector<EpisodeResult>& episodes) {
     if (!e.success) continue;
     s.success_rate += 1;
     const double l = e.geodesic_m, p = e.path_m;
+    // L = 0 (a turn on the spot, or a goal at the start's location): 1 for a path that stays
+    // there, 0 for any detour, the limit of L / max(P, L) either way.
     s.spl += std::max(p, l) > 0 ? l / std::max(p, l) : 1.0;
     // Actions that move or turn; the final stop is not part of the path.
     const double la = e.shortest_actions;

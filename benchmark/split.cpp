@@ -37,7 +37,7 @@ Split Split::FromJson(const Json& j, const std::string& file) {
   s.seed = root["seed"].UInt64();
   for (size_t i = 0; i < root["train"].Size(); ++i) s.train.push_back(root["train"][i].String());
   for (size_t i = 0; i < root["test"].Size(); ++i) s.test.push_back(root["test"][i].String());
-  if (s.train.empty()) root["train"].Fail("no training scenes");
+  if (s.train.empty() && s.test.empty()) root["train"].Fail("no training and no test scenes");
   std::set<std::string> seen;
   for (const auto& scene : s.train)
     if (!seen.insert(scene).second) root["train"].Fail("scene '" + scene + "' listed twice");
@@ -120,8 +120,9 @@ std::vector<TargetView> PickTargetViews(const dataset::Dataset& data, int count,
 }
 
 Split MakeSplit(const fs::path& data_dir, const SplitParams& params) {
-  MJNAV_CHECK(params.train >= 1, "--train: " << params.train << " is not positive");
+  MJNAV_CHECK(params.train >= 0, "--train: " << params.train << " is negative");
   MJNAV_CHECK(params.test >= 0, "--test: " << params.test << " is negative");
+  MJNAV_CHECK(params.train + params.test >= 1, "--train 0 and --test 0: a split needs at least one scene");
   MJNAV_CHECK(params.targets_per_scene >= 1,
               "--targets-per-scene: " << params.targets_per_scene << " is not positive");
   auto files = dataset::ListDatasetFiles(data_dir);
@@ -147,8 +148,13 @@ Split MakeSplit(const fs::path& data_dir, const SplitParams& params) {
     split.scene_hash[scene] = reader.meta().scene_hash;
     Rng scene_rng = ChildRng(params.seed, 1 + k);
     auto views = PickTargetViews(reader.meta(), params.targets_per_scene, scene_rng);
-    MJNAV_CHECK(!views.empty(), files[scene].string()
-                                    << ": no target-view candidates (render with semantic and depth)");
+    MJNAV_CHECK(!views.empty(), files[scene].string() << ": no target-view candidates ("
+                                                      << (reader.meta().objects.empty()
+                                                              ? "the scene has no objects: give an imported mesh "
+                                                                "objects with scenes import --objects, a scan target "
+                                                                "images with import-avd --targets"
+                                                              : "render with semantic and depth")
+                                                      << ")");
     split.targets[scene] = views;
   }
   return split;

@@ -15,6 +15,7 @@ add_executable(mjnav
   scenes_generate_command.cpp
   scenes_import_avd_command.cpp
   scenes_import_command.cpp
+  scenes_export_mesh_command.cpp
   scenes_info_command.cpp
   scenes_map_command.cpp
   split_command.cpp

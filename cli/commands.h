@@ -10,6 +10,7 @@ void SetupScenesGenerateCommand(CLI::App& scenes);
 void SetupScenesImportCommand(CLI::App& scenes);
 void SetupScenesInfoCommand(CLI::App& scenes);
 void SetupScenesMapCommand(CLI::App& scenes);
+void SetupScenesExportMeshCommand(CLI::App& scenes);
 void SetupBenchScenesCommand(CLI::App& app);
 void SetupRenderCommand(CLI::App& app);
 void SetupDatasetCommand(CLI::App& app);

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <memory>
 
+#include "agent/view_features.h"
 #include "cli/commands.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -23,6 +24,8 @@ struct ExportFlags {
   std::string data;
   std::string format;
   std::string out;
+  std::string actions = "mjnav";
+  std::string encoder;
 };
 
 /// The dataset files of DATA: the file itself, or every .h5 in the folder, by name.
@@ -37,18 +40,43 @@ std::vector<fs::path> DatasetFiles(const std::string& data) {
 void RunExport(const ExportFlags& f) {
   std::vector<fs::path> files = DatasetFiles(f.data);
   // Read every header first: a foreign or truncated file fails before anything is written.
-  for (const auto& file : files) dataset::DatasetReader check(file);
+  std::vector<dataset::Dataset> meta;
+  for (const auto& file : files) meta.push_back(dataset::DatasetReader(file).meta());
+  MJNAV_CHECK(f.format == "thor-h5" || (f.actions == "mjnav" && f.encoder.empty()),
+              "--actions and --encoder: for --format thor-h5 only");
   EnsureWritableDir(f.out, "--out");
+  std::unique_ptr<dataset::AvdInstances> instances;
+  if (f.format == "avd") {
+    MJNAV_CHECK(files.size() <= 999, f.data << ": " << files.size() << " scenes; AVD names number homes 1..999");
+    std::vector<const dataset::Dataset*> all;
+    for (const auto& m : meta) all.push_back(&m);
+    instances = std::make_unique<dataset::AvdInstances>(all);
+  }
   ProgressBar bar("exporting " + f.format, int64_t(files.size()), "scenes");
+  std::string listing;
   for (size_t k = 0; k < files.size(); ++k) {
     dataset::Dataset d = dataset::ReadDataset(files[k]);
-    const std::string what = files[k].string() + ": attribute 'scene'";
-    if (f.format == "avd") dataset::ExportAvd(d, int(k) + 1, JoinFileName(f.out, d.scene, what));
-    else dataset::ExportThorH5(d, JoinFileName(f.out, d.scene + ".h5", what));
+    if (f.format == "avd") {
+      // AVD's loaders take the home and scan from the folder's and images' names.
+      const std::string scan = dataset::AvdScanName(int(k) + 1, 1);
+      dataset::ExportAvd(d, int(k) + 1, *instances, fs::path(f.out) / scan);
+      listing += "  " + d.scene + " -> " + (fs::path(f.out) / scan).string() + "\n";
+    } else {
+      dataset::ThorExportOptions thor;
+      thor.actions = f.actions;
+      if (!f.encoder.empty()) {
+        agent::ViewFeatures features = agent::EncodeViews(f.encoder, d, files[k].string());
+        thor.feature_dim = features.dim;
+        thor.features = std::move(features.values);
+      }
+      dataset::ExportThorH5(d, JoinFileName(f.out, d.scene + ".h5", files[k].string() + ": attribute 'scene'"), thor);
+    }
     bar.Add();
   }
+  // AVD keeps one instance list for all its scans, at the root.
+  if (instances) WriteFileAtomic(fs::path(f.out) / "instance_id_map.txt", instances->IdMapText());
   bar.Finish();
-  std::printf("exported %zu scenes as %s into %s\n", files.size(), f.format.c_str(), f.out.c_str());
+  std::printf("exported %zu scenes as %s into %s\n%s", files.size(), f.format.c_str(), f.out.c_str(), listing.c_str());
 }
 
 }  // namespace
@@ -57,13 +85,23 @@ void SetupExportCommand(CLI::App& app) {
   auto f = std::make_shared<ExportFlags>();
   CLI::App* cmd = app.add_subcommand(
       "export",
-      "Write datasets in other tools' layouts: avd (Active Vision Dataset folders: JPEG, uint16\n"
-      "depth PNG, annotations.json, image_structs.mat) or thor-h5 (Zhu et al.'s scene dumps)");
+      "Write datasets in other tools' layouts: avd (Active Vision Dataset scans Home_001_1, ...:\n"
+      "JPEG, uint16 depth PNG, annotations.json, image_structs.mat, cameras.txt, instance names;\n"
+      "one instance_id_map.txt at the root) or thor-h5 (Zhu et al.'s scene dumps)");
   cmd->add_option("DATA", f->data, "a dataset file (.h5) or a folder of them")->required();
   cmd->add_option("--format", f->format, "avd or thor-h5")
       ->required()
       ->check(CLI::IsMember({"avd", "thor-h5"}));
   cmd->add_option("--out", f->out, "output folder (one scan folder or .h5 per scene)")->required();
+  cmd->add_option("--actions", f->actions,
+                  "thor-h5: mjnav (our six motion actions, our headings) or zhu (Zhu et al.'s MoveAhead,\n"
+                  "RotateRight, RotateLeft, MoveBack and AI2-THOR's rotation, for their scene loader)")
+      ->check(CLI::IsMember({"mjnav", "zhu"}))
+      ->capture_default_str();
+  cmd->add_option("--encoder", f->encoder,
+                  "thor-h5: a trained run (mjnav train) whose encoder writes resnet_feature (states x 1 x D);\n"
+                  "without it the file has no resnet_feature")
+      ->check(CLI::ExistingDirectory);
   cmd->callback([f] { RunExport(*f); });
 }
 

@@ -1,7 +1,9 @@
 // mjnav export-tasks: a tasks.json as Habitat episodes (json.gz).
 
 #include <cstdio>
+#include <filesystem>
 #include <memory>
+#include <optional>
 
 #include "benchmark/habitat_episodes.h"
 #include "benchmark/split.h"
@@ -9,12 +11,15 @@
 #include "benchmark/tasks_file.h"
 #include "cli/commands.h"
 #include "cli/validators.h"
+#include "core/atomic_file.h"
 
 namespace mjnav::cli {
 namespace {
 
+namespace fs = std::filesystem;
+
 struct ExportTasksFlags {
-  std::string tasks, data, split, format = "habitat", out;
+  std::string tasks, data, split, format = "habitat", out, scene_dir = "scenes";
   double radius = 1.0;
 };
 
@@ -24,9 +29,13 @@ void RunExportTasks(const ExportTasksFlags& f) {
       split, f.split, f.data, benchmark::ScenesOfSuite(benchmark::TasksFileSuite(f.tasks)));
   const std::vector<const dataset::Dataset*> scenes = loaded.pointers();
   std::vector<std::string> ids;
-  for (const auto& name : loaded.names) ids.push_back("scenes/" + name + "/scene.xml");
+  for (const auto& name : loaded.names) ids.push_back(f.scene_dir + "/" + name + ".glb");
   auto tasks = benchmark::ReadTasksFile(f.tasks, loaded.names, scenes);
-  benchmark::WriteJsonGz(f.out, benchmark::HabitatEpisodes(scenes, ids, tasks, f.radius));
+  const fs::path out(f.out);
+  std::optional<OutputDir> folder;  // created when missing, removed again on failure
+  if (out.has_parent_path()) folder.emplace(out.parent_path(), "--out");
+  benchmark::WriteJsonGz(out, benchmark::HabitatEpisodes(scenes, ids, tasks, f.radius));
+  if (folder) folder->Keep();
   std::printf("wrote %s: %zu Habitat episodes\n", f.out.c_str(), tasks.size());
 }
 
@@ -34,12 +43,16 @@ void RunExportTasks(const ExportTasksFlags& f) {
 
 void SetupExportTasksCommand(CLI::App& app) {
   auto f = std::make_shared<ExportTasksFlags>();
-  CLI::App* cmd = app.add_subcommand("export-tasks", "Write a tasks.json (mjnav bench) as Habitat episodes ({split}.json.gz)");
+  CLI::App* cmd = app.add_subcommand("export-tasks", "Write a tasks.json (mjnav bench) as Habitat episodes ({split}.json.gz): PointNav episodes for\n"
+      "view goals, ObjectNav episodes (goals_by_category with view points) for the semantic suite");
   cmd->add_option("TASKS", f->tasks, "tasks.json written by mjnav bench")->required();
   cmd->add_option("--data", f->data, "the dataset folder the tasks were made for")->required();
   cmd->add_option("--split", f->split, "the split the tasks were made for")->required();
   cmd->add_option("--format", f->format, "habitat")->check(CLI::IsMember({"habitat"}))->capture_default_str();
   cmd->add_option("--radius", f->radius, "goal radius, m")->check(FiniteRange(0.0, 100.0))->capture_default_str();
+  cmd->add_option("--scene-dir", f->scene_dir,
+                  "scene_id of scene NAME: SCENE_DIR/NAME.glb (write it with mjnav scenes export-mesh)")
+      ->capture_default_str();
   cmd->add_option("--out", f->out, "output file, e.g. test.json.gz")->required();
   cmd->callback([f] { RunExportTasks(*f); });
 }

@@ -53,6 +53,7 @@ int main(int argc, char** argv) {
   mjnav::cli::SetupScenesImportAvdCommand(*scenes);
   mjnav::cli::SetupScenesInfoCommand(*scenes);
   mjnav::cli::SetupScenesMapCommand(*scenes);
+  mjnav::cli::SetupScenesExportMeshCommand(*scenes);
   mjnav::cli::SetupRenderCommand(app);
   mjnav::cli::SetupDatasetCommand(app);
   mjnav::cli::SetupExportCommand(app);

@@ -46,7 +46,7 @@ void SetupSplitCommand(CLI::App& app) {
       "Pick training and test scenes (seeded) and, per training scene, target views spread over\n"
       "the categories (Table, Exit, Couch, Refrigerator, Sink first) from the target-view candidates");
   make->add_option("DATA_DIR", f->data, "folder of dataset files (mjnav render)")->required();
-  make->add_option("--train", f->params.train, "training scenes")->check(CLI::Range(1, 100000))->capture_default_str();
+  make->add_option("--train", f->params.train, "training scenes (0: a test-only split, for agents trained on another)")->check(CLI::Range(0, 100000))->capture_default_str();
   make->add_option("--test", f->params.test, "test scenes")->check(CLI::Range(0, 100000))->capture_default_str();
   make->add_option("--targets-per-scene", f->params.targets_per_scene, "target views per training scene")
       ->check(CLI::Range(1, 10000))

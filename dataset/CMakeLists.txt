@@ -1,5 +1,6 @@
 add_library(mjnav_dataset
-  avd_format.cpp
+  avd_export.cpp
+  avd_import.cpp
   contact_sheet.cpp
   dataset.cpp
   dataset_folder.cpp

@@ -17,6 +17,7 @@ add_library(mjnav_scenes
   ray_probe.cpp
   scene_folder.cpp
   scene_map.cpp
+  scene_mesh_export.cpp
   scene_spec.cpp
   sweethome_catalog.cpp
   zip_archive.cpp

@@ -3,6 +3,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -70,6 +71,29 @@ TrainOptions Options(const fs::path& dir, const std::string& run) {
   o.validation_fraction = 0.1;
   o.stop_label = "target";  // the paper's labels: what the overfitting check was sized for
   return o;
+}
+
+TEST_CASE("a model of K views takes every (views per node / K)-th view, never the first K") {
+  // 12 headings, 30 degrees apart, as AVD's locations have them.
+  GridParams grid;
+  grid.views = 12;
+  std::vector<uint8_t> free(2 * 2, 1);
+  NavGraph graph = BuildLatticeGraph(grid, {0, 0}, 2, 2, free,
+                                     [](const Eigen::Vector2d&, const Eigen::Vector2d&) { return true; });
+  dataset::Dataset d;
+  d.scene = "twelve";
+  dataset::FillStatesFromGraph(graph, d);
+  const int s = 12 * 3 + 5;  // node 3, heading 150 degrees
+  std::vector<int> six = NodeViews(d, s, 6);
+  REQUIRE(six.size() == 6);
+  for (int i = 0; i < 6; ++i) {
+    CHECK(d.node[six[i]] == 3);
+    CHECK(d.heading_deg[six[i]] == Approx(std::fmod(150.0 + 60.0 * i, 360.0)));
+  }
+  CHECK(NodeViews(d, s, 1) == std::vector<int>{s});  // FrontView
+  CHECK(NodeViews(d, s, 12).size() == 12);
+  CHECK_THROWS_WITH(NodeViews(d, s, 5), Catch::Contains("12 views per node cannot feed a model of 5 views"));
+  CHECK_THROWS_WITH(CheckModelViews(d, 8, "data/twelve.h5"), Catch::Contains("data/twelve.h5: 12 views per node"));
 }
 
 TEST_CASE("stop is the label at the target view or in its whole goal region") {

@@ -42,6 +42,12 @@ add_test(NAME cli.train_reproducible
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/train_reproducible.sh $<TARGET_FILE:mjnav> ${OUT}/reproducible)
 add_test(NAME cli.render_pipeline
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render_pipeline.sh $<TARGET_FILE:mjnav> ${OUT}/pipeline ${PROJECT_SOURCE_DIR})
+# AVD scans as AVD ships them in, and the export read by AVD's own loading logic (Python copies).
+add_test(NAME cli.avd_formats
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/avd_formats.py $<TARGET_FILE:mjnav> ${OUT}/avd_formats)
+# THOR-h5 and Habitat exports read by copies of Zhu et al.'s and habitat-lab's readers; glTF.
+add_test(NAME cli.thor_habitat
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/thor_habitat.py $<TARGET_FILE:mjnav> ${OUT}/thor_habitat)
 # Every writer on a full disk (a small tmpfs; needs root, else skipped): one clear line, no
 # partial file, and a rerun after freeing space gives the reference bytes.
 add_test(NAME cli.full_disk

@@ -41,10 +41,10 @@ with h5py.File(native_path, "r") as f:
 m = scipy.io.loadmat(os.path.join(avd_dir, "image_structs.mat"))
 structs = m["image_structs"]
 assert structs.shape == (1, s), structs.shape
-for field in ("image_name", "world_pos", "direction", "scaled_world_pos", "R", "t", "quat",
-              "camera_id", "cluster_id", "rotate_cw", "rotate_ccw", "translate_forward",
-              "translate_backward", "translate_left", "translate_right"):
-    assert field in structs.dtype.names, field
+# AVD's field order: its own scripts index the fields by position (camera[3] is world_pos).
+fields = ("image_name", "t", "R", "world_pos", "direction", "quat", "scaled_world_pos", "image_id",
+          "camera_id", "cluster_id")
+assert structs.dtype.names[:len(fields)] == fields, structs.dtype.names
 scale = float(m["scale"].ravel()[0])
 first = structs[0, 0]
 assert first["world_pos"].shape == (3, 1)
@@ -54,16 +54,20 @@ assert abs(np.linalg.norm(d) - 1) < 1e-9
 # AVD frame: ours (x, y, z) is (x, -z, y); heading from the direction vector.
 assert abs(np.degrees(np.arctan2(d[2], d[0])) % 360 - heading[0]) < 1e-6
 assert np.allclose(first["world_pos"].ravel(), [position[0, 0], -position[0, 2], position[0, 1]])
+# COLMAP's convention: x_camera = R x_world + t, the camera looking along its +z.
+R, t = first["R"], first["t"].ravel()
+assert np.allclose(R @ first["world_pos"].ravel() + t, 0) and np.allclose(R[2], d)
 with open(os.path.join(avd_dir, "annotations.json")) as a:
     ann = json.load(a)
 assert len(ann) == s
 name0 = str(first["image_name"][0])
+assert name0.endswith(".jpg") and len(name0) == 19, name0
 entry = ann[name0]
 for link in ("forward", "backward", "left", "right", "rotate_ccw", "rotate_cw"):
     assert link in entry
     assert entry[link] == "" or entry[link] in ann
-assert os.path.exists(os.path.join(avd_dir, "jpg_rgb", name0 + ".jpg"))
-assert os.path.exists(os.path.join(avd_dir, "high_res_depth", name0[:-2] + "03.png"))
+assert os.path.exists(os.path.join(avd_dir, "jpg_rgb", name0))
+assert os.path.exists(os.path.join(avd_dir, "high_res_depth", name0[:-6] + "03.png"))
 
 with h5py.File(thor_path, "r") as t:
     assert t["observation"].shape == (s, size, size, 3)

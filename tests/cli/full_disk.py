@@ -39,7 +39,7 @@ WRITERS = [
                   "--catalog", "primitives", "--rooms", "3:3"], "--resume", ()),
     ("render", ["render", "{F}/scenes/house_0000", "{F}/scenes/house_0001", "--out", "out/data", "--size", "32"],
      "--resume", ()),
-    ("import_avd", ["scenes", "import-avd", "{F}/avd/house_0000", "--out", "out/imported"], None, ()),
+    ("import_avd", ["scenes", "import-avd", "{F}/avd/Home_001_1", "--out", "out/imported"], None, ()),
     ("export_avd", ["export", "{F}/data/house_0000.h5", "--format", "avd", "--out", "out/avd"], None, ()),
     ("export_thor", ["export", "{F}/data", "--format", "thor-h5", "--out", "out/thor"], None, ()),
     ("export_tasks", ["export-tasks", "{F}/bench/tasks.json", "--data", "{F}/data", "--split", "{F}/split.json",

@@ -38,16 +38,21 @@ grep -q "exists with size 32" "$work/err"
 [ -s "$work/sheet.png" ]
 "$mjnav" export "$work/full" --format avd --out "$work/avd" >/dev/null 2>&1
 "$mjnav" export "$work/full" --format thor-h5 --out "$work/thor" >/dev/null 2>&1
-"$mjnav" scenes import-avd "$work/avd/kitchen_0000" --out "$work/back" --size 32 >/dev/null 2>&1
-"$mjnav" dataset info "$work/back/kitchen_0000.h5" | grep -q "avd"
+# AVD's folders: Home_001_1, Home_002_1 in scene order; the import gives the scene back.
+"$mjnav" scenes import-avd "$work/avd/Home_001_1" --out "$work/back" --size 32 >/dev/null 2>&1
+"$mjnav" dataset info "$work/back/kitchen_0000.h5" | grep -q "kitchen_0000"
 /usr/bin/python3 "$src/tests/cli/check_exports.py" "$work/full/kitchen_0000.h5" \
-  "$work/avd/kitchen_0000" "$work/thor/kitchen_0000.h5"
+  "$work/avd/Home_001_1" "$work/thor/kitchen_0000.h5"
 /usr/bin/python3 - "$work/full/kitchen_0000.h5" "$work/back/kitchen_0000.h5" <<'PY'
 import sys, h5py, numpy as np
 a, b = (h5py.File(p, "r") for p in sys.argv[1:3])
-for key in ("graph/next", "states/position", "states/heading"):
+for key in ("graph/next", "states/position", "states/heading", "states/node", "states/name", "nodes/position",
+            "objects/id", "objects/category", "visibility/state", "visibility/object", "visibility/box",
+            "visibility/fraction", "visibility/target_candidate"):
     assert np.array_equal(a[key][:], b[key][:]), key
-print("ok: AVD round trip keeps graph, positions and headings exactly")
+for key in ("scene", "scene_hash", "views", "cell", "fov_deg", "source"):
+    assert a.attrs[key] == b.attrs[key], key
+print("ok: AVD round trip gives the dataset back (graph, poses, names, objects, boxes)")
 PY
 # A scene MuJoCo cannot compile, and an output folder that cannot be written.
 cp -r "${scenes[0]}" "$work/broken"
@@ -138,7 +143,7 @@ PY
   --out "$work/bench_train" >/dev/null 2>&1
 grep -q "Cross-target .*| oracle | 100.0 / 1.000 |" <(tr '\n' ' ' < "$work/bench_train/table.md")
 # Imported AVD scans through bench: random and oracle need only their graphs and positions.
-"$mjnav" scenes import-avd "$work/avd/kitchen_0001" --out "$work/back" --size 32 >/dev/null 2>&1
+"$mjnav" scenes import-avd "$work/avd/Home_002_1" --out "$work/back" --size 32 >/dev/null 2>&1
 /usr/bin/python3 - "$work/back" "$work" <<'PY'
 import json, sys, h5py
 back, work = sys.argv[1], sys.argv[2]

@@ -64,7 +64,7 @@ def case(name, args, expect=(), setup=None, control=False):
 # ---------------------------------------------------------------- fixtures
 
 FIX = None  # the fixtures folder, set in main()
-FIXTURES_DONE = "done.v2"  # a new name when the fixtures change, so old folders are rebuilt
+FIXTURES_DONE = "done.v3"  # a new name when the fixtures change, so old folders are rebuilt
 
 
 def run_mjnav(mjnav, args, cwd):
@@ -247,7 +247,7 @@ def h5_attr(name, value):
 
 def avd_json(fn):
     def setup(w):
-        copy("avd/house_0000", w, "scan")
+        copy("avd/Home_001_1", w, "scan")
         path = os.path.join(w, "scan", "annotations.json")
         with open(path) as f:
             doc = json.load(f)
@@ -258,12 +258,17 @@ def avd_json(fn):
 
 
 def first_image(doc):
+    """The first image's key in annotations.json ("NAME.jpg", as AVD writes it)."""
     return sorted(doc)[0]
+
+
+def image_stem(key):
+    return key[:-4] if key.endswith(".jpg") else key
 
 
 def avd_mat(fn):
     def setup(w):
-        copy("avd/house_0000", w, "scan")
+        copy("avd/Home_001_1", w, "scan")
         path = os.path.join(w, "scan", "image_structs.mat")
         m = scipy.io.loadmat(path)
         out = {"image_structs": m["image_structs"], "scale": m["scale"]}
@@ -370,10 +375,12 @@ def cli_cases():
         case("flag_train%s_%s" % (flag.replace("-", "_"), value), train + [flag, value], [flag],
              setup=bench_inputs)
     split = ["split", "make", "{W}/data", "--out", "{W}/out/split.json"]
-    for flag, value in [("--train", "0"), ("--test", "-1"), ("--targets-per-scene", "0"),
+    for flag, value in [("--train", "-1"), ("--test", "-1"), ("--targets-per-scene", "0"),
                         ("--seed", "-5"), ("--train", "1e9")]:
         case("flag_split%s_%s" % (flag.replace("-", "_"), value), split + [flag, value], [flag],
              setup=lambda w: copy("data", w))
+    case("split_no_scenes", split + ["--train", "0", "--test", "0"], ["--train 0 and --test 0"],
+         setup=lambda w: copy("data", w))
     case("split_more_scenes_than_data", split + ["--train", "3", "--test", "2"], ["data"],
          setup=lambda w: copy("data", w))
     imp = ["scenes", "import", "{W}/room.obj", "--out", "{W}/out/room"]
@@ -393,7 +400,7 @@ def cli_cases():
              setup=et_inputs)
     case("flag_map_ppm_nan", ["scenes", "map", "{W}/scenes/house_0000", "--out", "{W}/out/m.png",
                               "--pixels-per-metre", "nan"], ["--pixels-per-metre"], setup=lambda w: copy("scenes", w))
-    case("flag_import_avd_size", ["scenes", "import-avd", "{W}/avd/house_0000", "--out", "{W}/out",
+    case("flag_import_avd_size", ["scenes", "import-avd", "{W}/avd/Home_001_1", "--out", "{W}/out",
                                   "--size", "5"], ["--size"], setup=lambda w: copy("avd", w))
     for state in ["-1", "999999", "x"]:
         case("flag_dataset_show_state_%s" % state, ["dataset", "show", "{W}/data/house_0000.h5", "--state",
@@ -705,28 +712,28 @@ def avd_cases():
     case("avd_image_name_number", imp, ["image_structs.mat"],
          setup=avd_mat(mat_field("image_name", np.array([[5.0]]))))
     case("avd_mat_not_matlab", imp, ["image_structs.mat"],
-         setup=lambda w: (copy("avd/house_0000", w, "scan"),
+         setup=lambda w: (copy("avd/Home_001_1", w, "scan"),
                           write(os.path.join(w, "scan", "image_structs.mat"), "not a mat file")))
     def no_mat(w):
-        copy("avd/house_0000", w, "scan")
+        copy("avd/Home_001_1", w, "scan")
         os.remove(os.path.join(w, "scan", "image_structs.mat"))
     case("avd_mat_missing", imp, ["scan", "image_structs.mat"], setup=no_mat)
     def image(name_fn, data):
         def setup(w):
-            copy("avd/house_0000", w, "scan")
+            copy("avd/Home_001_1", w, "scan")
             with open(os.path.join(w, "scan", "annotations.json")) as f:
                 doc = json.load(f)
             write(os.path.join(w, "scan", name_fn(first_image(doc))), data)
         return setup
     case("avd_image_1x20000", imp, ["jpg_rgb", "20000"],
-         setup=image(lambda n: "jpg_rgb/%s.jpg" % n, png_bytes(1, 20000)))
+         setup=image(lambda n: "jpg_rgb/%s.jpg" % image_stem(n), png_bytes(1, 20000)))
     case("avd_image_other_size", imp, ["px"],
-         setup=image(lambda n: "jpg_rgb/%s.jpg" % n, png_bytes(32, 32)))
-    case("avd_image_corrupt", imp, ["jpg_rgb"], setup=image(lambda n: "jpg_rgb/%s.jpg" % n, b"\xff\xd8\xff garbage"))
+         setup=image(lambda n: "jpg_rgb/%s.jpg" % image_stem(n), png_bytes(32, 32)))
+    case("avd_image_corrupt", imp, ["jpg_rgb"], setup=image(lambda n: "jpg_rgb/%s.jpg" % image_stem(n), b"\xff\xd8\xff garbage"))
     case("avd_depth_corrupt", imp, ["high_res_depth"],
-         setup=image(lambda n: "high_res_depth/%s03.png" % n[:-2], b"\x89PNG garbage"))
+         setup=image(lambda n: "high_res_depth/%s03.png" % image_stem(n)[:-2], b"\x89PNG garbage"))
     case("avd_scan_json_grid", imp, ["mjnav_scan.json", "grid"],
-         setup=lambda w: (copy("avd/house_0000", w, "scan"),
+         setup=lambda w: (copy("avd/Home_001_1", w, "scan"),
                           write(os.path.join(w, "scan", "mjnav_scan.json"), json.dumps({"grid": {"cell": 9}}))))
 
 
@@ -739,10 +746,15 @@ def split_cases():
         return with_data(lambda d: set_path(d, path, value))
     for name, path, value, expect in [
             ("format", "format", "x", "format"), ("seed_negative", "seed", -1, "seed"), ("seed_fraction", "seed", 1.5, "seed"),
-            ("train_empty", "train", [], "train"), ("train_duplicate", "train", ["house_0000", "house_0000"], "train"),
+            ("train_duplicate", "train", ["house_0000", "house_0000"], "train"),
             ("train_unknown", "train", ["house_0000", "house_9999"], "house_9999"), ("unknown_field", "extra", 1, "extra"),
             ("hash", "scene_hash.house_0000", "0" * 16, "house_0000")]:
         case("split_" + name, bench, ["split.json", expect], setup=field(path, value))
+    case("split_train_and_test_empty", bench, ["split.json", "no training and no test scenes"],
+         setup=with_data(lambda d: d.update(train=[], test=[])))
+    # A test-only split: cross-target needs the training scenes it has not got.
+    case("split_test_only_cross_target", bench + ["--suite", "cross-target"], ["split.json", "no training scenes"],
+         setup=with_data(lambda d: d.update(train=[], targets={})))
     def target(key, value):
         def fn(d):
             scene = d["train"][0]
@@ -872,7 +884,7 @@ def control_cases():
          setup=lambda w: (write(os.path.join(w, "cat", "manifest.json"), json.dumps({"models": [
              {"id": "t", "file": "box.obj", "category": "Table", "size": [1, 1, 1]}]})),
              write(os.path.join(w, "cat", "box.obj"), box_obj())))
-    case("ok_import_avd", ["scenes", "import-avd", "{W}/avd/house_0000", "--out", "{W}/out"],
+    case("ok_import_avd", ["scenes", "import-avd", "{W}/avd/Home_001_1", "--out", "{W}/out"],
          setup=lambda w: copy("avd", w), control=True)
     case("ok_scenes_import", ["scenes", "import", "{W}/room.obj", "--out", "{W}/out/room"],
          setup=lambda w: copy("room.obj", w), control=True)
@@ -969,7 +981,7 @@ SEED_READERS = {
                       ["scenes/house_0000/navgraph.json", "small/bathroom_0000/navgraph.json"]),
     "split_json": (["split_cases"], "split.json", ["split.json"]),
     "tasks_json": (["tasks_cases"], "tasks.json", ["bench/tasks.json"]),
-    "avd_annotations": (["avd_cases"], "annotations.json", ["avd_small/bathroom_0000/annotations.json"]),
+    "avd_annotations": (["avd_cases"], "annotations.json", ["avd_small/Home_001_1/annotations.json"]),
     "java_properties": (["sh3f_cases"], ".sh3f", []),
 }
 MAX_SEED_BYTES = 1 << 16  # the fuzzers' -max_len

@@ -27,7 +27,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::filesystem::path& scan = Scan();
   mjnav::fuzz::WriteBytes(scan / "annotations.json", data, size);
   mjnav::fuzz::ReadOrRefuse([&] {
-    const mjnav::dataset::Dataset d = mjnav::dataset::ImportAvd(scan, 64);
+    const mjnav::dataset::Dataset d = mjnav::dataset::ImportAvd(scan, {});
     d.Validate("imported scan");
   });
   return 0;
