@@ -11,7 +11,7 @@ PACKAGES=(
   libosmesa6-dev libhdf5-dev libmatio-dev libpng-dev
   python3-h5py python3-scipy python3-numpy python3-pil
   libtorch-dev libopenblas0-pthread
-  sweethome3d-furniture
+  sweethome3d-furniture assimp-testmodels
 )
 # Only for ./run.sh fuzz: clang and its libFuzzer runtime.
 FUZZ_PACKAGES=(clang libclang-rt-14-dev)

@@ -1,8 +1,10 @@
 add_library(mjnav_scenes
   catalog.cpp
   category.cpp
+  floor_detection.cpp
   geom_names.cpp
   house_generator.cpp
+  imported_objects.cpp
   java_properties.cpp
   mesh.cpp
   mesh_folder_catalog.cpp

@@ -81,4 +81,46 @@ std::string MapSweetHomeCategory(const std::string& name, const std::string& sh3
   return "";
 }
 
+std::string MapImportedName(const std::string& name) {
+  // Lower case, umlauts spelt out (UTF-8), anything else but letters a space.
+  std::string text = " ";
+  for (size_t i = 0; i < name.size(); ++i) {
+    const unsigned char c = static_cast<unsigned char>(name[i]);
+    if (c == 0xC3 && i + 1 < name.size()) {
+      const unsigned char d = static_cast<unsigned char>(name[++i]);
+      text += d == 0xA4 || d == 0x84 ? "ae" : d == 0xB6 || d == 0x96 ? "oe" : d == 0xBC || d == 0x9C ? "ue" : d == 0x9F ? "ss" : " ";
+    } else {
+      text += std::isalpha(c) ? char(std::tolower(c)) : ' ';
+    }
+  }
+  text += " ";
+  // First match wins: desks before tables, armchairs before chairs. English words are matched
+  // whole ("bath" is not "bathroom"); German stems anywhere in a compound.
+  static const std::vector<std::pair<std::string, std::regex>> kRules = [] {
+    const std::pair<const char*, const char*> rules[] = {
+        {"Refrigerator", " (fridge|refrigerator|freezer)s? |kuehlschrank"},
+        {"Microwave", " microwaves? |mikrowelle"},
+        {"TV", " (tv|television|tvs) |fernseher"},
+        {"Sink", " (sink|washbasin|basin|lavatory)s? |waschbecken|spuele|waschtisch"},
+        {"Toilet", " (toilet|wc|lavatory pan)s? "},
+        {"Bathtub", " (bathtub|bath tub|tub)s? |badewanne"},
+        {"Couch", " (sofa|couch|settee)s? "},
+        {"Bed", " beds? |bett"},
+        {"Desk", " desks? |schreibtisch|buerotisch"},
+        {"Stove", " (stove|oven|cooker|cooktop|hob)s? |herd "},
+        {"Cabinet", " (cabinet|cupboard|wardrobe|shelf|shelves|bookcase|dresser)s? |schrank|kuechenschr|regal|kommode"},
+        {"Table", " tables? |tisch"},
+        {"Chair", " (chair|armchair|stool)s? |stuhl|sessel|hocker"},
+        {"Plant", " plants? |pflanze"},
+        {"Exit", " (front|entrance|exterior) doors? |haustuer|eingangstuer"},
+    };
+    std::vector<std::pair<std::string, std::regex>> out;
+    for (const auto& [category, pattern] : rules) out.emplace_back(category, std::regex(pattern));
+    return out;
+  }();
+  for (const auto& [category, pattern] : kRules)
+    if (std::regex_search(text, pattern)) return category;
+  return "";
+}
+
 }  // namespace mjnav::scenes

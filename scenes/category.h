@@ -18,4 +18,9 @@ bool IsCategory(const std::string& category);
 std::string MapSweetHomeCategory(const std::string& name, const std::string& sh3d_category,
                                  bool door_or_window);
 
+/// Maps a free-form part name of an imported model (a scene node such as "Sofa_01", an IFC
+/// element's name such as "Doppelbett" or "Kuechenschrank") to a category, or "": English
+/// words, and the German stems BIM exports of German houses use (Bett, Tisch, Schrank, ...).
+std::string MapImportedName(const std::string& name);
+
 }  // namespace mjnav::scenes

@@ -14,6 +14,7 @@ using Rgba = std::array<float, 4>;
 /// One material's triangles.
 struct MeshPart {
   std::string material;                 ///< name from the source file
+  std::string node;                     ///< the file's scene node it came from (LoadMeshFileByNode)
   Rgba color = {0.7f, 0.7f, 0.7f, 1.f};  ///< diffuse colour (alpha = opacity)
   std::vector<Eigen::Vector3f> vertices;
   std::vector<uint32_t> indices;  ///< 3 per triangle

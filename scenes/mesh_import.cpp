@@ -85,30 +85,39 @@ class ArchiveIoSystem : public Assimp::IOSystem {
   size_t max_bytes_;
 };
 
+/// A material's colour and opacity.
+Rgba MaterialColor(const aiScene* scene, unsigned index, std::string* name) {
+  Rgba color = {0.7f, 0.7f, 0.7f, 1.f};
+  if (index >= scene->mNumMaterials) return color;
+  const aiMaterial* mat = scene->mMaterials[index];
+  aiString mat_name;
+  if (mat->Get(AI_MATKEY_NAME, mat_name) == AI_SUCCESS) *name = mat_name.C_Str();
+  aiColor4D diffuse;
+  if (mat->Get(AI_MATKEY_COLOR_DIFFUSE, diffuse) == AI_SUCCESS) color = {diffuse.r, diffuse.g, diffuse.b, 1.f};
+  float opacity = 1.f;
+  if (mat->Get(AI_MATKEY_OPACITY, opacity) == AI_SUCCESS) color[3] = std::clamp(opacity, 0.05f, 1.f);
+  return color;
+}
+
+long long CountTriangles(const aiScene* scene) {
+  long long triangles = 0;
+  for (unsigned m = 0; m < scene->mNumMeshes; ++m)
+    if (scene->mMeshes[m]->mPrimitiveTypes & aiPrimitiveType_TRIANGLE) triangles += scene->mMeshes[m]->mNumFaces;
+  return triangles;
+}
+
 Mesh ConvertScene(const aiScene* scene, const std::string& name, const MeshLimits& limits) {
   // Group triangles by material, in material order.
   std::map<unsigned, MeshPart> by_material;
-  long long triangles = 0;
-  for (unsigned m = 0; m < scene->mNumMeshes; ++m)
-    if (scene->mMeshes[m]->mPrimitiveTypes & aiPrimitiveType_TRIANGLE)
-      triangles += scene->mMeshes[m]->mNumFaces;
+  const long long triangles = CountTriangles(scene);
   MJNAV_CHECK(triangles <= limits.max_triangles,
               name << ": " << triangles << " triangles, over the limit of "
                    << limits.max_triangles << "; refusing to load it");
   for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
     const aiMesh* mesh = scene->mMeshes[m];
     MeshPart& part = by_material[mesh->mMaterialIndex];
-    if (part.vertices.empty() && part.indices.empty() && mesh->mMaterialIndex < scene->mNumMaterials) {
-      const aiMaterial* mat = scene->mMaterials[mesh->mMaterialIndex];
-      aiString mat_name;
-      if (mat->Get(AI_MATKEY_NAME, mat_name) == AI_SUCCESS) part.material = mat_name.C_Str();
-      aiColor4D diffuse;
-      if (mat->Get(AI_MATKEY_COLOR_DIFFUSE, diffuse) == AI_SUCCESS)
-        part.color = {diffuse.r, diffuse.g, diffuse.b, 1.f};
-      float opacity = 1.f;
-      if (mat->Get(AI_MATKEY_OPACITY, opacity) == AI_SUCCESS)
-        part.color[3] = std::clamp(opacity, 0.05f, 1.f);
-    }
+    if (part.vertices.empty() && part.indices.empty() && mesh->mMaterialIndex < scene->mNumMaterials)
+      part.color = MaterialColor(scene, mesh->mMaterialIndex, &part.material);
     uint32_t base = static_cast<uint32_t>(part.vertices.size());
     for (unsigned v = 0; v < mesh->mNumVertices; ++v)
     {
@@ -131,11 +140,91 @@ Mesh ConvertScene(const aiScene* scene, const std::string& name, const MeshLimit
   return out;
 }
 
-Mesh ReadWithAssimp(Assimp::Importer& importer, const std::string& path, const std::string& name,
-                    const MeshLimits& limits) {
+/// Parts per (node, material, colour) of every node's meshes, in world coordinates.
+Mesh ConvertSceneByNode(const aiScene* scene, const std::string& name, const MeshLimits& limits) {
+  // Instanced meshes count once per use.
+  long long triangles = 0;
+  struct Visit {
+    const aiNode* node;
+    aiMatrix4x4 transform;
+    std::string name;  ///< its own name, or its nearest named ancestor's
+  };
+  // Helper nodes without a name of their own take their parent's: IFC's mapped items (the
+  // geometry of doors, windows and furniture types) and relation nodes.
+  auto own_name = [](const aiNode* node, const std::string& parent) {
+    std::string n = node->mName.C_Str();
+    return n.empty() || n[0] == '$' || n.rfind("IfcMappedItem", 0) == 0 ? parent : n;
+  };
+  std::vector<Visit> stack = {{scene->mRootNode, scene->mRootNode->mTransformation, own_name(scene->mRootNode, "")}};
+  std::vector<Visit> nodes;
+  while (!stack.empty()) {
+    Visit v = stack.back();
+    stack.pop_back();
+    for (unsigned m = 0; m < v.node->mNumMeshes; ++m) triangles += scene->mMeshes[v.node->mMeshes[m]]->mNumFaces;
+    MJNAV_CHECK(triangles <= limits.max_triangles, name << ": more than " << limits.max_triangles
+                                                        << " triangles (with instances); refusing to load it");
+    for (unsigned c = v.node->mNumChildren; c-- > 0;) {
+      const aiNode* child = v.node->mChildren[c];
+      stack.push_back({child, v.transform * child->mTransformation, own_name(child, v.name)});
+    }
+    nodes.push_back(std::move(v));
+  }
+  std::map<std::tuple<size_t, unsigned, int>, MeshPart> parts;  // (node order, material, colour)
+  for (size_t k = 0; k < nodes.size(); ++k) {
+    const aiNode* node = nodes[k].node;
+    const aiMatrix4x4& transform = nodes[k].transform;
+    for (unsigned m = 0; m < node->mNumMeshes; ++m) {
+      const aiMesh* mesh = scene->mMeshes[node->mMeshes[m]];
+      if (!(mesh->mPrimitiveTypes & aiPrimitiveType_TRIANGLE)) continue;
+      const aiColor4D* colors = mesh->mColors[0];
+      std::vector<Eigen::Vector3f> world(mesh->mNumVertices);
+      for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
+        aiVector3D p = transform * mesh->mVertices[v];
+        MJNAV_CHECK(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z),
+                    name << ": vertex " << v << " of node '" << nodes[k].name << "' is not finite");
+        world[v] = {p.x, p.y, p.z};
+      }
+      for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
+        const aiFace& face = mesh->mFaces[f];
+        if (face.mNumIndices != 3) continue;
+        int colour = -1;
+        Eigen::Vector3f mean = Eigen::Vector3f::Zero();
+        if (colors) {
+          for (int i = 0; i < 3; ++i) {
+            const aiColor4D& c = colors[face.mIndices[i]];
+            mean += Eigen::Vector3f(std::clamp(c.r, 0.f, 1.f), std::clamp(c.g, 0.f, 1.f), std::clamp(c.b, 0.f, 1.f)) / 3;
+          }
+          colour = (int(mean.x() * 7.999f) << 6) | (int(mean.y() * 7.999f) << 3) | int(mean.z() * 7.999f);
+        }
+        MeshPart& part = parts[{k, mesh->mMaterialIndex, colour}];
+        if (part.vertices.empty()) {
+          part.color = MaterialColor(scene, mesh->mMaterialIndex, &part.material);
+          part.node = nodes[k].name;
+          if (colour >= 0) part.color = {0, 0, 0, part.color[3]};  // the faces' mean, below
+        }
+        if (colour >= 0)
+          for (int i = 0; i < 3; ++i) part.color[i] += mean[i];  // summed; divided by faces below
+        const uint32_t base = uint32_t(part.vertices.size());
+        for (int i = 0; i < 3; ++i) part.vertices.push_back(world[face.mIndices[i]]);
+        part.indices.insert(part.indices.end(), {base, base + 1, base + 2});
+      }
+    }
+  }
+  Mesh out;
+  for (auto& [key, part] : parts) {
+    if (std::get<2>(key) >= 0)
+      for (int i = 0; i < 3; ++i) part.color[i] /= float(part.num_triangles());
+    out.parts.push_back(std::move(part));
+  }
+  out.RemoveDegenerate();
+  MJNAV_CHECK(out.num_triangles() > 0, name << ": has no triangles");
+  return out;
+}
+
+const aiScene* ReadScene(Assimp::Importer& importer, const std::string& path, const std::string& name,
+                         unsigned extra_flags) {
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
-  const unsigned flags = aiProcess_Triangulate | aiProcess_SortByPType |
-                         aiProcess_JoinIdenticalVertices | aiProcess_PreTransformVertices;
+  const unsigned flags = aiProcess_Triangulate | aiProcess_SortByPType | aiProcess_JoinIdenticalVertices | extra_flags;
   const aiScene* scene = importer.ReadFile(path, flags);
   if (scene == nullptr || scene->mRootNode == nullptr) {
     std::string why = importer.GetErrorString();
@@ -144,7 +233,12 @@ Mesh ReadWithAssimp(Assimp::Importer& importer, const std::string& path, const s
       MJNAV_FAIL(name << ": has no triangles (" << why << ")");
     MJNAV_FAIL(name << ": cannot be loaded: " << why);
   }
-  return ConvertScene(scene, name, limits);
+  return scene;
+}
+
+Mesh ReadWithAssimp(Assimp::Importer& importer, const std::string& path, const std::string& name,
+                    const MeshLimits& limits) {
+  return ConvertScene(ReadScene(importer, path, name, aiProcess_PreTransformVertices), name, limits);
 }
 
 // assimp's PLY reader sizes its buffers from the header's element counts and then loops over
@@ -169,9 +263,7 @@ void CheckPlyHeader(const std::filesystem::path& path, uintmax_t file_bytes) {
   }
 }
 
-}  // namespace
-
-Mesh LoadMeshFile(const std::filesystem::path& path, const MeshLimits& limits) {
+void CheckMeshFile(const std::filesystem::path& path, const MeshLimits& limits) {
   std::error_code ec;
   auto size = std::filesystem::file_size(path, ec);
   MJNAV_CHECK(!ec, path.string() << ": cannot read mesh: " << ec.message());
@@ -179,8 +271,21 @@ Mesh LoadMeshFile(const std::filesystem::path& path, const MeshLimits& limits) {
                                                        << " bytes, over the limit of "
                                                        << limits.max_file_bytes);
   CheckPlyHeader(path, size);
+}
+
+}  // namespace
+
+Mesh LoadMeshFile(const std::filesystem::path& path, const MeshLimits& limits) {
+  CheckMeshFile(path, limits);
   Assimp::Importer importer;
   return ReadWithAssimp(importer, path.string(), path.string(), limits);
+}
+
+Mesh LoadMeshFileByNode(const std::filesystem::path& path, const MeshLimits& limits) {
+  CheckMeshFile(path, limits);
+  Assimp::Importer importer;
+  const aiScene* scene = ReadScene(importer, path.string(), path.string(), 0);
+  return ConvertSceneByNode(scene, path.string(), limits);
 }
 
 Mesh LoadMeshFromArchive(const ZipArchive& zip, const std::string& entry,

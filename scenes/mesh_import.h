@@ -21,6 +21,11 @@ struct MeshLimits {
 /// dropped; node transforms are baked in. The error names the file.
 Mesh LoadMeshFile(const std::filesystem::path& path, const MeshLimits& limits = {});
 
+/// Loads a whole scene file keeping its structure: one part per scene node and material (the
+/// node's name in MeshPart::node, its transform applied), faces with per-vertex colours (PLY)
+/// split further by colour (quantised to 3 bits a channel, the part's colour the mean).
+Mesh LoadMeshFileByNode(const std::filesystem::path& path, const MeshLimits& limits = {});
+
 /// Loads model `entry` of a zip archive; its material files are read from the same archive.
 Mesh LoadMeshFromArchive(const ZipArchive& zip, const std::string& entry,
                          const MeshLimits& limits = {});

@@ -1,7 +1,6 @@
 #include "scenes/nav_grid.h"
 
 #include <cmath>
-#include <optional>
 
 #include "core/error.h"
 #include "core/limits.h"
@@ -9,6 +8,28 @@
 #include "scenes/obstacle_field.h"
 
 namespace mjnav::scenes {
+
+namespace {
+
+/// A downward ray from the step height finds a surface within reach of z = 0.
+bool FloorUnder(const mjModel* model, mjData* data, const Eigen::Vector2d& p, const GridParams& params) {
+  const mjtNum down[3] = {0, 0, -1};
+  const mjtNum start[3] = {p.x(), p.y(), params.step_height};
+  int geom = -1;
+  mjtNum dist = mj_ray(model, data, start, down, nullptr, 1, -1, &geom);
+  return dist >= 0 && dist <= params.step_height + 0.15;
+}
+
+ObstacleField BuildField(const mjModel* model, const mjData* data, const GridParams& params,
+                         const std::string& scene_name) {
+  try {
+    return ObstacleField(model, data, params.step_height, params.agent_height, params.cell, params.agent_radius);
+  } catch (const Error& e) {
+    MJNAV_FAIL(scene_name << ": " << e.what());
+  }
+}
+
+}  // namespace
 
 LatticeFrame LatticeOver(const Rect& b, double cell) {
   LatticeFrame f;
@@ -22,14 +43,7 @@ NavGraph ComputeNavGraph(const mjModel* model, const GridParams& params,
                          const std::string& scene_name) {
   params.Validate();
   DataPtr data = MakeData(model);
-  std::optional<ObstacleField> built;
-  try {
-    built.emplace(model, data.get(), params.step_height, params.agent_height, params.cell,
-                  params.agent_radius);
-  } catch (const Error& e) {
-    MJNAV_FAIL(scene_name << ": " << e.what());
-  }
-  const ObstacleField& field = *built;
+  const ObstacleField field = BuildField(model, data.get(), params, scene_name);
   const double cell = params.cell;
   const LatticeFrame frame = LatticeOver(field.bounds(), cell);
   const Eigen::Vector2d origin = frame.origin;
@@ -39,15 +53,11 @@ NavGraph ComputeNavGraph(const mjModel* model, const GridParams& params,
                          << nj << " lattice points, the limit is " << kMaxLatticePoints << ")");
 
   std::vector<uint8_t> free(static_cast<size_t>(ni) * nj, 0);
-  const mjtNum down[3] = {0, 0, -1};
   for (int j = 0; j < nj; ++j)
     for (int i = 0; i < ni; ++i) {
       Eigen::Vector2d p = origin + cell * Eigen::Vector2d(i, j);
-      if (!field.PointClear(p, params.agent_radius)) continue;
-      const mjtNum start[3] = {p.x(), p.y(), params.step_height};
-      int geom = -1;
-      mjtNum dist = mj_ray(model, data.get(), start, down, nullptr, 1, -1, &geom);
-      if (dist >= 0 && dist <= params.step_height + 0.15) free[static_cast<size_t>(j) * ni + i] = 1;
+      if (field.PointClear(p, params.agent_radius) && FloorUnder(model, data.get(), p, params))
+        free[static_cast<size_t>(j) * ni + i] = 1;
     }
   NavGraph graph = BuildLatticeGraph(
       params, origin, ni, nj, free,
@@ -58,6 +68,21 @@ NavGraph ComputeNavGraph(const mjModel* model, const GridParams& params,
               scene_name << ": no navigable node (no floor point has " << params.agent_radius
                          << " m of clearance; try a smaller --agent-radius or --cell)");
   return graph;
+}
+
+std::map<int, int> CountBlockingGeoms(const mjModel* model, const GridParams& params) {
+  DataPtr data = MakeData(model);
+  const ObstacleField field = BuildField(model, data.get(), params, "scene");
+  const LatticeFrame frame = LatticeOver(field.bounds(), params.cell);
+  std::map<int, int> count;
+  if (static_cast<long long>(frame.ni) * frame.nj > kMaxLatticePoints) return count;
+  for (int j = 0; j < frame.nj; ++j)
+    for (int i = 0; i < frame.ni; ++i) {
+      Eigen::Vector2d p = frame.origin + params.cell * Eigen::Vector2d(i, j);
+      if (!FloorUnder(model, data.get(), p, params)) continue;
+      for (int g : field.GeomsWithin(p, params.agent_radius)) ++count[g];
+    }
+  return count;
 }
 
 }  // namespace mjnav::scenes

@@ -1,6 +1,8 @@
 #pragma once
 // The navigation grid of a compiled scene (DESIGN.md section 3).
 
+#include <map>
+
 #include <mujoco/mujoco.h>
 
 #include "core/nav_graph.h"
@@ -24,5 +26,9 @@ LatticeFrame LatticeOver(const Rect& bounds, double cell);
 /// nothing. Only the largest connected component is kept. Throws if nothing is navigable.
 NavGraph ComputeNavGraph(const mjModel* model, const GridParams& params,
                          const std::string& scene_name);
+
+/// What keeps the agent off floor: for every lattice point with floor under it that is not
+/// navigable, each geom within the agent's radius in its height band; points blocked per geom id.
+std::map<int, int> CountBlockingGeoms(const mjModel* model, const GridParams& params);
 
 }  // namespace mjnav::scenes

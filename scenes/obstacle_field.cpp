@@ -203,6 +203,16 @@ bool ObstacleField::PointClear(const Vec2& p, double radius) const {
   return true;
 }
 
+std::vector<int> ObstacleField::GeomsWithin(const Vec2& p, double radius) const {
+  MJNAV_CHECK(radius <= reach_ + 1e-12, "clearance query beyond the field's reach");
+  std::vector<int> geoms;
+  for (int k : Candidates(p, p))
+    if (PolygonPointDistance(polygons_[k].points, p) < radius &&
+        std::find(geoms.begin(), geoms.end(), polygons_[k].geom) == geoms.end())
+      geoms.push_back(polygons_[k].geom);
+  return geoms;
+}
+
 bool ObstacleField::SegmentClear(const Vec2& a, const Vec2& b, double radius) const {
   MJNAV_CHECK(radius <= reach_ + 1e-12, "clearance query beyond the field's reach");
   for (int k : Candidates(a.cwiseMin(b), a.cwiseMax(b)))

@@ -29,6 +29,8 @@ class ObstacleField {
 
   /// True if no polygon comes closer than `radius` (<= reach) to `p`.
   bool PointClear(const Eigen::Vector2d& p, double radius) const;
+  /// The geoms of the polygons closer than `radius` (<= reach) to `p`, each once.
+  std::vector<int> GeomsWithin(const Eigen::Vector2d& p, double radius) const;
   /// True if a disk of `radius` moved from a to b touches no polygon.
   bool SegmentClear(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double radius) const;
 

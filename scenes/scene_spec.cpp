@@ -141,7 +141,10 @@ Json SceneSpec::ToJson() const {
     j["import"] = {{"file", import.file},
                    {"up", import.up},
                    {"scale", import.scale},
-                   {"floor_z", import.floor_z}};
+                   {"floor_z", import.floor_z},
+                   {"storey", import.storey},
+                   {"exclude", import.exclude},
+                   {"objects_file", import.objects_file}};
   return j;
 }
 
@@ -223,7 +226,9 @@ SceneSpec SceneSpec::FromJson(const Json& doc, const std::string& file) {
     o.id = f["id"].Int();
     if (o.id != static_cast<int>(k)) f["id"].Fail("must equal the object's index " + std::to_string(k));
     o.category = f["category"].String();
-    if (!IsCategory(o.category)) f["category"].Fail("unknown category '" + o.category + "'");
+    // Imported meshes hold objects of no known category too (an IFC treadmill).
+    if (!IsCategory(o.category) && !(s.kind == "imported" && o.category.empty()))
+      f["category"].Fail("unknown category '" + o.category + "'");
     o.catalog_id = f["catalog_id"].String();
     o.name = f["name"].String();
     o.room = check_room(f["room"], true);
@@ -243,13 +248,17 @@ SceneSpec SceneSpec::FromJson(const Json& doc, const std::string& file) {
   }
   if (root.Has("import")) {
     JsonField f = root["import"];
-    f.AllowOnly({"file", "up", "scale", "floor_z"});
+    f.AllowOnly({"file", "up", "scale", "floor_z", "storey", "exclude", "objects_file"});
     s.has_import = true;
     s.import.file = f["file"].String();
     s.import.up = f["up"].String();
     if (s.import.up != "y" && s.import.up != "z") f["up"].Fail("must be \"y\" or \"z\"");
     s.import.scale = f["scale"].NumberIn(1e-6, 1e6);
     s.import.floor_z = f["floor_z"].NumberIn(-kMaxSceneExtent, kMaxSceneExtent);
+    // Written since floors are found by headroom; older scene.json files have none of them.
+    if (f.Has("storey")) s.import.storey = f["storey"].Int(-1, 1000);
+    if (f.Has("exclude")) s.import.exclude = f["exclude"].String();
+    if (f.Has("objects_file")) s.import.objects_file = f["objects_file"].String();
   }
   return s;
 }

@@ -89,6 +89,9 @@ struct ImportedMesh {
   std::string up = "z";    ///< "y" or "z"
   double scale = 1.0;
   double floor_z = 0.0;    ///< detected floor height in the source, after up and scale
+  int storey = -1;         ///< the floor level asked for (--storey), -1: the largest or --floor-z
+  std::string exclude;     ///< --exclude pattern of the parts dropped
+  std::string objects_file;  ///< --objects rules, "" for the built-in ones
 };
 
 struct SceneSpec {

@@ -48,6 +48,9 @@ add_test(NAME cli.avd_formats
 # THOR-h5 and Habitat exports read by copies of Zhu et al.'s and habitat-lab's readers; glTF.
 add_test(NAME cli.thor_habitat
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/thor_habitat.py $<TARGET_FILE:mjnav> ${OUT}/thor_habitat)
+# scenes import on assimp's own test models: the furnished two-storey IFC house, glTF.
+add_test(NAME cli.mesh_import
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/mesh_import.py $<TARGET_FILE:mjnav> ${OUT}/mesh_import)
 # Every writer on a full disk (a small tmpfs; needs root, else skipped): one clear line, no
 # partial file, and a rerun after freeing space gives the reference bytes.
 add_test(NAME cli.full_disk

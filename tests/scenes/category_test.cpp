@@ -2,6 +2,7 @@
 
 #include <catch2/catch.hpp>
 
+using mjnav::scenes::MapImportedName;
 using mjnav::scenes::MapSweetHomeCategory;
 
 TEST_CASE("Sweet Home 3D names map to the right categories", "[scenes]") {
@@ -41,4 +42,22 @@ TEST_CASE("Sweet Home 3D names map to the right categories", "[scenes]") {
   CHECK(MapSweetHomeCategory("Sitting male", "Characters", false) == "");
   CHECK(MapSweetHomeCategory("Armchair ottoman", "Living room", false) == "");
   CHECK(MapSweetHomeCategory("Deck chair", "Living room", false) == "");
+}
+
+TEST_CASE("names of imported parts map to categories, English and German", "[scenes]") {
+  CHECK(MapImportedName("Sofa_01") == "Couch");
+  CHECK(MapImportedName("Fridge") == "Refrigerator");
+  CHECK(MapImportedName("Doppelbett") == "Bed");
+  CHECK(MapImportedName("Kuechenschra...") == "Cabinet");
+  CHECK(MapImportedName("Buerotisch") == "Desk");
+  CHECK(MapImportedName("Esstisch") == "Table");
+  CHECK(MapImportedName("Buerostuhl") == "Chair");
+  CHECK(MapImportedName("Waschbecken-1") == "Sink");
+  CHECK(MapImportedName("WC") == "Toilet");
+  CHECK(MapImportedName("Badewanne") == "Bathtub");
+  CHECK(MapImportedName("K\xc3\xbchlschrank") == "Refrigerator");  // umlaut spelt out
+  CHECK(MapImportedName("Haustuer") == "Exit");
+  CHECK(MapImportedName("bathroom_floor") == "");  // "bath" only as a whole word
+  CHECK(MapImportedName("Duschwanne") == "");      // a shower tray is no bathtub
+  CHECK(MapImportedName("Laufband") == "");
 }

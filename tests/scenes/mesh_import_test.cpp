@@ -71,3 +71,32 @@ TEST_CASE("flat parts are made acceptable to MuJoCo", "[scenes]") {
   CHECK(quad.MakeMujocoCompatible() == 0);
   CHECK(quad.num_triangles() == 4);  // front plus 1 mm back faces
 }
+
+TEST_CASE("a whole scene keeps its nodes; per-vertex colours split the faces by colour", "[scenes]") {
+  auto dir = testing::FreshDir("mesh_nodes");
+  // A PLY with two red and two green triangles (no material colour at all).
+  WriteFileAtomic(dir / "coloured.ply",
+                  "ply\nformat ascii 1.0\nelement vertex 6\nproperty float x\nproperty float y\nproperty float z\n"
+                  "property uchar red\nproperty uchar green\nproperty uchar blue\nelement face 4\n"
+                  "property list uchar int vertex_indices\nend_header\n"
+                  "0 0 0 255 0 0\n1 0 0 255 0 0\n1 1 0 255 0 0\n"
+                  "0 0 1 0 255 0\n1 0 1 0 255 0\n1 1 1 0 255 0\n"
+                  "3 0 1 2\n3 2 1 0\n3 3 4 5\n3 5 4 3\n");
+  Mesh m = LoadMeshFileByNode(dir / "coloured.ply");
+  REQUIRE(m.parts.size() == 2);
+  int red = 0, green = 0;
+  for (const auto& p : m.parts) {
+    CHECK(p.num_triangles() == 2);
+    red += p.color[0] > 0.9f && p.color[1] < 0.1f;
+    green += p.color[1] > 0.9f && p.color[0] < 0.1f;
+  }
+  CHECK(red == 1);
+  CHECK(green == 1);
+  // OBJ shapes are nodes, named.
+  WriteFileAtomic(dir / "two.obj", "o sofa\nv 0 0 0\nv 1 0 0\nv 1 1 0\nf 1 2 3\no wall\nv 0 0 1\nv 1 0 1\nv 1 1 1\nf 4 5 6\n");
+  Mesh two = LoadMeshFileByNode(dir / "two.obj");
+  REQUIRE(two.parts.size() == 2);
+  CHECK(two.parts[0].node == "sofa");
+  CHECK(two.parts[1].node == "wall");
+  std::filesystem::remove_all(dir);
+}
