@@ -71,21 +71,14 @@ double FovFromCameras(const fs::path& file) {
   return 0;
 }
 
-/// Every image of one modality, or none when its folder is absent; all of one size.
+/// The image files of a scan: every image of a modality, or none when its folder is absent.
 struct ScanImages {
-  std::vector<Image8> rgb;
-  std::vector<Image16> depth;
-  int width = 0, height = 0;
+  std::vector<fs::path> rgb, depth;
+  int width = 0, height = 0;  ///< of the first image; every other must match
 };
 
-ScanImages ReadScanImages(const fs::path& dir, const std::vector<std::string>& names) {
+ScanImages FindScanImages(const fs::path& dir, const std::vector<std::string>& names) {
   ScanImages im;
-  auto same_size = [&](const fs::path& file, int w, int h) {
-    if (im.width == 0) im.width = w, im.height = h;
-    MJNAV_CHECK(w == im.width && h == im.height, file.string() << ": image is " << w << " x " << h
-                                                              << " px, the scan's others " << im.width << " x "
-                                                              << im.height);
-  };
   // A folder that exists must hold every image: a scan half imported is a silent error.
   auto check_all = [&](const fs::path& folder, const std::vector<fs::path>& files) {
     size_t found = 0;
@@ -99,30 +92,28 @@ ScanImages ReadScanImages(const fs::path& dir, const std::vector<std::string>& n
                                                        << (found == 0 ? " (named as annotations.json names them)" : ""));
   };
   if (fs::is_directory(dir / "jpg_rgb")) {
-    std::vector<fs::path> files;
     for (const auto& n : names) {
       fs::path jpg = dir / "jpg_rgb" / (n + ".jpg"), png = dir / "jpg_rgb" / (n + ".png");
-      files.push_back(fs::exists(png) && !fs::exists(jpg) ? png : jpg);
+      im.rgb.push_back(fs::exists(png) && !fs::exists(jpg) ? png : jpg);
     }
-    check_all(dir / "jpg_rgb", files);
-    for (const auto& f : files) {
-      im.rgb.push_back(ReadRgb(f));
-      same_size(f, im.rgb.back().width, im.rgb.back().height);
-    }
+    check_all(dir / "jpg_rgb", im.rgb);
   }
   if (fs::is_directory(dir / "high_res_depth")) {
-    std::vector<fs::path> files;
-    for (const auto& n : names) files.push_back(dir / "high_res_depth" / (DepthName(n) + ".png"));
-    check_all(dir / "high_res_depth", files);
-    for (const auto& f : files) {
-      im.depth.push_back(ReadGray16(f));
-      same_size(f, im.depth.back().width, im.depth.back().height);
-    }
+    for (const auto& n : names) im.depth.push_back(dir / "high_res_depth" / (DepthName(n) + ".png"));
+    check_all(dir / "high_res_depth", im.depth);
   }
-  MJNAV_CHECK(im.width == 0 || (im.height * 4 >= im.width && im.width * 4 >= im.height),
-              dir.string() << ": images are " << im.width << " x " << im.height
-                           << " px; width and height must be within a factor 4 of each other");
   return im;
+}
+
+/// Every image of a scan has one size: the boxes and the stored views are scaled by it.
+void CheckImageSize(ScanImages& im, const fs::path& file, int w, int h) {
+  if (im.width == 0) {
+    im.width = w, im.height = h;
+    MJNAV_CHECK(h * 4 >= w && w * 4 >= h, file.string() << ": image is " << w << " x " << h
+                                                        << " px; width and height must be within a factor 4 of each other");
+  }
+  MJNAV_CHECK(w == im.width && h == im.height, file.string() << ": image is " << w << " x " << h
+                                                            << " px, the scan's others " << im.width << " x " << im.height);
 }
 
 /// Gives back what mjnav's export wrote beside AVD's files (the scan's own hash, grid, lattice,
@@ -316,23 +307,35 @@ Dataset ImportAvd(const fs::path& dir, const AvdImportOptions& opt) {
     if (fov > 0) d.grid.fov_deg = fov;
   }
 
-  // Views, `width` wide with the images' aspect or square.
-  ScanImages im = ReadScanImages(dir, names);
+  // Views, `width` wide with the images' aspect or square; one image in memory at a time (a
+  // real scan holds a thousand and more of 1920 x 1080).
+  ScanImages im = FindScanImages(dir, names);
   const bool any_rgb = !im.rgb.empty(), any_depth = !im.depth.empty();
   d.has_view.assign(s, 0);
   d.modalities = {any_rgb, any_depth, false};
   if (any_rgb || any_depth) {
+    if (any_rgb) {
+      Image8 first = ReadRgb(im.rgb[0]);
+      CheckImageSize(im, im.rgb[0], first.width, first.height);
+    } else {
+      Image16 first = ReadGray16(im.depth[0]);
+      CheckImageSize(im, im.depth[0], first.width, first.height);
+    }
     d.width = opt.width;
     d.height = opt.square ? opt.width : std::max(1, int(std::lround(double(opt.width) * im.height / im.width)));
     d.views = Views(s, d.width, d.height, d.modalities);
     const size_t n = size_t(d.width) * d.height;
     for (int i = 0; i < s; ++i) {
       if (any_rgb) {
-        auto r = ResizeNearest(im.rgb[i].rgb, im.width, im.height, 3, d.width, d.height);
+        Image8 rgb = ReadRgb(im.rgb[i]);
+        CheckImageSize(im, im.rgb[i], rgb.width, rgb.height);
+        auto r = ResizeNearest(rgb.rgb, im.width, im.height, 3, d.width, d.height);
         std::copy(r.begin(), r.end(), d.views.rgb.begin() + 3 * n * i);
       }
       if (any_depth) {
-        auto z = ResizeNearest(im.depth[i].values, im.width, im.height, 1, d.width, d.height);
+        Image16 depth = ReadGray16(im.depth[i]);
+        CheckImageSize(im, im.depth[i], depth.width, depth.height);
+        auto z = ResizeNearest(depth.values, im.width, im.height, 1, d.width, d.height);
         for (size_t p = 0; p < n; ++p) d.views.depth[n * i + p] = z[p] / 1000.0f;
       }
       d.has_view[i] = 1;

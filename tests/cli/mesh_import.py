@@ -8,7 +8,7 @@ usage: mesh_import.py MJNAV WORK_DIR
   categories, the doors named among what blocks floor; with the doors and the terrain dropped
   (--exclude) the ground floor's rooms are navigable, --storey 1 stands on the upper floor; the
   house renders and splits (target views of its furniture).
-- glTF is y up without --up; a model far too large for a building gets a --scale suggestion.
+- glTF is y up without --up; a model far too small for a room gets a --scale warning.
 - split make on a scene without objects says so.
 """
 
@@ -63,10 +63,11 @@ targets = json.load(open(W("split.json")))["targets"]["fzk"]
 assert len(targets) == 5, targets
 print("ok: the imported house renders and splits: target views of %s" % ", ".join(sorted({t["category"] for t in targets})))
 
-# glTF: y up by specification; a 743 m engine is no building.
-r = run("scenes", "import", MODELS + "/glTF2/2CylinderEngine-glTF-Binary/2CylinderEngine.glb", "--out", W("engine"), ok=False)
-assert "(up axis y)" in r.stdout or r.returncode != 0
-assert "implausible for a building; if it is in centimetres try --scale 0.01, in millimetres --scale 0.001" in r.stderr, r.stderr
+# glTF: y up by specification; a 1 m box is no room (a model far too large gets the
+# centimetre and millimetre suggestions: unit-tested, as a 743 m engine takes minutes to grid).
+r = run("scenes", "import", MODELS + "/glTF2/BoxTextured-glTF-Binary/BoxTextured.glb", "--out", W("box"))
+assert "(up axis y)" in r.stdout, r.stdout
+assert "spans 1.00 m after --scale 1: too small for a room; give --scale" in r.stderr, r.stderr
 
 # A scene without objects cannot be split, and the error says why.
 with open(W("room.obj"), "w") as f:
@@ -75,4 +76,4 @@ run("scenes", "import", W("room.obj"), "--out", W("room"))
 run("render", W("room"), "--out", W("room_data"), "--size", "16")
 r = run("split", "make", W("room_data"), "--train", "1", "--test", "0", "--out", W("s.json"), ok=False)
 assert r.returncode == 1 and "the scene has no objects" in r.stderr, r.stderr
-print("ok: glTF y up, a --scale suggestion for an engine, split make names a scene without objects")
+print("ok: glTF y up, a --scale warning for a 1 m box, split make names a scene without objects")
