@@ -389,6 +389,23 @@ def cli_cases():
         case("flag_import%s_%s" % (flag.replace("-", "_"), value), imp + [flag, value], [flag],
              setup=lambda w: copy("room.obj", w))
     case("import_scale_1e30", imp + ["--scale", "1e30"], ["room.obj"], setup=lambda w: copy("room.obj", w))
+    # Floors, exclusions and object rules.
+    case("import_storey_out_of_range", imp + ["--storey", "5"], ["room.obj", "--storey 5", "floor levels found"],
+         setup=lambda w: copy("room.obj", w))
+    case("import_floor_z_and_storey", imp + ["--storey", "0", "--floor-z", "0"], ["--floor-z"],
+         setup=lambda w: copy("room.obj", w))
+    case("import_exclude_bad_regex", imp + ["--exclude", "(door"], ["--exclude", "not a regular expression"],
+         setup=lambda w: copy("room.obj", w))
+    case("import_exclude_everything", imp + ["--exclude", "."], ["room.obj", "drops every part"],
+         setup=lambda w: copy("room.obj", w))
+    def rules(text):
+        return lambda w: (copy("room.obj", w), write(os.path.join(w, "objects.json"), text))
+    for name, text, field in [("not_json", "[", "not valid JSON"), ("not_array", "{}", "expected ["),
+                              ("category", '[{"match": "x", "category": "Spaceship"}]', "[0].category"),
+                              ("regex", '[{"match": "(x", "category": "Couch"}]', "[0].match"),
+                              ("unknown_field", '[{"match": "x", "category": "Couch", "z": 1}]', "z")]:
+        case("import_objects_" + name, imp + ["--objects", "{W}/objects.json"], ["objects.json", field],
+             setup=rules(text))
     case("import_scale_1e4_floor", imp + ["--scale", "1e4"], ["room.obj"], setup=lambda w: copy("room.obj", w))
     et = ["export-tasks", "{W}/bench/tasks.json", "--data", "{W}/data", "--split", "{W}/split.json",
           "--out", "{W}/out/t.json.gz"]
@@ -400,6 +417,17 @@ def cli_cases():
              setup=et_inputs)
     case("flag_map_ppm_nan", ["scenes", "map", "{W}/scenes/house_0000", "--out", "{W}/out/m.png",
                               "--pixels-per-metre", "nan"], ["--pixels-per-metre"], setup=lambda w: copy("scenes", w))
+    avd_imp = ["scenes", "import-avd", "{W}/avd/Home_001_1", "--out", "{W}/out", "--targets", "{W}/targets.json"]
+    def targets(doc):
+        return lambda w: (copy("avd", w), write(os.path.join(w, "targets.json"), doc))
+    for name, doc, field in [("not_json", "{", "not valid JSON"),
+                             ("other_scan", '{"Home_009_1": {"Couch": ["x.jpg"]}}', "Home_009_1"),
+                             ("no_images", '{"Home_001_1": {"Couch": []}}', "Couch"),
+                             ("unknown_image", '{"Home_001_1": {"Couch": ["009910000010101.jpg"]}}', "009910000010101.jpg"),
+                             ("not_a_list", '{"Home_001_1": {"Couch": "000110000010101.jpg"}}', "Couch")]:
+        case("import_avd_targets_" + name, avd_imp, ["targets.json", field], setup=targets(doc))
+    case("export_avd_actions", ["export", "{W}/data/house_0000.h5", "--format", "avd", "--actions", "zhu",
+                                "--out", "{W}/out"], ["--actions"], setup=lambda w: copy("data", w))
     case("flag_import_avd_size", ["scenes", "import-avd", "{W}/avd/Home_001_1", "--out", "{W}/out",
                                   "--size", "5"], ["--size"], setup=lambda w: copy("avd", w))
     for state in ["-1", "999999", "x"]:
@@ -732,6 +760,24 @@ def avd_cases():
     case("avd_image_corrupt", imp, ["jpg_rgb"], setup=image(lambda n: "jpg_rgb/%s.jpg" % image_stem(n), b"\xff\xd8\xff garbage"))
     case("avd_depth_corrupt", imp, ["high_res_depth"],
          setup=image(lambda n: "high_res_depth/%s03.png" % image_stem(n)[:-2], b"\x89PNG garbage"))
+    def scan_json(fn):
+        def setup(w):
+            copy("avd/Home_001_1", w, "scan")
+            path = os.path.join(w, "scan", "mjnav_scan.json")
+            with open(path) as f:
+                doc = json.load(f)
+            fn(doc)
+            write(path, json.dumps(doc))
+        return setup
+    case("avd_scan_json_names_short", imp, ["mjnav_scan.json", "names"], setup=scan_json(lambda d: d["names"].pop()))
+    case("avd_scan_json_boxes_short", imp, ["mjnav_scan.json", "boxes"], setup=scan_json(lambda d: d["boxes"].pop()))
+    case("avd_scan_json_box_object", imp, ["mjnav_scan.json", "boxes[0]"],
+         setup=scan_json(lambda d: d["boxes"][0].__setitem__(0, 9999)))
+    def missing_image(w):
+        copy("avd/Home_001_1", w, "scan")
+        first = sorted(os.listdir(os.path.join(w, "scan", "jpg_rgb")))[0]
+        os.remove(os.path.join(w, "scan", "jpg_rgb", first))
+    case("avd_image_missing", imp, ["jpg_rgb", "images found; missing"], setup=missing_image)
     case("avd_scan_json_grid", imp, ["mjnav_scan.json", "grid"],
          setup=lambda w: (copy("avd/Home_001_1", w, "scan"),
                           write(os.path.join(w, "scan", "mjnav_scan.json"), json.dumps({"grid": {"cell": 9}}))))
