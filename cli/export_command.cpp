@@ -3,11 +3,13 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <regex>
 
 #include "agent/view_features.h"
 #include "cli/commands.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/json_io.h"
 #include "core/path_name.h"
 #include "core/progress.h"
 #include "dataset/avd_format.h"
@@ -37,6 +39,28 @@ std::vector<fs::path> DatasetFiles(const std::string& data) {
   return files;
 }
 
+/// One instance_id_map.txt serves every scan of an AVD root: scans of another export in --out
+/// would be renumbered (or overwritten: names follow the scenes' order), so they are refused.
+void RefuseOtherScans(const std::string& out, const std::vector<dataset::Dataset>& meta) {
+  if (!fs::is_directory(out)) return;
+  const std::regex scan_name("Home_[0-9]{3}_[0-9]");
+  for (const auto& entry : fs::directory_iterator(out)) {
+    const std::string name = entry.path().filename().string();
+    if (!entry.is_directory() || !std::regex_match(name, scan_name)) continue;
+    std::string scene = "?";
+    const fs::path sidecar = entry.path() / "mjnav_scan.json";
+    if (fs::is_regular_file(sidecar)) {
+      Json j = ReadJsonFile(sidecar);
+      if (j.is_object() && j.contains("scene") && j["scene"].is_string()) scene = j["scene"].get<std::string>();
+    }
+    const int home = std::stoi(name.substr(5, 3));
+    const bool same = home >= 1 && home <= int(meta.size()) && meta[size_t(home - 1)].scene == scene &&
+                      name == dataset::AvdScanName(home, 1);
+    MJNAV_CHECK(same, "--out " << out << ": holds " << name << " (scene " << scene << ") of another export; AVD "
+                               << "numbers the scans of a root together: export all scenes at once, or into another folder");
+  }
+}
+
 void RunExport(const ExportFlags& f) {
   std::vector<fs::path> files = DatasetFiles(f.data);
   // Read every header first: a foreign or truncated file fails before anything is written.
@@ -51,6 +75,7 @@ void RunExport(const ExportFlags& f) {
     std::vector<const dataset::Dataset*> all;
     for (const auto& m : meta) all.push_back(&m);
     instances = std::make_unique<dataset::AvdInstances>(all);
+    RefuseOtherScans(f.out, meta);
   }
   ProgressBar bar("exporting " + f.format, int64_t(files.size()), "scenes");
   std::string listing;

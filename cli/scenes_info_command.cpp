@@ -48,7 +48,7 @@ void RunInfo(const InfoOptions& opt) {
   for (const auto& r : s.spec.rooms)
     std::printf("  %2d %-12s %.1f x %.1f m\n", r.id, r.type.c_str(), r.rect.width(), r.rect.depth());
   std::printf("objects    %zu\n", s.spec.objects.size());
-  for (const auto& [category, n] : per_category) std::printf("  %-13s %d\n", category.c_str(), n);
+  for (const auto& [category, n] : per_category) std::printf("  %-13s %d\n", category.empty() ? "(none)" : category.c_str(), n);
 }
 
 }  // namespace

@@ -426,6 +426,9 @@ def cli_cases():
                              ("unknown_image", '{"Home_001_1": {"Couch": ["009910000010101.jpg"]}}', "009910000010101.jpg"),
                              ("not_a_list", '{"Home_001_1": {"Couch": "000110000010101.jpg"}}', "Couch")]:
         case("import_avd_targets_" + name, avd_imp, ["targets.json", field], setup=targets(doc))
+    case("export_avd_into_other_export", ["export", "{W}/data/house_0001.h5", "--format", "avd", "--out", "{W}/avd"],
+         ["--out", "holds Home_001_1 (scene house_0000) of another export"],
+         setup=lambda w: (copy("data", w), copy("avd", w)))
     case("export_avd_actions", ["export", "{W}/data/house_0000.h5", "--format", "avd", "--actions", "zhu",
                                 "--out", "{W}/out"], ["--actions"], setup=lambda w: copy("data", w))
     case("flag_import_avd_size", ["scenes", "import-avd", "{W}/avd/Home_001_1", "--out", "{W}/out",
