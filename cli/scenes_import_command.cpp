@@ -38,6 +38,7 @@ void RunImport(ImportOptions opt) {
       std::printf("%s %s (%d)", k ? "," : "", r.blockers[k].first.c_str(), r.blockers[k].second);
     std::printf("\n  (drop parts that should not block, such as door leaves, with --exclude REGEX)\n");
   }
+  for (const auto& h : r.hints) std::printf("hint: %s\n", h.c_str());
   std::printf("%s: %d navigable nodes, %d states\n", opt.out.c_str(), r.graph.num_nodes(), r.graph.num_states());
 }
 

@@ -140,6 +140,19 @@ MeshImportResult ImportMeshScene(const fs::path& mesh_file, const MeshImportPara
   }
 
   SplitMesh split = SplitObjects(std::move(mesh), rules);
+  // BIM models: door leaves (and their swing solids) shut the rooms they stand in, and the site's
+  // terrain is floor too, often the largest piece of it.
+  auto has_node = [&](const char* prefix) {
+    auto in = [&](const Mesh& m) {
+      return std::any_of(m.parts.begin(), m.parts.end(), [&](const MeshPart& p) { return p.node.rfind(prefix, 0) == 0; });
+    };
+    return in(split.structure) ||
+           std::any_of(split.objects.begin(), split.objects.end(), [&](const auto& o) { return in(o.second); });
+  };
+  if (has_node("IfcDoor"))
+    result.hints.push_back("IFC door leaves (IfcDoor_*) close the rooms they stand in: --exclude IfcDoor opens them");
+  if (has_node("IfcSite"))
+    result.hints.push_back("the site's terrain (IfcSite_*) is floor too: --exclude IfcSite keeps the building only");
   if (std::isnan(params.floor_z)) {
     // Floors are the structure's (furniture tops are not); a mesh of objects only uses them all.
     Mesh all = split.structure;
@@ -218,8 +231,10 @@ MeshImportResult ImportMeshScene(const fs::path& mesh_file, const MeshImportPara
   // What blocks floor the most: door leaves and swing solids of BIM models, for --exclude.
   ModelPtr model = LoadMjcf(staging.path() / kSceneXml);
   std::map<std::string, int> blocked;
-  for (const auto& [geom, count] : CountBlockingGeoms(model.get(), params.grid))
-    blocked[GeomSource(mj_id2name(model.get(), mjOBJ_GEOM, geom) ? mj_id2name(model.get(), mjOBJ_GEOM, geom) : "", split.structure, spec)] += count;
+  for (const auto& [geom, count] : CountBlockingGeoms(model.get(), params.grid)) {
+    const char* name = mj_id2name(model.get(), mjOBJ_GEOM, geom);
+    blocked[GeomSource(name ? name : "", split.structure, spec)] += count;
+  }
   result.blockers.assign(blocked.begin(), blocked.end());
   std::stable_sort(result.blockers.begin(), result.blockers.end(), [](const auto& a, const auto& b) { return a.second > b.second; });
   staging.Commit();

@@ -38,6 +38,7 @@ struct MeshImportResult {
   int categorised = 0;               ///< of which with a category
   std::vector<std::pair<std::string, int>> blockers;  ///< node name, floor lattice points it blocks; most first
   std::vector<std::string> warnings;
+  std::vector<std::string> hints;    ///< what to try (IFC door leaves and terrain still in)
 };
 
 /// "y" or "z" for `up` of `mesh_file` (resolving "auto" by the file's extension).

@@ -41,18 +41,21 @@ spec = json.load(open(W("fzk_all", "scene.json")))
 categories = {o["category"] for o in spec["objects"]}
 for c in ("Bed", "Toilet", "Bathtub", "Sink", "Cabinet", "Desk", "Chair"):
     assert c in categories, (c, categories)
-assert len(spec["objects"]) >= 15, len(spec["objects"])
+n_objects = len(spec["objects"])
+assert n_objects >= 15, n_objects
 assert "floor points blocked most by:" in out
+assert "hint: IFC door leaves (IfcDoor_*) close the rooms they stand in: --exclude IfcDoor opens them" in out, out
+assert "hint: the site's terrain (IfcSite_*) is floor too" in out, out
 
 ground = run("scenes", "import", FZK, "--exclude", "IfcDoor|IfcSite", "--out", W("fzk")).stdout
 n_ground = int(ground.strip().split()[-5])
-assert "--exclude dropped" in ground and n_ground >= 200, ground
+assert "--exclude dropped" in ground and n_ground >= 200 and "hint:" not in ground, ground
 spec = json.load(open(W("fzk", "scene.json")))
 assert spec["import"]["exclude"] == "IfcDoor|IfcSite" and spec["import"]["up"] == "y"
 upper = run("scenes", "import", FZK, "--exclude", "IfcDoor|IfcSite", "--storey", "1", "--out", W("fzk_upper")).stdout
 assert "floor used: 2.70 m (--storey)" in upper and int(upper.strip().split()[-5]) >= 100, upper
 print("ok: the FZK house: floors at 0.00 and 2.70 m, %d objects (%s), %d ground-floor nodes without doors"
-      % (len(spec["objects"]), ", ".join(sorted(c for c in categories if c)), n_ground))
+      % (n_objects, ", ".join(sorted(c for c in categories if c)), n_ground))
 
 run("render", W("fzk"), "--out", W("data"), "--size", "32")
 with h5py.File(W("data", "fzk.h5"), "r") as f:
