@@ -7,7 +7,7 @@ usage: mesh_import.py MJNAV WORK_DIR
   leaves, terrain): both floors found (0.00 m and 2.70 m), its furniture as objects with
   categories, the doors named among what blocks floor; with the doors and the terrain dropped
   (--exclude) the ground floor's rooms are navigable, --storey 1 stands on the upper floor; the
-  house renders and splits (target views of its furniture).
+  house renders, splits (target views of its furniture) and runs the cross-target suite.
 - glTF is y up without --up; a model far too small for a room gets a --scale warning.
 - split make on a scene without objects says so.
 """
@@ -64,7 +64,12 @@ with h5py.File(W("data", "fzk.h5"), "r") as f:
 run("split", "make", W("data"), "--train", "1", "--test", "0", "--targets-per-scene", "5", "--out", W("split.json"))
 targets = json.load(open(W("split.json")))["targets"]["fzk"]
 assert len(targets) == 5, targets
-print("ok: the imported house renders and splits: target views of %s" % ", ".join(sorted({t["category"] for t in targets})))
+run("bench", "--data", W("data"), "--split", W("split.json"), "--agent", "random", "--agent", "oracle",
+    "--suite", "cross-target", "--tasks-per-group", "10", "--novel-targets", "10", "--out", W("bench"))
+table = open(W("bench", "table.md")).read()
+assert "| oracle | 100.0 / 1.000 | 100.0 / 1.000 | 100.0 / 1.000 | 100.0 / 1.000 | 100.0 / 1.000 |" in table, table
+print("ok: the imported house renders, splits (target views of %s) and benchmarks (cross-target)"
+      % ", ".join(sorted({t["category"] for t in targets})))
 
 # glTF: y up by specification; a 1 m box is no room (a model far too large gets the
 # centimetre and millimetre suggestions: unit-tested, as a 743 m engine takes minutes to grid).
