@@ -412,12 +412,14 @@ Dataset ImportAvd(const fs::path& dir, const AvdImportOptions& opt) {
   if (sidecar) ApplyScanJson(dir / kScanJson, d);
 
   // Target images named by the user: each category an object seen whole in its images.
-  int next_id = d.objects.empty() ? 1 : std::max_element(d.objects.begin(), d.objects.end(), [](auto& a, auto& b) {
-                                          return a.id < b.id;
-                                        })->id + 1;
+  int64_t last_id = 0;
+  for (const auto& o : d.objects) last_id = std::max<int64_t>(last_id, o.id);
+  MJNAV_CHECK(opt.target_images.empty() || last_id + int64_t(opt.target_images.size()) <= INT32_MAX,
+              ann_file.string() << ": instance ids reach " << last_id << ": no ids left for the target images' objects");
+  int64_t next_id = last_id + 1;
   for (const auto& [category, images] : opt.target_images) {
     ObjectRecord o;
-    o.id = next_id++;
+    o.id = int(next_id++);
     o.category = category;
     o.name = category + " (target images)";
     d.objects.push_back(o);
