@@ -21,11 +21,13 @@ constexpr double kBin = 0.02;  // m, height resolution
 std::vector<FloorLevel> DetectFloorLevels(const Mesh& mesh, double headroom) {
   auto [lo, hi] = mesh.Bounds();
   const double extent = std::max<double>(hi.x() - lo.x(), hi.y() - lo.y());
-  const double cell = std::max(0.02, std::min(0.1, extent / 256.0));  // no more than ~1e5 cells a level
+  // 0.1 m cells for buildings up to 100 m, coarser beyond (at most ~1e6 cells a level), finer
+  // for small rooms (at least ~256 a side).
+  const double cell = std::max({0.02, std::min(0.1, extent / 256.0), extent / 1024.0});
   const long nx = long(std::ceil((hi.x() - lo.x()) / cell)) + 1;
-  // Per cell, the height bins of the surfaces over its centre: +bin for horizontal ones (floor
-  // candidates), -1 - bin for sloped ones (a pitched roof, a ramp), which only bound headroom.
-  std::unordered_map<long, std::vector<long>> at;
+  // Per cell, the height bins of the surfaces over its centre and whether each is horizontal (a
+  // floor candidate) or sloped (a pitched roof, a ramp: it covers what is below).
+  std::unordered_map<long, std::vector<std::pair<long, bool>>> at;
   for (const MeshPart& p : mesh.parts)
     for (size_t t = 0; t + 2 < p.indices.size(); t += 3) {
       const Eigen::Vector3d a = p.vertices[p.indices[t]].cast<double>(), b = p.vertices[p.indices[t + 1]].cast<double>(),
@@ -33,10 +35,7 @@ std::vector<FloorLevel> DetectFloorLevels(const Mesh& mesh, double headroom) {
       const Eigen::Vector3d n = (b - a).cross(c - a);
       if (n.norm() <= 0 || std::fabs(n.z()) < 0.3 * n.norm()) continue;  // walls bound nothing above
       const bool flat = std::fabs(n.z()) >= 0.95 * n.norm();
-      auto mark = [&](long key, double z) {
-        const long bin = std::lround(z / kBin);
-        at[key].push_back(flat ? bin : -1 - bin);
-      };
+      auto mark = [&](long key, double z) { at[key].push_back({std::lround(z / kBin), flat}); };
       // Cell centres inside the triangle (2D); a triangle smaller than a cell marks its centroid's.
       const double x0 = std::min({a.x(), b.x(), c.x()}), x1 = std::max({a.x(), b.x(), c.x()});
       const double y0 = std::min({a.y(), b.y(), c.y()}), y1 = std::max({a.y(), b.y(), c.y()});
@@ -63,9 +62,7 @@ std::vector<FloorLevel> DetectFloorLevels(const Mesh& mesh, double headroom) {
   // "Covered" area has a surface above at all (a ceiling, a roof).
   std::map<long, double> area_at, covered_at;
   const long min_gap = std::lround(headroom / kBin);
-  for (auto& [key, marks] : at) {
-    std::vector<std::pair<long, bool>> bins;  // (bin, horizontal)
-    for (long m : marks) bins.push_back(m >= 0 ? std::pair{m, true} : std::pair{-1 - m, false});
+  for (auto& [key, bins] : at) {
     std::sort(bins.begin(), bins.end());
     for (size_t k = 0; k < bins.size(); ++k) {
       if (!bins[k].second || (k > 0 && bins[k - 1] == bins[k])) continue;

@@ -46,11 +46,11 @@ std::string BoxObj(const std::string& name, double x0, double y0, double z0, dou
 
 /// A 4 x 3 m room, z up, as a CAD export draws it: a 10 cm floor slab (top at z = 0.1), four
 /// 2.6 m walls of 10 cm, and a ceiling slab; with `storeys` 2 a second one on top.
-std::string SlabRoomObj(int storeys, const std::string& extra = "") {
+std::string SlabRoomObj(int storeys, const std::string& extra = "", double z0 = 0) {
   std::string s;
   int base = 0;
   for (int k = 0; k < storeys; ++k) {
-    const double z = 2.8 * k;
+    const double z = z0 + 2.8 * k;
     const std::string id = std::to_string(k);
     s += BoxObj("slab" + id, -0.1, -0.1, z, 4.1, 3.1, z + 0.1, base);
     s += BoxObj("wall_s" + id, -0.1, -0.1, z + 0.1, 4.1, 0.0, z + 2.7, base);
@@ -58,7 +58,7 @@ std::string SlabRoomObj(int storeys, const std::string& extra = "") {
     s += BoxObj("wall_w" + id, -0.1, 0.0, z + 0.1, 0.0, 3.0, z + 2.7, base);
     s += BoxObj("wall_e" + id, 4.0, 0.0, z + 0.1, 4.1, 3.0, z + 2.7, base);
   }
-  s += BoxObj("roof", -0.1, -0.1, 2.8 * storeys, 4.1, 3.1, 2.8 * storeys + 0.1, base);
+  s += BoxObj("roof", -0.1, -0.1, z0 + 2.8 * storeys, 4.1, 3.1, z0 + 2.8 * storeys + 0.1, base);
   return s + extra;
 }
 
@@ -75,6 +75,20 @@ TEST_CASE("a floor slab with thickness: the floor is its top, the one with headr
   CHECK(r.floor_z == Approx(0.1));
   // 4 x 3 m inside, 0.5 m lattice, 0.2 m radius: x in 0.5..3.5, y in 0.5..2.5.
   CHECK(r.graph.num_nodes() == 7 * 5);
+  std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("floors below z = 0 are found as those above", "[scenes]") {
+  testing::ThrowingMujocoErrors errors;
+  auto dir = testing::FreshDir("import_below");
+  WriteFileAtomic(dir / "house.obj", SlabRoomObj(2, "", -7.0));
+  MeshImportParams params;
+  params.up = "z";
+  MeshImportResult r = ImportMeshScene(dir / "house.obj", params, dir / "scene");
+  REQUIRE(r.floors.size() == 2);
+  CHECK(r.floors[0].z == Approx(-6.9));
+  CHECK(r.floors[1].z == Approx(-4.1));
+  CHECK(r.graph.num_nodes() == 35);
   std::filesystem::remove_all(dir);
 }
 
