@@ -3,6 +3,10 @@
 #include <catch2/catch.hpp>
 
 #include <filesystem>
+#include <list>
+#include <string>
+
+#include <unistd.h>
 
 #include "core/atomic_file.h"
 #include "dataset/native_format.h"
@@ -18,10 +22,26 @@ namespace {
 
 namespace fs = std::filesystem;
 
+/// A folder of this process's own (ctest runs the test cases of this file as processes side by
+/// side: a shared folder would be regenerated under another's feet), removed at exit.
+fs::path ProcessDir(const std::string& name) {
+  struct Owned {
+    fs::path path;
+    ~Owned() {
+      std::error_code ec;
+      fs::remove_all(path, ec);
+    }
+  };
+  static std::list<Owned> owned;  // destroyed at exit, after the fixtures' last use; never moved
+  owned.emplace_back();
+  owned.back().path = fs::temp_directory_path() / ("mjnav_renderer_test_" + name + "_" + std::to_string(::getpid()));
+  return owned.back().path;
+}
+
 /// A generated kitchen (primitive models: no catalog needed), made once per test run.
 const fs::path& Kitchen() {
   static const fs::path dir = [] {
-    fs::path out = fs::temp_directory_path() / "mjnav_renderer_test_scenes";
+    fs::path out = ProcessDir("scenes");
     fs::remove_all(out);
     fs::create_directories(out);
     scenes::GeneratorParams params;
@@ -36,7 +56,7 @@ const fs::path& Kitchen() {
 /// A generated house of several rooms with primitive models.
 const fs::path& House() {
   static const fs::path dir = [] {
-    fs::path out = fs::temp_directory_path() / "mjnav_renderer_test_houses";
+    fs::path out = ProcessDir("houses");
     fs::remove_all(out);
     fs::create_directories(out);
     auto catalog = scenes::OpenCatalog("primitives");
