@@ -81,12 +81,14 @@ Json HabitatEpisodes(const std::vector<const dataset::Dataset*>& scenes, const s
       const std::string key = Basename(scene_ids[t.scene]) + "_" + category;
       if (!goals_by_category.contains(key)) goals_by_category[key] = ObjectGoals(d, category, goal_radius);
       category_ids[category] = t.goal_label;
+      // The goal object seen from the task's target view (a candidate of the category there).
+      const std::map<int, std::string> category_of = d.ObjectCategories();
       int closest = -1;
-      for (const auto& r : d.visibility)
-        if (r.state == t.target && r.target_candidate) {
-          for (const auto& g : goals_by_category[key])
-            if (g["object_id"] == r.object) closest = r.object;
-        }
+      for (const auto& r : d.visibility) {
+        auto it = category_of.find(r.object);
+        if (r.state == t.target && r.target_candidate && it != category_of.end() && it->second == category)
+          closest = r.object;
+      }
       e["goals"] = Json::array();
       e["object_category"] = category;
       e["start_room"] = nullptr;

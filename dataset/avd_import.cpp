@@ -314,27 +314,26 @@ Dataset ImportAvd(const fs::path& dir, const AvdImportOptions& opt) {
   d.has_view.assign(s, 0);
   d.modalities = {any_rgb, any_depth, false};
   if (any_rgb || any_depth) {
-    if (any_rgb) {
-      Image8 first = ReadRgb(im.rgb[0]);
-      CheckImageSize(im, im.rgb[0], first.width, first.height);
-    } else {
-      Image16 first = ReadGray16(im.depth[0]);
-      CheckImageSize(im, im.depth[0], first.width, first.height);
-    }
     d.width = opt.width;
-    d.height = opt.square ? opt.width : std::max(1, int(std::lround(double(opt.width) * im.height / im.width)));
-    d.views = Views(s, d.width, d.height, d.modalities);
-    const size_t n = size_t(d.width) * d.height;
+    size_t n = 0;
+    // The stored size follows the first image read (every other must match it).
+    auto fit = [&](const fs::path& file, int w, int h) {
+      CheckImageSize(im, file, w, h);
+      if (n > 0) return;
+      d.height = opt.square ? opt.width : std::max(1, int(std::lround(double(opt.width) * im.height / im.width)));
+      d.views = Views(s, d.width, d.height, d.modalities);
+      n = size_t(d.width) * d.height;
+    };
     for (int i = 0; i < s; ++i) {
       if (any_rgb) {
         Image8 rgb = ReadRgb(im.rgb[i]);
-        CheckImageSize(im, im.rgb[i], rgb.width, rgb.height);
+        fit(im.rgb[i], rgb.width, rgb.height);
         auto r = ResizeNearest(rgb.rgb, im.width, im.height, 3, d.width, d.height);
         std::copy(r.begin(), r.end(), d.views.rgb.begin() + 3 * n * i);
       }
       if (any_depth) {
         Image16 depth = ReadGray16(im.depth[i]);
-        CheckImageSize(im, im.depth[i], depth.width, depth.height);
+        fit(im.depth[i], depth.width, depth.height);
         auto z = ResizeNearest(depth.values, im.width, im.height, 1, d.width, d.height);
         for (size_t p = 0; p < n; ++p) d.views.depth[n * i + p] = z[p] / 1000.0f;
       }

@@ -11,9 +11,6 @@ namespace mjnav::dataset::avd {
 
 // annotations.json link keys, in our action order.
 inline const char* const kLinks[kNumMoves] = {"forward", "backward", "left", "right", "rotate_ccw", "rotate_cw"};
-// image_structs.mat link fields, in our action order.
-inline const char* const kStructLinks[kNumMoves] = {"translate_forward", "translate_backward", "translate_left",
-                                                    "translate_right", "rotate_ccw", "rotate_cw"};
 inline const char* const kScanJson = "mjnav_scan.json";
 inline const char* const kIdMap = "instance_id_map.txt";
 inline const char* const kPresentNames = "present_instance_names.txt";

@@ -155,10 +155,12 @@ MeshImportResult ImportMeshScene(const fs::path& mesh_file, const MeshImportPara
     result.hints.push_back("the site's terrain (IfcSite_*) is floor too: --exclude IfcSite keeps the building only");
   if (std::isnan(params.floor_z)) {
     // Floors are the structure's (furniture tops are not); a mesh of objects only uses them all.
-    Mesh all = split.structure;
-    if (all.parts.empty())
-      for (const auto& [node, m] : split.objects) all.parts.insert(all.parts.end(), m.parts.begin(), m.parts.end());
-    result.floors = DetectFloorLevels(all, params.grid.agent_height);
+    Mesh objects_only;
+    if (split.structure.parts.empty())
+      for (const auto& [node, m] : split.objects)
+        objects_only.parts.insert(objects_only.parts.end(), m.parts.begin(), m.parts.end());
+    const Mesh& floors_of = split.structure.parts.empty() ? objects_only : split.structure;
+    result.floors = DetectFloorLevels(floors_of, params.grid.agent_height);
     result.floor_z = ChooseFloorLevel(result.floors, params.storey, mesh_file.string()).z;
   } else {
     result.floor_z = params.floor_z;

@@ -245,10 +245,12 @@ def h5_attr(name, value):
     return h5_edit(fn)
 
 
-def avd_json(fn):
+def avd_json(fn, name="annotations.json"):
+    """Setup: a copy of the fixtures' scan as {W}/scan, with fn(parsed json) editing its file
+    `name` (returns the new document or text, or None)."""
     def setup(w):
         copy("avd/Home_001_1", w, "scan")
-        path = os.path.join(w, "scan", "annotations.json")
+        path = os.path.join(w, "scan", name)
         with open(path) as f:
             doc = json.load(f)
         doc = fn(doc) or doc
@@ -763,15 +765,8 @@ def avd_cases():
     case("avd_image_corrupt", imp, ["jpg_rgb"], setup=image(lambda n: "jpg_rgb/%s.jpg" % image_stem(n), b"\xff\xd8\xff garbage"))
     case("avd_depth_corrupt", imp, ["high_res_depth"],
          setup=image(lambda n: "high_res_depth/%s03.png" % image_stem(n)[:-2], b"\x89PNG garbage"))
-    def scan_json(fn):
-        def setup(w):
-            copy("avd/Home_001_1", w, "scan")
-            path = os.path.join(w, "scan", "mjnav_scan.json")
-            with open(path) as f:
-                doc = json.load(f)
-            fn(doc)
-            write(path, json.dumps(doc))
-        return setup
+    def scan_json(fn):  # fn edits in place (what it returns is not the document)
+        return avd_json(lambda d: fn(d) and None, "mjnav_scan.json")
     case("avd_scan_json_names_short", imp, ["mjnav_scan.json", "names"], setup=scan_json(lambda d: d["names"].pop()))
     case("avd_scan_json_boxes_short", imp, ["mjnav_scan.json", "boxes"], setup=scan_json(lambda d: d["boxes"].pop()))
     case("avd_scan_json_box_object", imp, ["mjnav_scan.json", "boxes[0]"],
