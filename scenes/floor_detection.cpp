@@ -72,7 +72,8 @@ std::vector<FloorLevel> DetectFloorLevels(const Mesh& mesh, double headroom) {
       while (above < bins.size() && (bins[above].first - bins[k].first <= 1 || !bins[above].second)) ++above;
       if (above < bins.size() && bins[above].first - bins[k].first < min_gap) continue;
       area_at[bins[k].first] += cell * cell;
-      const bool covered = std::any_of(bins.begin() + k + 1, bins.end(), [&](const auto& b) { return b.first - bins[k].first > 1; });
+      const long here = bins[k].first;
+      const bool covered = std::any_of(bins.begin() + k + 1, bins.end(), [here](const auto& b) { return b.first - here > 1; });
       if (covered) covered_at[bins[k].first] += cell * cell;
     }
   }
