@@ -1,15 +1,27 @@
-# The agent: NeoNav in LibTorch. Torch headers stay inside this library's .cpp files (and its
+# The agents: NeoNav and the paper's learned baselines in LibTorch. Torch headers stay inside this library's .cpp files (and its
 # tests); a precompiled header keeps its translation units tolerable to compile.
 add_library(mjnav_agent
+  actor_critic_net.cpp
+  actor_critic_options.cpp
+  actor_critic_trainer.cpp
+  baseline_config.cpp
+  baseline_policy.cpp
+  baseline_run.cpp
   bench_train.cpp
   checkpoint.cpp
+  compute_threads.cpp
+  gated_lstm_a3c.cpp
+  i2a.cpp
   imagine.cpp
   model_config.cpp
   model_inputs.cpp
   optimizer_state.cpp
   neonav_model.cpp
   neonav_policy.cpp
+  td_a3c.cpp
   trainer.cpp
+  training_envs.cpp
+  training_log.cpp
   training_samples.cpp
   view_features.cpp
 )

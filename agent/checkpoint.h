@@ -1,6 +1,7 @@
 #pragma once
-// NeoNav checkpoints (torch): checkpoint.pt holds the encoder, the heads, the optimiser state
-// and a JSON string "meta" with the full model config, the training options and the progress.
+// Checkpoints (torch): checkpoint.pt holds the encoder, the heads (NeoNav) or the agent network
+// (the baselines), the optimiser state and a JSON string "meta" with the full model config, the
+// training options and the progress.
 
 #include <filesystem>
 
@@ -9,8 +10,19 @@
 
 namespace mjnav::agent {
 
-/// The "meta" JSON of a checkpoint; a file that is not one fails naming it.
-Json ReadCheckpointMeta(const std::filesystem::path& file);
+inline constexpr const char* kNeoNavCheckpointFormat = "mjnav-neonav-checkpoint";
+inline constexpr const char* kAgentCheckpointFormat = "mjnav-agent-checkpoint";  ///< the baselines'
+
+/// The "meta" JSON of a checkpoint of `format`; a file that is not one fails naming it (and
+/// which agent's checkpoint it is instead).
+Json ReadCheckpointMeta(const std::filesystem::path& file, const std::string& format = kNeoNavCheckpointFormat);
+
+/// The agent of any mjnav checkpoint: "neonav" or a baseline's --agent name.
+std::string CheckpointAgent(const std::filesystem::path& file);
+
+/// Writes `archive` to `file` atomically; serialised in memory first, as LibTorch's own file
+/// writer throws from its destructor when the disk is full.
+void WriteArchiveFile(const std::filesystem::path& file, torch::serialize::OutputArchive& archive);
 
 /// Loads the weights into modules built with the checkpoint's config.
 void LoadWeights(const std::filesystem::path& file, Encoder& encoder, NeoNavHeads& heads);

@@ -103,11 +103,7 @@ std::string ModelConfig::AgentName() const {
 }
 
 std::string ModelConfig::FirstDifference(const ModelConfig& other) const {
-  Json a = ToJson(), b = other.ToJson();
-  for (auto it = a.begin(); it != a.end(); ++it)
-    if (it.value() != b[it.key()])
-      return it.key() + ": " + it.value().dump() + " here, " + b[it.key()].dump() + " there";
-  return "";
+  return FirstMemberDifference(ToJson(), other.ToJson());
 }
 
 int ChannelsOf(const std::string& modality) {

@@ -1,20 +1,16 @@
 // The two training stages, checkpoints, the CSV log and resuming (agent/train.h).
 
-#include <dlfcn.h>
-
-#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
-#include <fstream>
-#include <sstream>
 
 #include "agent/checkpoint.h"
+#include "agent/compute_threads.h"
 #include "agent/model_inputs.h"
 #include "agent/neonav_model.h"
 #include "agent/optimizer_state.h"
 #include "agent/train.h"
+#include "agent/training_log.h"
 #include "agent/training_samples.h"
 #include "benchmark/split.h"
 #include "core/atomic_file.h"
@@ -68,18 +64,6 @@ constexpr const char* kRunJson = "run.json";
 constexpr const char* kLog = "log.csv";
 constexpr const char* kLogHeader = "stage,epoch,step,loss,recon,kl,ce,pixel,accuracy\n";
 
-/// Torch's intra-op threads, and, when torch runs on OpenBLAS, OpenBLAS's own pool at one
-/// thread. That pool reads OMP_NUM_THREADS at start and splits its kernels by it (1 and 2
-/// threads gave other weights), so it is fixed here and the weights depend on --threads only;
-/// at one thread, because on top of torch's threads it oversubscribes the cores (2 cores,
-/// --threads 2: stage 2 at 2,400 samples/s with OpenBLAS at 2, 5,500 at 1; docs/PERFORMANCE.md).
-/// Looked up at run time: another BLAS has no such symbol.
-void SetComputeThreads(int threads) {
-  torch::set_num_threads(threads);
-  using SetThreads = void (*)(int);
-  if (auto set = reinterpret_cast<SetThreads>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads"))) set(1);
-}
-
 /// Where training stands: stage 1 or 2, epochs finished in it.
 struct Progress {
   int stage = 1;
@@ -91,7 +75,8 @@ struct Progress {
 class Trainer {
  public:
   explicit Trainer(const TrainOptions& o)
-      : opt_(o), device_(o.device == "cuda" ? torch::kCUDA : torch::kCPU) {
+      : opt_(o), device_(o.device == "cuda" ? torch::kCUDA : torch::kCPU), run_(o.out_dir),
+        log_(run_ / kLog, kLogHeader) {
     SetComputeThreads(o.threads);
     torch::manual_seed(o.seed);  // the initial weights come from the seed too
     encoder_ = Encoder(o.model);
@@ -111,8 +96,6 @@ class Trainer {
   std::unique_ptr<torch::optim::Optimizer> MakeOptimizer(std::vector<torch::Tensor> params, double lr);
   void Log(const Progress& p, int64_t step, const LossTerms& t, double accuracy);
   void TrimLog(const Progress& p, bool resumed);
-  /// Fails naming log.csv when a write to it failed (a full disk).
-  void CheckLog();
   [[noreturn]] void FailNotFinite(const Progress& p, int64_t step, const LossTerms& t);
 
   // One stage-1 epoch over `order`; returns the training accuracy.
@@ -143,7 +126,7 @@ class Trainer {
   std::vector<int> train_, validation_;
   torch::Tensor images_;    // [S_total, C, H, W]
   torch::Tensor features_;  // [S_total, F], stage 2 with a frozen encoder
-  std::ofstream log_;
+  TrainingLog log_;
 };
 
 std::unique_ptr<torch::optim::Optimizer> Trainer::MakeOptimizer(std::vector<torch::Tensor> params, double lr) {
@@ -338,34 +321,20 @@ double Trainer::Stage2Epoch(torch::optim::Optimizer& optimizer, const Progress& 
 }
 
 void Trainer::Log(const Progress& p, int64_t step, const LossTerms& t, double accuracy) {
-  if (!log_.is_open()) log_.open(run_ / kLog, std::ios::app);
-  std::ofstream& log = log_;
   char line[256];
   std::snprintf(line, sizeof line, "%d,%d,%lld,%.6g,%.6g,%.6g,%.6g,%.6g,%.4f\n", p.stage, p.epoch + 1,
                 static_cast<long long>(step), t.total.item<double>(), t.recon.item<double>(),
                 t.kl.item<double>(), t.ce.item<double>(), t.pixel.item<double>(), accuracy);
-  log << line;
-  CheckLog();
-}
-
-void Trainer::CheckLog() {
-  if (!log_.good()) throw WriteError((run_ / kLog).string() + ": write failed: " + std::strerror(errno));
+  log_.Append(line);
 }
 
 void Trainer::TrimLog(const Progress& p, bool resumed) {
-  if (log_.is_open()) log_.close();
-  // Keep the header and the steps of the epochs the checkpoint holds.
-  std::ifstream in(run_ / kLog);
-  std::string kept = kLogHeader, line;
-  std::getline(in, line);
-  while (resumed && std::getline(in, line)) {
+  // Keep the steps of the epochs the checkpoint holds.
+  log_.Start(resumed, [&](const std::string& line) {
     int stage = 0, epoch = 0;
-    if (std::sscanf(line.c_str(), "%d,%d", &stage, &epoch) != 2) continue;
-    if (in.eof()) break;  // no newline: cut short by a full disk or a kill
-    bool done = stage < p.stage || (stage == p.stage && epoch <= p.epoch);
-    if (done) kept += line + "\n";
-  }
-  WriteFileAtomic(run_ / kLog, kept);
+    if (std::sscanf(line.c_str(), "%d,%d", &stage, &epoch) != 2) return false;
+    return stage < p.stage || (stage == p.stage && epoch <= p.epoch);
+  });
 }
 
 void Trainer::FailNotFinite(const Progress& p, int64_t step, const LossTerms& t) {
@@ -377,7 +346,7 @@ void Trainer::FailNotFinite(const Progress& p, int64_t step, const LossTerms& t)
 }
 
 void Trainer::SaveCheckpoint(const torch::optim::Optimizer& optimizer, const Progress& p) {
-  Json meta = {{"format", "mjnav-neonav-checkpoint"}, {"model", opt_.model.ToJson()},
+  Json meta = {{"format", kNeoNavCheckpointFormat}, {"model", opt_.model.ToJson()},
                {"options", opt_.ToJson()}, {"stage", p.stage}, {"epoch", p.epoch},
                {"stage1_epochs", p.stage1_epochs}, {"stage1_accuracy", p.stage1_accuracy},
                {"software_version", MJNAV_VERSION}};
@@ -389,15 +358,8 @@ void Trainer::SaveCheckpoint(const torch::optim::Optimizer& optimizer, const Pro
   archive.write("heads", heads);
   archive.write("optimizer", optim);
   archive.write("meta", c10::IValue(meta.dump()));
-  if (log_.is_open()) {
-    log_.flush();
-    CheckLog();
-  }
-  // Serialised in memory, then written like every other file: LibTorch's file writer throws
-  // from its destructor when the disk is full.
-  std::ostringstream bytes;
-  archive.save_to(bytes);
-  WriteFileAtomic(run_ / kCheckpoint, bytes.str());
+  log_.Flush();
+  WriteArchiveFile(run_ / kCheckpoint, archive);
   WriteJsonFile(run_ / kRunJson, meta);
 }
 
@@ -436,7 +398,6 @@ bool Trainer::LoadCheckpoint(torch::optim::Optimizer* optimizer, Progress& p) {
 
 TrainReport Trainer::Run() {
   opt_.Validate();
-  run_ = opt_.out_dir;
   // The data and the checkpoint are checked before the run folder is touched.
   LoadData();
   Progress p;
@@ -451,7 +412,7 @@ TrainReport Trainer::Run() {
   if (!opt_.resume) {
     std::error_code ec;
     fs::remove(run_ / kCheckpoint, ec);
-    WriteFileAtomic(run_ / kLog, kLogHeader);
+    log_.Start(false, {});
   } else {
     if (resumed) std::printf("resuming from stage %d after epoch %d\n", p.stage, p.epoch);
     // Without a checkpoint nothing is kept: rows a killed first epoch logged go too.

@@ -25,6 +25,27 @@ std::vector<int> NodeViews(const dataset::Dataset& data, int state, int k) {
   return views;
 }
 
+uint8_t OptimalActions(const dataset::Dataset& data, const std::vector<int>& steps, int state, int target,
+                       const SampleOptions& options, std::array<int, kNumActions>* next_view) {
+  if (next_view) next_view->fill(-1);
+  const bool stop_here = state == target || (options.stop_in_goal_region &&
+                                             benchmark::InGoalRegion(data, state, target, options.stop_radius_m,
+                                                                     options.stop_angle_deg));
+  if (stop_here) {
+    if (next_view) (*next_view)[kStop] = state;
+    return uint8_t(1u << kStop);
+  }
+  uint8_t optimal = 0;
+  for (int a = 0; a < kNumMoves; ++a) {
+    const int t = data.next[state][a];
+    if (t >= 0 && steps[t] >= 0 && steps[t] == steps[state] - 1) {
+      optimal |= uint8_t(1u << a);
+      if (next_view) (*next_view)[a] = t;
+    }
+  }
+  return optimal;
+}
+
 std::vector<TrainingSample> MakeTrainingSamples(const dataset::Dataset& data, int scene,
                                                 const std::vector<int>& targets,
                                                 const SampleOptions& options, Rng& rng) {
@@ -48,21 +69,7 @@ std::vector<TrainingSample> MakeTrainingSamples(const dataset::Dataset& data, in
       x.scene = scene;
       x.state = s;
       x.target = g;
-      x.next_view.fill(-1);
-      const bool stop_here = s == g || (options.stop_in_goal_region &&
-                                        benchmark::InGoalRegion(data, s, g, options.stop_radius_m, options.stop_angle_deg));
-      if (stop_here) {
-        x.optimal = uint8_t(1u << kStop);
-        x.next_view[kStop] = s;
-      } else {
-        for (int a = 0; a < kNumMoves; ++a) {
-          int t = data.next[s][a];
-          if (t >= 0 && steps[t] == steps[s] - 1) {
-            x.optimal |= uint8_t(1u << a);
-            x.next_view[a] = t;
-          }
-        }
-      }
+      x.optimal = OptimalActions(data, steps, s, g, options, &x.next_view);
       const bool start = Uniform01(rng) < options.start_fraction;
       if (!start && !before[s].empty()) x.prev_action = before[s][UniformInt(rng, int(before[s].size()))].second;
       out.push_back(x);

@@ -46,6 +46,13 @@ struct SampleOptions {
   double stop_angle_deg = 90.0;
 };
 
+/// The multi-hot optimal actions at `state` towards `target`, given `steps` (fewest actions
+/// from every state to `target`, benchmark::ActionsTo): `stop` at the target (with the
+/// goal-region label: anywhere in its goal region), else every move one action closer.
+/// `next_view`, when given, receives each optimal action's next state (-1 for the others).
+uint8_t OptimalActions(const dataset::Dataset& data, const std::vector<int>& steps, int state, int target,
+                       const SampleOptions& options, std::array<int, kNumActions>* next_view = nullptr);
+
 /// All samples of one scene for the given target states.
 std::vector<TrainingSample> MakeTrainingSamples(const dataset::Dataset& data, int scene,
                                                 const std::vector<int>& targets,

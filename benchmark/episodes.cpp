@@ -106,7 +106,8 @@ std::vector<EpisodeResult> RunEpisodes(const std::vector<const dataset::Dataset*
   }
   for (int step = 0; step < settings.max_steps && !active.empty(); ++step) {
     std::vector<PolicyQuery> queries;
-    for (size_t i : active) queries.push_back({tasks[i].scene, state[i], tasks[i].target, prev[i], tasks[i].goal_label});
+    for (size_t i : active)
+      queries.push_back({tasks[i].scene, state[i], tasks[i].target, prev[i], tasks[i].goal_label, int(i), step});
     std::vector<ActionProbabilities> probs = policy.Act(queries);
     MJNAV_CHECK(probs.size() == queries.size(), policy.name() << ": returned " << probs.size() << " answers for "
                                                               << queries.size() << " queries");

@@ -16,6 +16,11 @@ struct PolicyQuery {
   int target = 0;       ///< target view (a state of the same scene)
   int prev_action = -1; ///< -1 at the start of an episode
   int goal_label = -1;  ///< semantic goal (index into SemanticCategories()); -1: the target view
+  /// Which episode of the batch this is (stable over its steps) and its step, 0 at the start:
+  /// recurrent agents keep their memory per episode and reset it at step 0. A call holds every
+  /// episode still running: one missing from a call has ended.
+  int episode = 0;
+  int step = 0;
 };
 
 using ActionProbabilities = std::array<float, kNumActions>;

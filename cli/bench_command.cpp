@@ -8,6 +8,7 @@
 #include <memory>
 #include <sstream>
 
+#include "agent/baseline_policy.h"
 #include "agent/neonav_policy.h"
 #include "benchmark/basic_policies.h"
 #include "benchmark/episodes.h"
@@ -40,23 +41,42 @@ struct BenchFlags {
 /// An agent as given to --agent: random, oracle, or NeoNav runs (one per training seed).
 struct AgentSpec {
   std::string label;
+  std::string kind;               // random, oracle, neonav, td-a3c, ...
   std::vector<std::string> runs;  // empty for random and oracle
 };
 
+/// The learned agents --agent takes as KIND:RUN_DIR[,RUN_DIR...].
+const std::vector<std::string>& LearnedAgents() {
+  static const std::vector<std::string> kinds = {"neonav", "td-a3c", "td-a3c-u", "gated-lstm-a3c", "i2a"};
+  return kinds;
+}
+
+std::string AgentChoices() {
+  std::string s = "random, oracle";
+  for (const auto& k : LearnedAgents()) s += ", " + k + ":RUN_DIR[,RUN_DIR...]";
+  return s;
+}
+
 std::vector<AgentSpec> ParseAgents(const std::vector<std::string>& agents) {
-  MJNAV_CHECK(!agents.empty(), "--agent: give at least one (random, oracle, neonav:RUN_DIR[,RUN_DIR...])");
+  MJNAV_CHECK(!agents.empty(), "--agent: give at least one (" << AgentChoices() << ")");
   std::vector<AgentSpec> specs;
   for (const auto& a : agents) {
     if (a == "random" || a == "oracle") {
-      specs.push_back({a, {}});
+      specs.push_back({a, a, {}});
       continue;
     }
-    MJNAV_CHECK(a.rfind("neonav:", 0) == 0 && a.size() > 7,
-                "--agent " << a << ": expected random, oracle or neonav:RUN_DIR[,RUN_DIR...]");
-    AgentSpec s{a, {}};
-    std::stringstream in(a.substr(7));
+    const size_t colon = a.find(':');
+    const std::string kind = a.substr(0, colon);
+    const auto& kinds = LearnedAgents();
+    MJNAV_CHECK(colon != std::string::npos && colon + 1 < a.size() &&
+                    std::find(kinds.begin(), kinds.end(), kind) != kinds.end(),
+                "--agent " << a << ": expected " << AgentChoices());
+    AgentSpec s{a, kind, {}};
+    std::stringstream in(a.substr(colon + 1));
     for (std::string run; std::getline(in, run, ',');) {
-      MJNAV_CHECK(fs::exists(fs::path(run) / "checkpoint.pt"), "--agent " << a << ": " << run << ": no checkpoint.pt");
+      const bool trained = kind == "neonav" ? fs::exists(fs::path(run) / "checkpoint.pt")
+                                            : fs::exists(fs::path(run) / "best.pt") || fs::exists(fs::path(run) / "checkpoint.pt");
+      MJNAV_CHECK(trained, "--agent " << a << ": " << run << ": no checkpoint.pt");
       s.runs.push_back(run);
     }
     specs.push_back(s);
@@ -66,9 +86,10 @@ std::vector<AgentSpec> ParseAgents(const std::vector<std::string>& agents) {
 
 std::unique_ptr<benchmark::Policy> MakePolicy(const AgentSpec& spec, const std::string& run,
                                               const benchmark::SplitScenes& scenes) {
-  if (spec.label == "random") return benchmark::MakeRandomPolicy();
-  if (spec.label == "oracle") return benchmark::MakeOraclePolicy(scenes.pointers());
-  return agent::LoadNeoNavPolicy(run, scenes.files);
+  if (spec.kind == "random") return benchmark::MakeRandomPolicy();
+  if (spec.kind == "oracle") return benchmark::MakeOraclePolicy(scenes.pointers());
+  if (spec.kind == "neonav") return agent::LoadNeoNavPolicy(run, scenes.files);
+  return agent::LoadBaselinePolicy(run, scenes.files, spec.kind);
 }
 
 std::vector<benchmark::Task> MakeSuite(const std::string& suite, const benchmark::Split& split,
@@ -129,8 +150,13 @@ void RunBench(BenchFlags f) {
   std::vector<std::vector<std::unique_ptr<benchmark::Policy>>> policies;
   for (const auto& spec : specs) {
     policies.emplace_back();
-    for (const auto& run : spec.runs.empty() ? std::vector<std::string>{""} : spec.runs)
+    for (const auto& run : spec.runs.empty() ? std::vector<std::string>{""} : spec.runs) {
       policies.back().push_back(MakePolicy(spec, run, scenes));
+      const benchmark::Policy& policy = *policies.back().back();
+      MJNAV_CHECK(!semantic || policy.semantic_goals(),
+                  "--agent " << spec.label << ": " << policy.name()
+                             << " takes target views as goals, not the semantic suite's category labels");
+    }
   }
   OutputDir out(f.out, "--out");
   WriteJsonFile(fs::path(f.out) / "tasks.json", benchmark::TasksJson(tasks, scenes.names, scenes.pointers(), f.suite));
@@ -158,9 +184,6 @@ void RunBench(BenchFlags f) {
                   "--agent " << spec.label << ": " << run << " is " << policy->name() << ", " << mine.runs[0] << " is "
                              << mine.agent << " (the runs of one agent are its training seeds)");
       scores.agent = mine.agent = policy->name();
-      MJNAV_CHECK(!semantic || policy->semantic_goals(),
-                  "--agent " << spec.label << ": " << policy->name()
-                             << " takes target views as goals, not the semantic suite's category labels");
       {
         ProgressBar bar(policy->name() + " " + f.suite, f.episodes.max_steps, "steps");
         mine.episodes.push_back(benchmark::RunEpisodes(scenes.pointers(), tasks, *policy, f.episodes, &bar));
@@ -215,7 +238,9 @@ void SetupBenchCommand(CLI::App& app) {
                "category or distance bin, results.json with every episode, curves and trajectory maps");
   cmd->add_option("--data", f->data, "folder of dataset files")->required();
   cmd->add_option("--split", f->split, "split.json")->required();
-  cmd->add_option("--agent", f->agents, "random, oracle, or neonav:RUN_DIR[,RUN_DIR...] (several runs = seeds); repeatable")
+  cmd->add_option("--agent", f->agents,
+                  "random, oracle, or KIND:RUN_DIR[,RUN_DIR...] with KIND neonav, td-a3c, td-a3c-u, gated-lstm-a3c or "
+                  "i2a (several runs = seeds); repeatable")
       ->required();
   cmd->add_option("--suite", f->suite,
                   "cross-scene (target views in the test scenes by category), cross-target (novel target views "

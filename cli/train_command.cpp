@@ -1,8 +1,10 @@
-// mjnav train: NeoNav's two training stages on rendered datasets (agent/train.h).
+// mjnav train: NeoNav's two training stages (agent/train.h) or an actor-critic baseline's
+// phases (agent/actor_critic_train.h) on rendered datasets.
 
 #include <cstdio>
 #include <memory>
 
+#include "agent/actor_critic_train.h"
 #include "agent/train.h"
 #include "cli/commands.h"
 #include "cli/validators.h"
@@ -15,15 +17,67 @@ struct TrainFlags {
   agent::TrainOptions options;
   std::string agent = "neonav";
   std::string preset = "cpu";
+  std::string schedule = "paper";
   int views = 0;
   bool no_gen = false;
   std::string prior = "mop";
   bool pixel_decoder = false;
+  // The actor-critic baselines'.
+  std::string encoder;
+  int64_t model_updates = -1, bc_updates = -1, updates = -1, chunk = -1;
+  int envs = 0, unroll = 0;
+  double lr = 0;
 };
 
-void RunTrain(TrainFlags f) {
-  MJNAV_CHECK(f.agent == "neonav", "--agent: '" << f.agent << "' (this version trains neonav)");
+/// Whether the user gave `flag` (the schedule fills in the others).
+bool Given(const CLI::App* cmd, const char* flag) { return cmd->count(flag) > 0; }
+
+void RunActorCritic(const TrainFlags& f, const CLI::App* cmd) {
+  for (const char* flag : {"--no-gen", "--prior", "--pixel-decoder", "--optimizer", "--lr1", "--lr2", "--batch",
+                           "--stage1-accuracy", "--epochs1", "--epochs2"})
+    MJNAV_CHECK(!Given(cmd, flag), flag << ": a flag of --agent neonav, not of " << f.agent);
+  agent::ActorCriticOptions o;
+  const agent::TrainOptions& t = f.options;
+  o.data_dir = t.data_dir;
+  o.split_file = t.split_file;
+  o.out_dir = t.out_dir;
+  o.encoder_run = f.encoder;
+  o.joint = t.joint;
+  if (Given(cmd, "--modality")) o.modality = t.modality;
+  o.agent = agent::BaselineConfig::Preset(f.agent, f.preset);
+  o.agent.views = f.views;
+  o.schedule = agent::ActorCriticSchedule::For(f.agent, f.schedule);
+  o.schedule.reward.stop_in_goal_region = t.stop_label == "goal-region";
+  if (Given(cmd, "--model-updates")) o.schedule.model_updates = f.model_updates;
+  if (Given(cmd, "--bc-updates")) o.schedule.bc_updates = f.bc_updates;
+  if (Given(cmd, "--updates")) o.schedule.updates = f.updates;
+  if (Given(cmd, "--chunk")) o.schedule.chunk = f.chunk;
+  if (Given(cmd, "--envs")) o.schedule.envs = f.envs;
+  if (Given(cmd, "--unroll")) o.schedule.unroll = f.unroll;
+  if (Given(cmd, "--lr")) o.schedule.lr = f.lr;
+  o.seed = t.seed;
+  o.threads = t.threads;
+  o.device = t.device;
+  o.resume = t.resume;
+  agent::ActorCriticReport r = agent::TrainActorCritic(o);
+  std::printf("done: %lld actor-critic updates; training success rate %.3f (best %.3f, in best.pt), SPL %.3f; "
+              "run in %s\n",
+              static_cast<long long>(r.updates), r.last_success, r.best_success, r.last_spl, o.out_dir.c_str());
+}
+
+void RunTrain(TrainFlags f, const CLI::App* cmd) {
+  if (f.agent != "neonav") return RunActorCritic(f, cmd);
+  for (const char* flag : {"--encoder", "--model-updates", "--bc-updates", "--updates", "--chunk", "--envs", "--unroll", "--lr"})
+    MJNAV_CHECK(!Given(cmd, flag), flag << ": a flag of the actor-critic baselines, not of --agent neonav");
   agent::TrainOptions& o = f.options;
+  if (f.schedule == "cpu") {
+    // The demo's: Adam at 1e-3, a short stage 1 and ten stage-2 epochs (flags given win).
+    if (!Given(cmd, "--optimizer")) o.optimizer = "adam";
+    if (!Given(cmd, "--lr1")) o.stage1_lr = 1e-3;
+    if (!Given(cmd, "--lr2")) o.stage2_lr = 1e-3;
+    if (!Given(cmd, "--epochs1")) o.stage1_epochs = 2;
+    if (!Given(cmd, "--epochs2")) o.stage2_epochs = 10;
+  }
   o.model = agent::ModelConfig::Preset(f.preset);
   o.model.views = f.views;
   o.model.in_channels = agent::ChannelsOf(o.modality);
@@ -44,12 +98,37 @@ void SetupTrainCommand(CLI::App& app) {
   agent::TrainOptions& o = f->options;
   CLI::App* cmd = app.add_subcommand(
       "train",
-      "Train NeoNav on rendered datasets: stage 1 (encoder + action classifier, cross-entropy)\n"
-      "until a validation accuracy, then stage 2 (the whole model; encoder frozen on cached\n"
-      "features unless --joint). Checkpoints after every epoch; --resume continues");
+      "Train an agent on rendered datasets. NeoNav: stage 1 (encoder + action classifier,\n"
+      "cross-entropy) until a validation accuracy, then stage 2 (the whole model; encoder frozen\n"
+      "on cached features unless --joint). The actor-critic baselines (td-a3c, td-a3c-u,\n"
+      "gated-lstm-a3c, i2a): I2A's environment model, behaviour cloning, then advantage\n"
+      "actor-critic with the paper's shaped reward, on the frozen features of a NeoNav run's\n"
+      "encoder (--encoder). Checkpoints as it goes; --resume continues");
   cmd->add_option("--data", o.data_dir, "folder of dataset files (mjnav render)")->required();
   cmd->add_option("--split", o.split_file, "split.json (mjnav split make)")->required();
-  cmd->add_option("--agent", f->agent, "agent to train")->capture_default_str();
+  cmd->add_option("--agent", f->agent, "neonav, td-a3c, td-a3c-u (no supervision), gated-lstm-a3c or i2a")
+      ->check(CLI::IsMember({"neonav", "td-a3c", "td-a3c-u", "gated-lstm-a3c", "i2a"}))
+      ->capture_default_str();
+  cmd->add_option("--schedule", f->schedule,
+                  "paper (the published recipe: long) or cpu (short, for the demo split in minutes); flags given "
+                  "override it")
+      ->check(CLI::IsMember({"paper", "cpu"}))
+      ->capture_default_str();
+  cmd->add_option("--encoder", f->encoder,
+                  "baselines: the NeoNav run whose (frozen) encoder gives every agent of the split the same view "
+                  "features; with --joint it is the starting point (none: from scratch)");
+  cmd->add_option("--model-updates", f->model_updates, "I2A: environment-model updates (default: the schedule's)")
+      ->check(CLI::Range(int64_t(0), agent::kMaxUpdates));
+  cmd->add_option("--bc-updates", f->bc_updates, "baselines: behaviour-cloning updates (default: the schedule's)")
+      ->check(CLI::Range(int64_t(0), agent::kMaxUpdates));
+  cmd->add_option("--updates", f->updates, "baselines: actor-critic updates, at least 1 (default: the schedule's)")
+      ->check(CLI::Range(int64_t(1), agent::kMaxUpdates));
+  cmd->add_option("--chunk", f->chunk, "baselines: updates between checkpoints (default: the schedule's)")
+      ->check(CLI::Range(int64_t(1), agent::kMaxUpdates));
+  cmd->add_option("--envs", f->envs, "baselines: episodes per update (paper 6)")->check(CLI::Range(1, 4096));
+  cmd->add_option("--unroll", f->unroll, "baselines: steps per episode per update, the BPTT length (paper 10)")
+      ->check(CLI::Range(1, 1000));
+  cmd->add_option("--lr", f->lr, "baselines: Adam learning rate (paper 1e-4)")->check(FinitePositive());
   cmd->add_option("--preset", f->preset, "cpu (compact encoder, narrow layers) or paper (ResNet-50, paper widths)")
       ->check(CLI::IsMember({"cpu", "paper"}))
       ->capture_default_str();
@@ -65,7 +144,8 @@ void SetupTrainCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_flag("--pixel-decoder", f->pixel_decoder,
                 "the paper's full generator: also decode z to a 64x64 image with a pixel loss");
-  cmd->add_flag("--joint", o.joint, "stage 2 end to end (fine-tune the encoder; slow on CPU)");
+  cmd->add_flag("--joint", o.joint, "NeoNav: stage 2 end to end (fine-tune the encoder; slow on CPU); baselines: "
+                                   "train the encoder with the agent");
   cmd->add_option("--stop-label", o.stop_label,
                   "where stop is the label: goal-region (every state within 1 m and 90 deg of the target view, "
                   "where stopping succeeds) or target (the target view only, the paper's)")
@@ -92,7 +172,7 @@ void SetupTrainCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--out", o.out_dir, "run folder: checkpoint.pt, run.json, log.csv")->required();
   cmd->add_flag("--resume", o.resume, "continue from the run folder's last checkpoint (same options)");
-  cmd->callback([f] { RunTrain(*f); });
+  cmd->callback([f, cmd] { RunTrain(*f, cmd); });
 }
 
 }  // namespace mjnav::cli

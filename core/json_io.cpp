@@ -142,4 +142,12 @@ void JsonField::AllowOnly(std::initializer_list<const char*> allowed) const {
   }
 }
 
+std::string FirstMemberDifference(const Json& here, const Json& there) {
+  for (auto it = here.begin(); it != here.end(); ++it) {
+    const Json other = there.contains(it.key()) ? there[it.key()] : Json();
+    if (it.value() != other) return it.key() + ": " + it.value().dump() + " here, " + other.dump() + " there";
+  }
+  return "";
+}
+
 }  // namespace mjnav

@@ -27,6 +27,10 @@ Json ReadJsonFile(const std::filesystem::path& path);
 /// Writes `j` pretty-printed (keys sorted, so the same value gives the same bytes), atomically.
 void WriteJsonFile(const std::filesystem::path& path, const Json& j);
 
+/// "" when the objects agree on every member of `here`, else "KEY: A here, B there" for the
+/// first member (in key order) that differs: config comparisons name the field.
+std::string FirstMemberDifference(const Json& here, const Json& there);
+
 /// A view of one value inside a parsed JSON document that knows where it is, so every
 /// problem is reported as "FILE: objects[3].size: must be positive".
 class JsonField {

@@ -1,0 +1,105 @@
+#include "agent/baseline_policy.h"
+
+#include <algorithm>
+#include <map>
+
+#include "agent/baseline_run.h"
+#include "agent/checkpoint.h"
+#include "agent/model_inputs.h"
+#include "agent/training_samples.h"
+#include "core/error.h"
+#include "dataset/native_format.h"
+
+namespace mjnav::agent {
+
+namespace {
+
+class BaselinePolicy : public benchmark::Policy {
+ public:
+  BaselinePolicy(const std::filesystem::path& run_dir, const std::vector<std::filesystem::path>& files,
+                 const std::string& expected, const std::string& device)
+      : device_(device == "cuda" ? torch::kCUDA : torch::kCPU) {
+    const std::filesystem::path file = BaselinePolicyFile(run_dir);
+    const std::string agent = CheckpointAgent(file);
+    MJNAV_CHECK(expected.empty() || agent == expected,
+                run_dir.string() << ": a run of " << agent << ", not of " << expected << " (--agent " << agent << ":RUN)");
+    BaselineRun run = LoadBaselineCheckpoint(file, device_);
+    config_ = run.config;
+    net_ = run.net;
+    name_ = config_.AgentName();
+    for (const auto& f : files) {
+      dataset::Dataset d = dataset::ReadDataset(f);
+      CheckModelViews(d, config_.views, f.string());
+      features_.push_back(EncodeAll(run.encoder, ModelInputs(d, run.modality, f.string()), device_));
+      std::vector<int64_t> views;
+      for (int s = 0; s < d.num_states(); ++s)
+        for (int v : NodeViews(d, s, config_.views)) views.push_back(v);
+      views_.push_back(std::move(views));
+      auto head = std::find(config_.scenes.begin(), config_.scenes.end(), d.scene);
+      head_.push_back(head == config_.scenes.end() ? int64_t(config_.scenes.size()) : int64_t(head - config_.scenes.begin()));
+    }
+  }
+
+  std::string name() const override { return name_; }
+  // A3C acts by sampling its policy (what it was trained to do, with an entropy bonus).
+  bool stochastic() const override { return true; }
+
+  std::vector<benchmark::ActionProbabilities> Act(const std::vector<benchmark::PolicyQuery>& queries) override {
+    torch::NoGradGuard no_grad;
+    const int64_t b = int64_t(queries.size()), k = config_.views, m = net_->memory_size();
+    std::vector<benchmark::ActionProbabilities> out(static_cast<size_t>(b));
+    if (b == 0) return out;
+    std::vector<torch::Tensor> views, targets, memory;
+    std::vector<float> prev(size_t(b * 7), 0.f);
+    std::vector<int64_t> heads;
+    for (int64_t i = 0; i < b; ++i) {
+      const auto& q = queries[size_t(i)];
+      MJNAV_CHECK(q.goal_label < 0, name_ << ": semantic goals need an agent trained on label goals; this one takes target views");
+      MJNAV_CHECK(q.scene >= 0 && q.scene < int(features_.size()), "policy: scene " << q.scene << " out of range");
+      const torch::Tensor& f = features_[size_t(q.scene)];
+      const auto& nv = views_[size_t(q.scene)];
+      views.push_back(f.index_select(0, torch::tensor(std::vector<int64_t>(nv.begin() + q.state * k, nv.begin() + (q.state + 1) * k),
+                                                      torch::kLong).to(device_)));
+      targets.push_back(f[q.target]);
+      if (q.prev_action >= 0) prev[size_t(i * 7 + q.prev_action)] = 1;
+      heads.push_back(head_[size_t(q.scene)]);
+      auto it = memory_.find(q.episode);
+      if (q.step == 0 || it == memory_.end()) it = memory_.insert_or_assign(q.episode, torch::zeros({m}, f.options())).first;
+      memory.push_back(it->second);
+    }
+    AgentStep in;
+    in.views = torch::stack(views).reshape({b, k, -1});
+    in.target = torch::stack(targets);
+    in.prev = torch::from_blob(prev.data(), {b, 7}).clone().to(device_);
+    in.head = torch::tensor(heads, torch::kLong);
+    AgentOutput o = net_->Step(in, torch::stack(memory));
+    // Every call holds every episode still running (policy.h): the others' memory goes.
+    std::map<int, torch::Tensor> kept;
+    for (int64_t i = 0; i < b; ++i) kept[queries[size_t(i)].episode] = o.memory[i];
+    memory_.swap(kept);
+    torch::Tensor p = torch::softmax(o.logits, 1).to(torch::kCPU).contiguous();
+    const float* data = p.data_ptr<float>();
+    for (int64_t i = 0; i < b; ++i) std::copy(data + 7 * i, data + 7 * i + 7, out[size_t(i)].begin());
+    return out;
+  }
+
+ private:
+  torch::Device device_;
+  std::string name_;
+  BaselineConfig config_;
+  std::shared_ptr<ActorCriticNet> net_;
+  std::vector<torch::Tensor> features_;       // per scene: [S, F]
+  std::vector<std::vector<int64_t>> views_;   // per scene: K view states per state
+  std::vector<int64_t> head_;                 // per scene
+  std::map<int, torch::Tensor> memory_;       // per episode: [M]
+};
+
+}  // namespace
+
+std::unique_ptr<benchmark::Policy> LoadBaselinePolicy(const std::filesystem::path& run_dir,
+                                                      const std::vector<std::filesystem::path>& files,
+                                                      const std::string& expected_agent, const std::string& device) {
+  return std::make_unique<BaselinePolicy>(run_dir, files, expected_agent, device);
+}
+
+}  // namespace mjnav::agent

@@ -1,0 +1,52 @@
+#include "agent/baseline_run.h"
+
+#include "agent/checkpoint.h"
+#include "core/error.h"
+
+namespace mjnav::agent {
+
+namespace fs = std::filesystem;
+
+fs::path BaselinePolicyFile(const fs::path& run_dir) {
+  for (const char* name : {"best.pt", "checkpoint.pt"})
+    if (fs::exists(run_dir / name)) return run_dir / name;
+  MJNAV_FAIL(run_dir.string() << ": no best.pt or checkpoint.pt (not a training run)");
+}
+
+void LoadBaselineWeights(const fs::path& file, Encoder& encoder, ActorCriticNet& net) {
+  try {
+    torch::serialize::InputArchive archive, enc, body;
+    archive.load_from(file.string());
+    archive.read("encoder", enc);
+    archive.read("net", body);
+    encoder->load(enc);
+    net.load(body);
+  } catch (const c10::Error& e) {
+    MJNAV_FAIL(file.string() << ": the weights do not fit this model (" << e.what_without_backtrace() << ")");
+  }
+}
+
+BaselineRun LoadBaselineCheckpoint(const fs::path& file, torch::Device device) {
+  Json meta = ReadCheckpointMeta(file, kAgentCheckpointFormat);
+  JsonField m(meta, file.string());
+  BaselineRun run;
+  run.config = BaselineConfig::FromJson(m["model"]);
+  run.encoder_config = ModelConfig::FromJson(m["encoder"]);
+  run.modality = m["options"]["modality"].String();
+  MJNAV_CHECK(ChannelsOf(run.modality) == run.encoder_config.in_channels,
+              file.string() << ": options.modality " << run.modality << " does not fit the encoder's "
+                            << run.encoder_config.in_channels << " channels");
+  MJNAV_CHECK(run.encoder_config.feature == run.config.feature,
+              file.string() << ": model.feature " << run.config.feature << ", the encoder gives "
+                            << run.encoder_config.feature);
+  run.encoder = Encoder(run.encoder_config);
+  run.net = MakeActorCriticNet(run.config);
+  LoadBaselineWeights(file, run.encoder, *run.net);
+  run.encoder->to(device);
+  run.net->to(device);
+  run.encoder->eval();
+  run.net->eval();
+  return run;
+}
+
+}  // namespace mjnav::agent
