@@ -112,31 +112,47 @@ demo() {
   $mjnav dataset show "$out/data/house_0000.h5" --state 40 --out "$out/contact_sheet.png"
   say "Demo: a split (6 training houses, 2 test houses, 5 target views each) and a cpu NeoNav"
   $mjnav split make "$out/data" --train 6 --test 2 --targets-per-scene 5 --seed 0 --out "$out/split.json"
-  # Adam at 1e-3 and short schedules so the demo trains in minutes; `mjnav train` defaults to
-  # the paper's SGD rates (docs/PROTOCOL.md).
-  rm -rf "$out/runs/neonav_cpu_seed0" "$out/bench"
-  $mjnav train --data "$out/data" --split "$out/split.json" --preset cpu --modality depth \
-    --optimizer adam --lr1 1e-3 --lr2 1e-3 --epochs1 2 --stage1-accuracy 0.7 --epochs2 10 --seed 0 \
-    --out "$out/runs/neonav_cpu_seed0"
+  # --schedule cpu: Adam at 1e-3 and short schedules so the demo trains in minutes; `mjnav train`
+  # defaults to the paper's recipes (docs/PROTOCOL.md).
+  rm -rf "$out/runs" "$out/bench"
+  $mjnav train --data "$out/data" --split "$out/split.json" --schedule cpu --preset cpu --modality depth \
+    --stage1-accuracy 0.7 --seed 0 --out "$out/runs/neonav_cpu_seed0"
+  local baseline
+  for baseline in td-a3c td-a3c-u gated-lstm-a3c i2a; do
+    say "Demo: $baseline (cpu schedule) on the NeoNav run's frozen encoder"
+    $mjnav train --agent "$baseline" --data "$out/data" --split "$out/split.json" --schedule cpu \
+      --encoder "$out/runs/neonav_cpu_seed0" --seed 0 --out "$out/runs/${baseline}_cpu_seed0"
+  done
+  say "Demo: NeoNav-Semantic (a category label as the goal)"
+  $mjnav train --agent neonav-semantic --data "$out/data" --split "$out/split.json" --schedule cpu \
+    --preset cpu --modality depth --stage1-accuracy 0.7 --seed 0 --out "$out/runs/neonav_semantic_cpu_seed0"
   local agents=(--agent random --agent oracle --agent "neonav:$out/runs/neonav_cpu_seed0")
+  for baseline in td-a3c td-a3c-u gated-lstm-a3c i2a; do
+    agents+=(--agent "$baseline:$out/runs/${baseline}_cpu_seed0")
+  done
+  # 300 tasks per group (the paper's protocol: 1000) keep eight agents on four suites in minutes.
+  local tasks=(--tasks-per-group 300)
   for stop in on off; do
-    say "Demo: random, oracle and NeoNav on the cross-scene suite, stop $stop"
+    say "Demo: random, oracle, NeoNav and the baselines on the cross-scene suite, stop $stop"
     $mjnav bench --data "$out/data" --split "$out/split.json" --suite cross-scene "${agents[@]}" \
-      --stop "$stop" --seed 0 --out "$out/bench/cross_scene_stop_$stop"
+      "${tasks[@]}" --stop "$stop" --seed 0 --out "$out/bench/cross_scene_stop_$stop"
   done
   for stop in on off; do
     say "Demo: the cross-target suite (novel targets in the training houses), stop $stop"
     $mjnav bench --data "$out/data" --split "$out/split.json" --suite cross-target "${agents[@]}" \
-      --stop "$stop" --seed 0 --out "$out/bench/cross_target_stop_$stop"
+      "${tasks[@]}" --stop "$stop" --seed 0 --out "$out/bench/cross_target_stop_$stop"
   done
-  say "Demo: semantic goals (random and oracle: the NeoNav here takes target views)"
-  $mjnav bench --data "$out/data" --split "$out/split.json" --suite semantic --agent random --agent oracle \
-    --stop on --seed 0 --out "$out/bench/semantic_stop_on"
+  for stop in on off; do
+    say "Demo: semantic goals (random, oracle and NeoNav-Semantic), stop $stop"
+    $mjnav bench --data "$out/data" --split "$out/split.json" --suite semantic --agent random --agent oracle \
+      --agent "neonav-semantic:$out/runs/neonav_semantic_cpu_seed0" "${tasks[@]}" --stop "$stop" --seed 0 \
+      --out "$out/bench/semantic_stop_$stop"
+  done
   $mjnav report "$out"/bench/*/ --out "$out/report.md"
   say "Done. Open $out/report.md for the tables, curves and trajectory maps; $out/scenes/*/map.png"
   echo "    for the houses, $out/contact_sheet.png for the views at one node, $out/data/*.h5 with h5py,"
-  echo "    any scene.xml with MuJoCo's simulate, $out/runs/neonav_cpu_seed0/log.csv for every loss"
-  echo "    term of the training run; every episode is in $out/bench/*/results.json"
+  echo "    any scene.xml with MuJoCo's simulate, $out/runs/*/log.csv for every loss term and the"
+  echo "    baselines' training SR and SPL; every episode is in $out/bench/*/results.json"
 }
 
 case "${1:-}" in

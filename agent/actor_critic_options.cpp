@@ -21,7 +21,8 @@ ActorCriticSchedule ActorCriticSchedule::For(const std::string& agent, const std
     s.bc_updates = unsupervised ? 0 : 50000;
     s.updates = unsupervised ? 1000000 : 300000;
   } else {
-    // Minutes on the demo split: more episodes per update and a faster rate (docs/PROTOCOL.md).
+    // Minutes on the demo split: more episodes per update and a faster rate for behaviour
+    // cloning; actor-critic at the paper's rate, which keeps what cloning learnt (docs/PROTOCOL.md).
     s.model_updates = agent == "i2a" ? 400 : 0;
     s.bc_updates = unsupervised ? 0 : 600;
     s.updates = unsupervised ? 2000 : 600;
@@ -44,6 +45,7 @@ void ActorCriticSchedule::Validate() const {
   MJNAV_CHECK(model_batch >= 1 && model_batch <= 65536, "model batch: " << model_batch << " is not in [1, 65536]");
   MJNAV_CHECK(chunk >= 1 && chunk <= kMaxUpdates, "--chunk: " << chunk << " is not positive");
   MJNAV_CHECK(std::isfinite(lr) && lr > 0, "--lr: " << lr << " is not positive");
+  MJNAV_CHECK(std::isfinite(ac_lr) && ac_lr > 0, "--ac-lr: " << ac_lr << " is not positive");
   MJNAV_CHECK(std::isfinite(tau) && tau >= 0 && tau <= 1, "tau: " << tau << " is not in [0, 1]");
   for (double w : {alpha_h, alpha_v, alpha_gt})
     MJNAV_CHECK(std::isfinite(w) && w >= 0, "loss weights must be finite and not negative: " << w);
@@ -58,7 +60,7 @@ void ActorCriticSchedule::Validate() const {
 
 Json ActorCriticSchedule::ToJson() const {
   return {{"name", name}, {"model_updates", model_updates}, {"bc_updates", bc_updates}, {"updates", updates},
-          {"envs", envs}, {"unroll", unroll}, {"model_batch", model_batch}, {"lr", lr}, {"tau", tau},
+          {"envs", envs}, {"unroll", unroll}, {"model_batch", model_batch}, {"lr", lr}, {"ac_lr", ac_lr}, {"tau", tau},
           {"alpha_h", alpha_h}, {"alpha_v", alpha_v}, {"alpha_gt", alpha_gt}, {"grad_clip", grad_clip},
           {"chunk", chunk}, {"zeta", reward.zeta}, {"success_reward", reward.success_reward},
           {"collision_reward", reward.collision_reward}, {"max_steps", reward.max_steps},

@@ -31,7 +31,8 @@ struct ActorCriticSchedule {
   int envs = 6;               ///< episodes per update
   int unroll = 10;            ///< steps per episode per update (BPTT length)
   int model_batch = 256;      ///< I2A: transitions per environment-model update
-  double lr = 1e-4;
+  double lr = 1e-4;            ///< Adam's rate for the environment model and behaviour cloning
+  double ac_lr = 1e-4;         ///< and for the actor-critic updates (the paper: 1e-4 for both)
   double tau = 0.99;          ///< discount
   double alpha_h = 0.01;      ///< entropy
   double alpha_v = 0.5;       ///< value loss

@@ -43,6 +43,7 @@ constexpr const char* kLogHeader =
     "phase,update,loss,policy,value,entropy,ce,aux,accuracy,episodes,success_rate,spl,return\n";
 
 enum Phase : int { kModelPhase = 0, kCloningPhase = 1, kActorCriticPhase = 2 };
+const char* OptimizerOf(int phase) { return phase == kModelPhase ? "model" : "policy"; }
 const char* PhaseName(int phase) {
   return phase == kModelPhase ? "environment model" : phase == kCloningPhase ? "behaviour cloning" : "actor-critic";
 }
@@ -79,9 +80,11 @@ class ActorCriticTrainer {
   void LoadEncoder();
   void LoadData();
   bool LoadCheckpoint(torch::optim::Optimizer* optimizer, Progress& p);
-  void SaveCheckpoint(const fs::path& file, const torch::optim::Optimizer* optimizer, const Progress& p);
+  /// `optimizer` is the one of `optimizer_phase` (it may have ended: p.phase is the next).
+  void SaveCheckpoint(const fs::path& file, const torch::optim::Optimizer* optimizer, const Progress& p,
+                      int optimizer_phase);
   std::vector<torch::Tensor> PhaseParameters(int phase);
-  void RunPhase(int phase, int64_t total, Progress& p, bool resumed);
+  void RunPhase(int phase, int64_t total, Progress& p, torch::optim::Optimizer& optimizer, bool resumed);
 
   /// Features [N, F] of global state indices: the cache, or the encoder with --joint.
   torch::Tensor Features(const std::vector<int64_t>& states, bool grad);
@@ -356,11 +359,11 @@ std::vector<torch::Tensor> ActorCriticTrainer::PhaseParameters(int phase) {
 }
 
 void ActorCriticTrainer::SaveCheckpoint(const fs::path& file, const torch::optim::Optimizer* optimizer,
-                                        const Progress& p) {
+                                        const Progress& p, int optimizer_phase) {
   Json meta = {{"format", kAgentCheckpointFormat}, {"model", config_.ToJson()}, {"encoder", encoder_config_.ToJson()},
                {"options", opt_.ToJson()}, {"phase", p.phase}, {"update", p.update},
                {"best_success", p.best_success}, {"last_success", p.last_success}, {"last_spl", p.last_spl},
-               {"software_version", MJNAV_VERSION}};
+               {"optimizer_of", OptimizerOf(optimizer_phase)}, {"software_version", MJNAV_VERSION}};
   torch::serialize::OutputArchive archive, enc, body, optim;
   encoder_->save(enc);
   net_->save(body);
@@ -407,7 +410,9 @@ bool ActorCriticTrainer::LoadCheckpoint(torch::optim::Optimizer* optimizer, Prog
     encoder_->to(device_);
   }
   LoadBaselineWeights(file, encoder_, *net_);
-  if (optimizer) {
+  // The optimiser state, when it is the one of the phase that goes on (the policy's carries
+  // from behaviour cloning into actor-critic; the environment model's stays behind).
+  if (optimizer && m["optimizer_of"].String() == OptimizerOf(p.phase)) {
     torch::serialize::InputArchive archive, optim;
     archive.load_from(file.string());
     MJNAV_CHECK(archive.try_read("optimizer", optim), file.string() << ": no optimiser state");
@@ -416,11 +421,12 @@ bool ActorCriticTrainer::LoadCheckpoint(torch::optim::Optimizer* optimizer, Prog
   return true;
 }
 
-void ActorCriticTrainer::RunPhase(int phase, int64_t total, Progress& p, bool resumed) {
+void ActorCriticTrainer::RunPhase(int phase, int64_t total, Progress& p, torch::optim::Optimizer& optimizer,
+                                  bool resumed) {
   const ActorCriticSchedule& s = opt_.schedule;
-  std::vector<torch::Tensor> params = PhaseParameters(phase);
-  torch::optim::Adam optimizer(params, torch::optim::AdamOptions(s.lr));
-  if (resumed && p.update > 0) LoadCheckpoint(&optimizer, p);
+  if (resumed) LoadCheckpoint(&optimizer, p);
+  for (auto& group : optimizer.param_groups())
+    static_cast<torch::optim::AdamOptions&>(group.options()).lr(phase == kActorCriticPhase ? s.ac_lr : s.lr);
   ProgressBar bar(PhaseName(phase), total, "updates");
   bar.Update(p.update);
   while (p.update < total) {
@@ -437,7 +443,7 @@ void ActorCriticTrainer::RunPhase(int phase, int64_t total, Progress& p, bool re
     net_->train();
     if (opt_.joint) encoder_->train();
     std::vector<benchmark::EpisodeResult> chunk_episodes;
-    UpdateTerms window;
+    UpdateTerms window, chunk_terms;
     int64_t in_window = 0;
     auto t0 = std::chrono::steady_clock::now();
     for (int64_t u = p.update; u < end; ++u) {
@@ -446,6 +452,7 @@ void ActorCriticTrainer::RunPhase(int phase, int64_t total, Progress& p, bool re
       UpdateTerms t = phase == kModelPhase ? ModelUpdate(optimizer, rng)
                                            : PolicyUpdate(optimizer, phase == kCloningPhase, rng);
       window.Add(t);
+      chunk_terms.Add(t);
       ++in_window;
       if ((u + 1) % log_every_ == 0 || u + 1 == end) {
         std::vector<benchmark::EpisodeResult> episodes = envs_->TakeFinished();
@@ -467,6 +474,8 @@ void ActorCriticTrainer::RunPhase(int phase, int64_t total, Progress& p, bool re
         char note[128];
         if (phase == kModelPhase)
           std::snprintf(note, sizeof note, "model loss %.4f", window.loss / w);
+        else if (phase == kCloningPhase)
+          std::snprintf(note, sizeof note, "ce %.3f acc %.2f", window.ce / w, window.accuracy / w);
         else
           std::snprintf(note, sizeof note, "loss %.3f ce %.3f acc %.2f episodes %zu SR %.2f", window.loss / w,
                         window.ce / w, window.accuracy / w, episodes.size(), sc.success_rate);
@@ -485,12 +494,21 @@ void ActorCriticTrainer::RunPhase(int phase, int64_t total, Progress& p, bool re
     // best.pt: the actor-critic chunk with the highest training success rate.
     if (phase == kActorCriticPhase && !chunk_episodes.empty() && sc.success_rate > p.best_success) {
       p.best_success = sc.success_rate;
-      SaveCheckpoint(run_ / kBest, nullptr, p);
+      SaveCheckpoint(run_ / kBest, nullptr, p, phase);
     }
-    SaveCheckpoint(run_ / kCheckpoint, &optimizer, p);
-    std::printf("%s: %lld/%lld updates, %zu episodes, training SR %.3f SPL %.3f, %.1f updates/s\n", PhaseName(phase),
-                static_cast<long long>(end), static_cast<long long>(total), chunk_episodes.size(), sc.success_rate,
-                sc.spl, double(end - chunk * s.chunk) / SecondsSince(t0));
+    SaveCheckpoint(run_ / kCheckpoint, &optimizer, p, phase);
+    const double rate = double(end - chunk * s.chunk) / SecondsSince(t0), n = double(end - chunk * s.chunk);
+    if (phase == kModelPhase)
+      std::printf("%s: %lld/%lld updates, loss %.4f, %.1f updates/s\n", PhaseName(phase), static_cast<long long>(end),
+                  static_cast<long long>(total), chunk_terms.loss / n, rate);
+    else if (phase == kCloningPhase)  // the episodes are the expert's: their success says nothing
+      std::printf("%s: %lld/%lld updates, cross-entropy %.4f, action accuracy %.3f, %.1f updates/s\n", PhaseName(phase),
+                  static_cast<long long>(end), static_cast<long long>(total), chunk_terms.ce / n,
+                  chunk_terms.accuracy / n, rate);
+    else
+      std::printf("%s: %lld/%lld updates, %zu episodes, training SR %.3f SPL %.3f, %.1f updates/s\n", PhaseName(phase),
+                  static_cast<long long>(end), static_cast<long long>(total), chunk_episodes.size(), sc.success_rate,
+                  sc.spl, rate);
     std::fflush(stdout);
   }
   bar.Finish();
@@ -498,7 +516,7 @@ void ActorCriticTrainer::RunPhase(int phase, int64_t total, Progress& p, bool re
   if (phase < kActorCriticPhase) {
     p.phase = phase + 1;
     p.update = 0;
-    SaveCheckpoint(run_ / kCheckpoint, &optimizer, p);
+    SaveCheckpoint(run_ / kCheckpoint, &optimizer, p, phase);
   }
 }
 
@@ -549,14 +567,21 @@ ActorCriticReport ActorCriticTrainer::Run() {
   const ActorCriticSchedule& s = opt_.schedule;
   const int64_t lengths[3] = {net_->environment_model_parameters().empty() ? 0 : s.model_updates, s.bc_updates,
                               s.updates};
+  // One optimiser for the environment model, one for the policy through behaviour cloning and
+  // actor-critic (a fresh Adam's first steps move every weight by about the learning rate,
+  // which undid cloning).
+  std::unique_ptr<torch::optim::Adam> model_optimizer, policy_optimizer;
   for (int phase = kModelPhase; phase <= kActorCriticPhase; ++phase) {
     if (p.phase > phase) continue;
-    if (lengths[phase] == 0) {  // nothing to do in it (no environment model, no cloning)
+    if (lengths[phase] == 0 && phase < kActorCriticPhase) {  // nothing to do in it (no environment model, no cloning)
       p.phase = phase + 1;
       p.update = 0;
       continue;
     }
-    RunPhase(phase, lengths[phase], p, resumed);
+    auto& optimizer = phase == kModelPhase ? model_optimizer : policy_optimizer;
+    if (!optimizer)
+      optimizer = std::make_unique<torch::optim::Adam>(PhaseParameters(phase), torch::optim::AdamOptions(s.lr));
+    RunPhase(phase, lengths[phase], p, *optimizer, resumed);
     resumed = false;
   }
   ActorCriticReport r;

@@ -43,6 +43,8 @@ void ModelConfig::Validate() const {
   for (int w : q_layers) check_width(w);
   for (int w : classifier_layers) check_width(w);
   MJNAV_CHECK(prior == "mop" || prior == "standard", "prior: '" << prior << "' (expected mop or standard)");
+  MJNAV_CHECK(goal == "view" || goal == "label", "goal: '" << goal << "' (expected view or label)");
+  MJNAV_CHECK(labels >= 1 && labels <= 1000, "labels: " << labels << " is out of range [1, 1000]");
   for (double w : {alpha, beta, gamma})
     MJNAV_CHECK(std::isfinite(w) && w >= 0, "loss weights must be finite and not negative: " << w);
 }
@@ -53,13 +55,14 @@ Json ModelConfig::ToJson() const {
           {"q_layers", q_layers}, {"latent", latent}, {"prior_fc", prior_fc},
           {"gen_hidden", gen_hidden}, {"action_fc", action_fc},
           {"classifier_layers", classifier_layers}, {"generate", generate}, {"prior", prior},
-          {"pixel_decoder", pixel_decoder}, {"alpha", alpha}, {"beta", beta}, {"gamma", gamma}};
+          {"pixel_decoder", pixel_decoder}, {"goal", goal}, {"labels", labels}, {"alpha", alpha}, {"beta", beta},
+          {"gamma", gamma}};
 }
 
 ModelConfig ModelConfig::FromJson(const JsonField& f) {
   f.AllowOnly({"preset", "encoder", "views", "in_channels", "image_size", "feature", "view_fc",
                "q_layers", "latent", "prior_fc", "gen_hidden", "action_fc", "classifier_layers",
-               "generate", "prior", "pixel_decoder", "alpha", "beta", "gamma"});
+               "generate", "prior", "pixel_decoder", "goal", "labels", "alpha", "beta", "gamma"});
   ModelConfig c;
   c.preset = f["preset"].String();
   c.encoder = f["encoder"].String();
@@ -80,6 +83,9 @@ ModelConfig ModelConfig::FromJson(const JsonField& f) {
   c.generate = f["generate"].Bool();
   c.prior = f["prior"].String();
   c.pixel_decoder = f["pixel_decoder"].Bool();
+  // Checkpoints from before label goals have view goals.
+  if (f.Has("goal")) c.goal = f["goal"].String();
+  if (f.Has("labels")) c.labels = f["labels"].Int();
   c.alpha = f["alpha"].Number();
   c.beta = f["beta"].Number();
   c.gamma = f["gamma"].Number();
@@ -96,6 +102,7 @@ std::string ModelConfig::AgentName() const {
   if (views == 1) name += "-FrontView";
   if (!generate) name += "-NoGen";
   if (generate && prior == "standard") name += "-NoMoP";
+  if (goal == "label") name += "-Semantic";
   name += " (";
   if (in_channels == 3) name += "RGB, ";
   if (in_channels == 5) name += "RGB-D, ";

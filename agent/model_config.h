@@ -27,6 +27,11 @@ struct ModelConfig {
   bool generate = true;              ///< false = NoGen: no sampling, no KL
   std::string prior = "mop";         ///< "mop" (mixture of posteriors p(z|x,a)) or "standard" N(0, I)
   bool pixel_decoder = false;        ///< the paper's full generator: 5 transposed convs to an image
+  /// "view": the goal is a target view's feature; "label": a one-hot semantic label of
+  /// `labels` classes (NeoNav-Semantic, paper "Navigation driven by semantic labels"),
+  /// embedded by an FC to a feature in its place.
+  std::string goal = "view";
+  int labels = 5;
   double alpha = 0.01;               ///< weight of the reconstruction loss
   double beta = 1e-4;                ///< weight of the KL term
   double gamma = 1.0;                ///< weight of the action cross-entropy
@@ -38,7 +43,8 @@ struct ModelConfig {
   Json ToJson() const;
   static ModelConfig FromJson(const JsonField& f);
   /// The agent's name in tables: "NeoNav" or its ablation (NeoNav-FrontView, -NoGen, -NoMoP),
-  /// then the input when not depth and the preset, e.g. "NeoNav-NoGen (RGB, cpu)".
+  /// -Semantic for label goals, then the input when not depth and the preset, e.g.
+  /// "NeoNav-NoGen (RGB, cpu)".
   std::string AgentName() const;
   /// "" when equal, else "FIELD: A here, B there" for the first field that differs.
   std::string FirstDifference(const ModelConfig& other) const;

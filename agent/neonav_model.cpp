@@ -87,6 +87,7 @@ torch::Tensor EncoderImpl::forward(torch::Tensor images) { return torch::relu(ou
 NeoNavHeadsImpl::NeoNavHeadsImpl(const ModelConfig& config) : config_(config) {
   config_.Validate();
   const ModelConfig& c = config_;
+  if (c.goal == "label") goal_embed_ = register_module("goal_embed", nn::Linear(c.labels, c.feature));
   q_view_ = register_module("q_view", nn::Linear(c.feature, c.view_fc));
   q_body_ = register_module("q_body", Mlp((c.views + 1) * c.view_fc, c.q_layers));
   q_mu_ = register_module("q_mu", nn::Linear(c.q_layers.back(), c.latent));
@@ -130,7 +131,9 @@ NeoNavHeadsImpl::Output NeoNavHeadsImpl::forward(torch::Tensor views, torch::Ten
                                                  bool sample) {
   const int64_t b = views.size(0);
   Output out;
-  torch::Tensor all = torch::cat({views, target.unsqueeze(1)}, 1);       // [B, K+1, F]
+  // A label goal takes the target view's place as a learned feature.
+  torch::Tensor goal = goal_embed_ ? torch::relu(goal_embed_->forward(target)) : target;
+  torch::Tensor all = torch::cat({views, goal.unsqueeze(1)}, 1);         // [B, K+1, F]
   torch::Tensor h = torch::relu(q_view_->forward(all)).reshape({b, -1});  // [B, (K+1) view_fc]
   h = q_body_->forward(h);
   out.mu_q = q_mu_->forward(h);

@@ -34,7 +34,8 @@ class NeoNavHeadsImpl : public torch::nn::Module {
     torch::Tensor neo_feature;        ///< f'(x_hat), [B, feature]
     torch::Tensor image;              ///< [B, C, 64, 64] when the pixel decoder is on
   };
-  /// `views` [B, K, F] (view 0 = the heading), `target` [B, F], `prev_action` [B, 7] one-hot
+  /// `views` [B, K, F] (view 0 = the heading), `target` [B, F] (label goals: [B, labels]
+  /// one-hot), `prev_action` [B, 7] one-hot
   /// (zeros at the start), `action` [B, 7] one-hot of the optimal action the prior is
   /// conditioned on (training). `sample` draws z with the reparameterisation; else z = mean.
   Output forward(torch::Tensor views, torch::Tensor target, torch::Tensor prev_action,
@@ -49,6 +50,7 @@ class NeoNavHeadsImpl : public torch::nn::Module {
  private:
   torch::Tensor Classify(torch::Tensor front, torch::Tensor neo, torch::Tensor prev_action);
   ModelConfig config_;
+  torch::nn::Linear goal_embed_{nullptr};  ///< label goals: one-hot -> feature
   torch::nn::Linear q_view_{nullptr};
   torch::nn::Sequential q_body_{nullptr};
   torch::nn::Linear q_mu_{nullptr}, q_logvar_{nullptr};

@@ -30,14 +30,22 @@ class NeoNavPolicy : public benchmark::Policy {
   }
 
   std::string name() const override { return name_; }
+  bool semantic_goals() const override { return config_.goal == "label"; }
+  bool view_goals() const override { return config_.goal == "view"; }
 
   std::vector<benchmark::ActionProbabilities> Act(const std::vector<benchmark::PolicyQuery>& queries) override {
     torch::NoGradGuard no_grad;
     const int64_t b = int64_t(queries.size()), k = config_.views;
     std::vector<benchmark::ActionProbabilities> out(b);
     if (b == 0) return out;
-    for (const auto& q : queries)
-      MJNAV_CHECK(q.goal_label < 0, name_ << ": semantic goals need a model trained on label goals; this one takes target views");
+    const bool labels = config_.goal == "label";
+    for (const auto& q : queries) {
+      MJNAV_CHECK(labels || q.goal_label < 0,
+                  name_ << ": semantic goals need a model trained on label goals; this one takes target views");
+      MJNAV_CHECK(!labels || (q.goal_label >= 0 && q.goal_label < config_.labels),
+                  name_ << ": takes a category label as the goal (the semantic suite), not a target view");
+    }
+    std::vector<float> goal_labels(size_t(labels ? b * config_.labels : 0), 0.f);
     std::vector<torch::Tensor> views, targets;
     std::vector<float> prev(b * 7, 0.f);
     for (int64_t i = 0; i < b; ++i) {
@@ -46,10 +54,15 @@ class NeoNavPolicy : public benchmark::Policy {
       const torch::Tensor& f = features_[q.scene];
       std::vector<int64_t> idx(views_[q.scene][q.state].begin(), views_[q.scene][q.state].end());
       views.push_back(f.index_select(0, torch::tensor(idx, torch::kLong).to(device_)));
-      targets.push_back(f[q.target]);
+      if (labels)
+        goal_labels[size_t(i * config_.labels + q.goal_label)] = 1;
+      else
+        targets.push_back(f[q.target]);
       if (q.prev_action >= 0) prev[i * 7 + q.prev_action] = 1;
     }
-    torch::Tensor p = heads_->Act(torch::stack(views).reshape({b, k, -1}), torch::stack(targets),
+    torch::Tensor goal = labels ? torch::from_blob(goal_labels.data(), {b, config_.labels}).clone().to(device_)
+                                : torch::stack(targets);
+    torch::Tensor p = heads_->Act(torch::stack(views).reshape({b, k, -1}), goal,
                                   torch::from_blob(prev.data(), {b, 7}).clone().to(device_))
                           .to(torch::kCPU).contiguous();
     const float* data = p.data_ptr<float>();

@@ -40,6 +40,7 @@ struct TrainOptions {
   double validation_fraction = 0.1;
   bool joint = false;              ///< stage 2 end to end (encoder not frozen)
   std::string stop_label = "goal-region";  ///< goal-region or target (the paper's), SampleOptions
+  int semantic_steps = 5;          ///< label goals: stop within this many actions of a view (the suite's)
   uint64_t seed = 0;
   /// Torch's intra-op threads. Part of the run's config: the summation order of the parallel
   /// kernels depends on it, so the same seed gives the same weights only with the same count.

@@ -13,6 +13,7 @@
 #include "agent/training_log.h"
 #include "agent/training_samples.h"
 #include "benchmark/split.h"
+#include "benchmark/task_sampler.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/progress.h"
@@ -25,12 +26,14 @@ namespace mjnav::agent {
 namespace fs = std::filesystem;
 
 Json TrainOptions::ToJson() const {
-  return {{"data_dir", data_dir}, {"split_file", split_file}, {"modality", modality},
+  Json j = {{"data_dir", data_dir}, {"split_file", split_file}, {"modality", modality},
           {"optimizer", optimizer}, {"stage1_lr", stage1_lr}, {"stage2_lr", stage2_lr},
           {"momentum", momentum}, {"batch", batch}, {"stage1_accuracy", stage1_accuracy},
           {"stage1_epochs", stage1_epochs}, {"stage2_epochs", stage2_epochs},
           {"validation_fraction", validation_fraction}, {"joint", joint}, {"stop_label", stop_label}, {"seed", seed},
           {"threads", threads}};
+  if (model.goal == "label") j["semantic_steps"] = semantic_steps;  // runs from before label goals resume
+  return j;
 }
 
 void TrainOptions::Validate() const {
@@ -50,6 +53,9 @@ void TrainOptions::Validate() const {
   MJNAV_CHECK(threads >= 1 && threads <= 256, "--threads: " << threads << " is not in [1, 256]");
   MJNAV_CHECK(stop_label == "goal-region" || stop_label == "target",
               "--stop-label: '" << stop_label << "' (expected goal-region or target)");
+  MJNAV_CHECK(semantic_steps >= 0 && semantic_steps <= 1000, "--semantic-steps: " << semantic_steps << " is out of range");
+  MJNAV_CHECK(model.goal != "label" || model.labels == int(benchmark::SemanticCategories().size()),
+              "model labels: " << model.labels << ", the semantic suite has " << benchmark::SemanticCategories().size());
   MJNAV_CHECK(validation_fraction >= 0 && validation_fraction < 1,
               "validation fraction must be in [0, 1)");
   MJNAV_CHECK(ChannelsOf(modality) == model.in_channels,
@@ -112,6 +118,7 @@ class Trainer {
     torch::Tensor prev;     // [B, 7] one-hot
     torch::Tensor action;   // [B, 7] one-hot of the chosen optimal action
     torch::Tensor optimal;  // [B, 7] multi-hot
+    torch::Tensor label;    // [B, labels] one-hot of a label goal
   };
   BatchIndex MakeBatch(const std::vector<int>& samples, size_t begin, size_t end, Rng& rng) const;
 
@@ -152,13 +159,23 @@ void Trainer::LoadData() {
     Rng rng = ChildRng(opt_.seed, 1000003 + k);
     SampleOptions sampling;
     sampling.stop_in_goal_region = opt_.stop_label == "goal-region";
-    for (const TrainingSample& x : MakeTrainingSamples(d, int(k), targets, sampling, rng)) {
+    const bool labels = opt_.model.goal == "label";
+    const std::vector<TrainingSample> made =
+        labels ? MakeLabelSamples(d, int(k), benchmark::SemanticCategories(), sampling, opt_.semantic_steps, rng)
+               : MakeTrainingSamples(d, int(k), targets, sampling, rng);
+    for (const TrainingSample& x : made) {
       std::vector<int> views = NodeViews(d, x.state, opt_.model.views);  // FrontView: view 0
       for (int& v : views) v += int(total);
       samples_.push_back(x);
       sample_views_.push_back(views);
     }
     total += d.num_states();
+  }
+  if (opt_.model.goal == "label") {
+    std::string names;
+    for (const auto& c : benchmark::SemanticCategories()) names += (names.empty() ? "" : ", ") + c;
+    MJNAV_CHECK(!samples_.empty(), opt_.split_file << ": no training scene has a view of " << names
+                                                   << " (the label goals NeoNav-Semantic trains on)");
   }
   images_ = torch::cat(images, 0);
   MJNAV_CHECK(images_.size(2) == opt_.model.image_size && images_.size(3) == opt_.model.image_size,
@@ -182,6 +199,8 @@ Trainer::BatchIndex Trainer::MakeBatch(const std::vector<int>& samples, size_t b
   const int64_t b = int64_t(end - begin), k = opt_.model.views;
   std::vector<int64_t> state(b), views(b * k), target(b), next(b);
   std::vector<float> prev(b * 7, 0.f), action(b * 7, 0.f), optimal(b * 7, 0.f);
+  const int64_t labels = opt_.model.labels;
+  std::vector<float> label(size_t(b * labels), 0.f);
   int choices[kNumActions];
   for (int64_t i = 0; i < b; ++i) {
     const int id = samples[begin + i];
@@ -189,7 +208,8 @@ Trainer::BatchIndex Trainer::MakeBatch(const std::vector<int>& samples, size_t b
     const int64_t base = offset_[s.scene];
     state[i] = base + s.state;
     for (int64_t v = 0; v < k; ++v) views[i * k + v] = sample_views_[id][v];
-    target[i] = base + s.target;
+    target[i] = base + (s.target >= 0 ? s.target : s.state);  // a label goal's is not used
+    if (s.label >= 0) label[size_t(i * labels + s.label)] = 1;
     int n = 0;
     for (int a = 0; a < kNumActions; ++a)
       if (s.IsOptimal(a)) {
@@ -211,6 +231,7 @@ Trainer::BatchIndex Trainer::MakeBatch(const std::vector<int>& samples, size_t b
   x.prev = rows(prev);
   x.action = rows(action);
   x.optimal = rows(optimal);
+  x.label = torch::from_blob(label.data(), {b, labels}, torch::kFloat).clone();
   return x;
 }
 
@@ -296,7 +317,8 @@ double Trainer::Stage2Epoch(torch::optim::Optimizer& optimizer, const Progress& 
     torch::Tensor f = opt_.joint ? encoder_->forward(images_.index_select(0, all).to(device_))
                                  : features_.index_select(0, all.to(device_));
     torch::Tensor views = f.narrow(0, 0, b * k).reshape({b, k, -1});
-    torch::Tensor target = f.narrow(0, b * k, b), next = f.narrow(0, b * k + b, b);
+    torch::Tensor target = opt_.model.goal == "label" ? x.label.to(device_) : f.narrow(0, b * k, b);
+    torch::Tensor next = f.narrow(0, b * k + b, b);
     auto out = heads_->forward(views, target, x.prev.to(device_), x.action.to(device_), true);
     torch::Tensor next_image;
     if (opt_.model.pixel_decoder) next_image = images_.index_select(0, x.next).to(device_);
@@ -421,8 +443,8 @@ TrainReport Trainer::Run() {
   out.Keep();
   TrainReport report;
   report.samples = int64_t(samples_.size());
-  std::printf("training NeoNav (%s preset, %s, K=%d) on %zu samples (%zu for stage-1 validation)\n",
-              opt_.model.preset.c_str(), opt_.modality.c_str(), opt_.model.views, samples_.size(),
+  std::printf("training %s (%s preset, %s, K=%d) on %zu samples (%zu for stage-1 validation)\n",
+              opt_.model.goal == "label" ? "NeoNav-Semantic" : "NeoNav", opt_.model.preset.c_str(), opt_.modality.c_str(), opt_.model.views, samples_.size(),
               validation_.size());
   std::fflush(stdout);
 

@@ -19,7 +19,8 @@ namespace mjnav::agent {
 struct TrainingSample {
   int scene = 0;    ///< index of the scene in the caller's list
   int state = 0;    ///< current state s
-  int target = 0;   ///< target state g
+  int target = 0;   ///< target state g; -1 for a label goal
+  int label = -1;   ///< label goal: index into the caller's categories
   uint8_t optimal = 0;  ///< bit a set when action a is optimal (multi-hot label)
   std::array<int, kNumActions> next_view{};  ///< state whose front view follows action a; -1 if a is not optimal
   int prev_action = -1;  ///< previous action on a shortest path into s, -1 at an episode start
@@ -57,5 +58,13 @@ uint8_t OptimalActions(const dataset::Dataset& data, const std::vector<int>& ste
 std::vector<TrainingSample> MakeTrainingSamples(const dataset::Dataset& data, int scene,
                                                 const std::vector<int>& targets,
                                                 const SampleOptions& options, Rng& rng);
+
+/// Label-goal samples of one scene (NeoNav-Semantic): for each of `categories` with target views
+/// in the scene (dataset::CategoryViews), every state that reaches one: the moves one action
+/// closer to the nearest, or `stop` where the semantic suite succeeds (within `semantic_steps`
+/// actions of a view with the goal-region label; at a view with the target label).
+std::vector<TrainingSample> MakeLabelSamples(const dataset::Dataset& data, int scene,
+                                             const std::vector<std::string>& categories,
+                                             const SampleOptions& options, int semantic_steps, Rng& rng);
 
 }  // namespace mjnav::agent

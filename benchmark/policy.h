@@ -34,6 +34,8 @@ class Policy {
   virtual bool stochastic() const { return false; }
   /// Whether the policy can act on semantic goals (a category label instead of a target view).
   virtual bool semantic_goals() const { return false; }
+  /// Whether it can act on target views (label-goal agents cannot).
+  virtual bool view_goals() const { return true; }
   /// One probability vector per query, in order.
   virtual std::vector<ActionProbabilities> Act(const std::vector<PolicyQuery>& queries) = 0;
 };

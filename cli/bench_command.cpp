@@ -47,7 +47,7 @@ struct AgentSpec {
 
 /// The learned agents --agent takes as KIND:RUN_DIR[,RUN_DIR...].
 const std::vector<std::string>& LearnedAgents() {
-  static const std::vector<std::string> kinds = {"neonav", "td-a3c", "td-a3c-u", "gated-lstm-a3c", "i2a"};
+  static const std::vector<std::string> kinds = {"neonav", "neonav-semantic", "td-a3c", "td-a3c-u", "gated-lstm-a3c", "i2a"};
   return kinds;
 }
 
@@ -74,7 +74,7 @@ std::vector<AgentSpec> ParseAgents(const std::vector<std::string>& agents) {
     AgentSpec s{a, kind, {}};
     std::stringstream in(a.substr(colon + 1));
     for (std::string run; std::getline(in, run, ',');) {
-      const bool trained = kind == "neonav" ? fs::exists(fs::path(run) / "checkpoint.pt")
+      const bool trained = kind.rfind("neonav", 0) == 0 ? fs::exists(fs::path(run) / "checkpoint.pt")
                                             : fs::exists(fs::path(run) / "best.pt") || fs::exists(fs::path(run) / "checkpoint.pt");
       MJNAV_CHECK(trained, "--agent " << a << ": " << run << ": no checkpoint.pt");
       s.runs.push_back(run);
@@ -88,7 +88,13 @@ std::unique_ptr<benchmark::Policy> MakePolicy(const AgentSpec& spec, const std::
                                               const benchmark::SplitScenes& scenes) {
   if (spec.kind == "random") return benchmark::MakeRandomPolicy();
   if (spec.kind == "oracle") return benchmark::MakeOraclePolicy(scenes.pointers());
-  if (spec.kind == "neonav") return agent::LoadNeoNavPolicy(run, scenes.files);
+  if (spec.kind == "neonav" || spec.kind == "neonav-semantic") {
+    auto policy = agent::LoadNeoNavPolicy(run, scenes.files);
+    MJNAV_CHECK(policy->semantic_goals() == (spec.kind == "neonav-semantic"),
+                "--agent " << spec.label << ": " << run << " is " << policy->name() << " (give it as "
+                           << (policy->semantic_goals() ? "neonav-semantic" : "neonav") << ":RUN)");
+    return policy;
+  }
   return agent::LoadBaselinePolicy(run, scenes.files, spec.kind);
 }
 
@@ -156,6 +162,9 @@ void RunBench(BenchFlags f) {
       MJNAV_CHECK(!semantic || policy.semantic_goals(),
                   "--agent " << spec.label << ": " << policy.name()
                              << " takes target views as goals, not the semantic suite's category labels");
+      MJNAV_CHECK(semantic || policy.view_goals(),
+                  "--agent " << spec.label << ": " << policy.name() << " takes category labels as goals (--suite "
+                             << "semantic), not the " << f.suite << " suite's target views");
     }
   }
   OutputDir out(f.out, "--out");
@@ -239,8 +248,8 @@ void SetupBenchCommand(CLI::App& app) {
   cmd->add_option("--data", f->data, "folder of dataset files")->required();
   cmd->add_option("--split", f->split, "split.json")->required();
   cmd->add_option("--agent", f->agents,
-                  "random, oracle, or KIND:RUN_DIR[,RUN_DIR...] with KIND neonav, td-a3c, td-a3c-u, gated-lstm-a3c or "
-                  "i2a (several runs = seeds); repeatable")
+                  "random, oracle, or KIND:RUN_DIR[,RUN_DIR...] with KIND neonav, neonav-semantic, td-a3c, td-a3c-u, "
+                  "gated-lstm-a3c or i2a (several runs = seeds); repeatable")
       ->required();
   cmd->add_option("--suite", f->suite,
                   "cross-scene (target views in the test scenes by category), cross-target (novel target views "

@@ -6,6 +6,7 @@
 
 #include "agent/actor_critic_train.h"
 #include "agent/train.h"
+#include "benchmark/task_sampler.h"
 #include "cli/commands.h"
 #include "cli/validators.h"
 #include "core/error.h"
@@ -26,7 +27,7 @@ struct TrainFlags {
   std::string encoder;
   int64_t model_updates = -1, bc_updates = -1, updates = -1, chunk = -1;
   int envs = 0, unroll = 0;
-  double lr = 0;
+  double lr = 0, ac_lr = 0;
 };
 
 /// Whether the user gave `flag` (the schedule fills in the others).
@@ -55,6 +56,7 @@ void RunActorCritic(const TrainFlags& f, const CLI::App* cmd) {
   if (Given(cmd, "--envs")) o.schedule.envs = f.envs;
   if (Given(cmd, "--unroll")) o.schedule.unroll = f.unroll;
   if (Given(cmd, "--lr")) o.schedule.lr = f.lr;
+  if (Given(cmd, "--ac-lr")) o.schedule.ac_lr = f.ac_lr;
   o.seed = t.seed;
   o.threads = t.threads;
   o.device = t.device;
@@ -66,9 +68,10 @@ void RunActorCritic(const TrainFlags& f, const CLI::App* cmd) {
 }
 
 void RunTrain(TrainFlags f, const CLI::App* cmd) {
-  if (f.agent != "neonav") return RunActorCritic(f, cmd);
-  for (const char* flag : {"--encoder", "--model-updates", "--bc-updates", "--updates", "--chunk", "--envs", "--unroll", "--lr"})
-    MJNAV_CHECK(!Given(cmd, flag), flag << ": a flag of the actor-critic baselines, not of --agent neonav");
+  if (f.agent != "neonav" && f.agent != "neonav-semantic") return RunActorCritic(f, cmd);
+  for (const char* flag : {"--encoder", "--model-updates", "--bc-updates", "--updates", "--chunk", "--envs", "--unroll", "--lr",
+                           "--ac-lr"})
+    MJNAV_CHECK(!Given(cmd, flag), flag << ": a flag of the actor-critic baselines, not of --agent " << f.agent);
   agent::TrainOptions& o = f.options;
   if (f.schedule == "cpu") {
     // The demo's: Adam at 1e-3, a short stage 1 and ten stage-2 epochs (flags given win).
@@ -79,6 +82,10 @@ void RunTrain(TrainFlags f, const CLI::App* cmd) {
     if (!Given(cmd, "--epochs2")) o.stage2_epochs = 10;
   }
   o.model = agent::ModelConfig::Preset(f.preset);
+  if (f.agent == "neonav-semantic") {
+    o.model.goal = "label";
+    o.model.labels = int(benchmark::SemanticCategories().size());
+  }
   o.model.views = f.views;
   o.model.in_channels = agent::ChannelsOf(o.modality);
   o.model.generate = !f.no_gen;
@@ -106,8 +113,10 @@ void SetupTrainCommand(CLI::App& app) {
       "encoder (--encoder). Checkpoints as it goes; --resume continues");
   cmd->add_option("--data", o.data_dir, "folder of dataset files (mjnav render)")->required();
   cmd->add_option("--split", o.split_file, "split.json (mjnav split make)")->required();
-  cmd->add_option("--agent", f->agent, "neonav, td-a3c, td-a3c-u (no supervision), gated-lstm-a3c or i2a")
-      ->check(CLI::IsMember({"neonav", "td-a3c", "td-a3c-u", "gated-lstm-a3c", "i2a"}))
+  cmd->add_option("--agent", f->agent,
+                  "neonav, neonav-semantic (NeoNav with a category label as the goal), td-a3c, td-a3c-u (no "
+                  "supervision), gated-lstm-a3c or i2a")
+      ->check(CLI::IsMember({"neonav", "neonav-semantic", "td-a3c", "td-a3c-u", "gated-lstm-a3c", "i2a"}))
       ->capture_default_str();
   cmd->add_option("--schedule", f->schedule,
                   "paper (the published recipe: long) or cpu (short, for the demo split in minutes); flags given "
@@ -128,7 +137,10 @@ void SetupTrainCommand(CLI::App& app) {
   cmd->add_option("--envs", f->envs, "baselines: episodes per update (paper 6)")->check(CLI::Range(1, 4096));
   cmd->add_option("--unroll", f->unroll, "baselines: steps per episode per update, the BPTT length (paper 10)")
       ->check(CLI::Range(1, 1000));
-  cmd->add_option("--lr", f->lr, "baselines: Adam learning rate (paper 1e-4)")->check(FinitePositive());
+  cmd->add_option("--lr", f->lr, "baselines: Adam's rate for the environment model and behaviour cloning (paper 1e-4)")
+      ->check(FinitePositive());
+  cmd->add_option("--ac-lr", f->ac_lr, "baselines: Adam's rate for the actor-critic updates (paper 1e-4)")
+      ->check(FinitePositive());
   cmd->add_option("--preset", f->preset, "cpu (compact encoder, narrow layers) or paper (ResNet-50, paper widths)")
       ->check(CLI::IsMember({"cpu", "paper"}))
       ->capture_default_str();

@@ -52,6 +52,7 @@ target_link_libraries(dataset_tests PRIVATE mjnav::dataset mjnav::core ${HDF5_CX
 
 mjnav_add_test_executable(agent_tests
   test_main.cpp
+  agent/actor_critic_test.cpp
   agent/neonav_model_test.cpp
   agent/trainer_test.cpp
 )

@@ -12,48 +12,18 @@
 #include "agent/neonav_policy.h"
 #include "agent/training_samples.h"
 #include "agent/train.h"
+#include "benchmark/episodes.h"
 #include "benchmark/scene_graph.h"
 #include "benchmark/split.h"
+#include "benchmark/task_sampler.h"
 #include "dataset/native_format.h"
 #include "support/lattice_dataset.h"
+#include "support/view_dataset.h"
 
 namespace mjnav::agent {
 namespace {
 
 namespace fs = std::filesystem;
-
-/// A 4 x 3 lattice with 4 headings; each view's depth image spells out its node and heading
-/// in bands, so a small encoder can tell states apart.
-fs::path SyntheticData(const std::string& name) {
-  fs::path dir = fs::temp_directory_path() / ("mjnav_agent_test_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir / "data");
-  std::vector<uint8_t> free(4 * 3, 1);
-  GridParams grid;
-  NavGraph graph = BuildLatticeGraph(grid, {0, 0}, 4, 3, free,
-                                     [](const Eigen::Vector2d&, const Eigen::Vector2d&) { return true; });
-  dataset::Dataset d;
-  d.scene = "grid";
-  d.scene_hash = "synthetic";
-  d.width = d.height = 64;
-  d.modalities = {false, true, false};
-  dataset::FillStatesFromGraph(graph, d);
-  d.has_view.assign(d.num_states(), 1);
-  d.views = dataset::Views(d.num_states(), 64, 64, d.modalities);
-  for (int s = 0; s < d.num_states(); ++s) {
-    const auto& node = graph.nodes()[graph.NodeOf(s)];
-    const float values[3] = {1.0f + 2.0f * node.i, 1.0f + 3.0f * node.j, 1.0f + 2.0f * graph.HeadingOf(s)};
-    for (int y = 0; y < 64; ++y)
-      for (int x = 0; x < 64; ++x) d.views.depth[size_t(s) * 4096 + y * 64 + x] = values[std::min(2, y / 22)];
-  }
-  dataset::WriteDatasetFile(dir / "data" / "grid.h5", d);
-  benchmark::Split split;
-  split.train = {"grid"};
-  split.scene_hash = {{"grid", "synthetic"}};
-  split.targets["grid"] = {{5, 0, "Table", d.name[5]}, {30, 0, "Sink", d.name[30]}};
-  benchmark::WriteSplit(dir / "split.json", split);
-  return dir;
-}
 
 TrainOptions Options(const fs::path& dir, const std::string& run) {
   TrainOptions o;
@@ -118,7 +88,7 @@ TEST_CASE("stop is the label at the target view or in its whole goal region") {
 }
 
 TEST_CASE("NeoNav overfits a small scene to at least 95% action accuracy", "[torch]") {
-  fs::path dir = SyntheticData("overfit");
+  fs::path dir = testing::SyntheticViewData("overfit");
   TrainReport r = Train(Options(dir, "run"));
   CHECK(r.samples == 96);
   CHECK(r.stage1_epochs >= 1);
@@ -161,8 +131,47 @@ TEST_CASE("NeoNav overfits a small scene to at least 95% action accuracy", "[tor
                     Catch::Contains("nothing: no checkpoint.pt"));
 }
 
+TEST_CASE("NeoNav-Semantic learns label goals; label and view goals are not mixed", "[torch]") {
+  fs::path dir = testing::SyntheticViewData("semantic");
+  TrainOptions o = Options(dir, "run");
+  o.model.goal = "label";
+  o.model.labels = int(benchmark::SemanticCategories().size());
+  o.semantic_steps = 1;  // the house is 4 x 3: stop within one action of a view
+  o.stage2_epochs = 100;
+  TrainReport r = Train(o);
+  // Couch (label 0) from every state, Table (label 1) too: 2 x 48 samples.
+  CHECK(r.samples == 96);
+  CHECK(r.train_accuracy >= 0.9);
+  auto policy = LoadNeoNavPolicy(dir / "run", {dir / "data" / "grid.h5"});
+  CHECK(policy->name() == "NeoNav-Semantic (cpu)");
+  CHECK(policy->semantic_goals());
+  CHECK_FALSE(policy->view_goals());
+  dataset::Dataset d = dataset::ReadDataset(dir / "data" / "grid.h5", false);
+  std::vector<benchmark::Task> tasks;
+  for (int label : {0, 1}) {
+    const int view = label == 0 ? 5 : 30;
+    std::vector<int> steps = benchmark::ActionsTo(d, view);
+    for (int s = 0; s < d.num_states(); ++s)
+      if (steps[s] > 1) tasks.push_back({0, s, view, "", label});  // outside the semantic goal region
+  }
+  REQUIRE(tasks.size() > 10);
+  benchmark::EpisodeSettings settings;
+  settings.semantic_steps = 1;
+  auto episodes = benchmark::RunEpisodes({&d}, tasks, *policy, settings);
+  int success = 0;
+  for (const auto& e : episodes) success += e.success;
+  CHECK(success >= 0.8 * double(episodes.size()));
+  CHECK_THROWS_WITH(policy->Act({{0, 1, 5, -1, -1}}), Catch::Contains("takes a category label as the goal"));
+  // A split whose training scenes show none of the semantic categories has no label goals.
+  fs::path bare = testing::SyntheticViewData("semantic_bare", false);
+  TrainOptions none = Options(bare, "run");
+  none.model.goal = "label";
+  CHECK_THROWS_WITH(Train(none), Catch::Contains("split.json: no training scene has a view of Couch, Table"));
+  CHECK_FALSE(fs::exists(bare / "run"));
+}
+
 TEST_CASE("a resumed run ends with the same weights as one run straight through", "[torch]") {
-  fs::path dir = SyntheticData("resume");
+  fs::path dir = testing::SyntheticViewData("resume");
   TrainOptions full = Options(dir, "full");
   full.stage2_epochs = 3;
   Train(full);
@@ -186,7 +195,7 @@ TEST_CASE("a resumed run ends with the same weights as one run straight through"
 }
 
 TEST_CASE("resuming with another config names the differing field", "[torch]") {
-  fs::path dir = SyntheticData("config");
+  fs::path dir = testing::SyntheticViewData("config");
   TrainOptions o = Options(dir, "run");
   o.stage1_epochs = 1;
   o.stage2_epochs = 1;
@@ -200,7 +209,7 @@ TEST_CASE("resuming with another config names the differing field", "[torch]") {
 }
 
 TEST_CASE("a loss that is not finite stops training and keeps the last good checkpoint", "[torch]") {
-  fs::path dir = SyntheticData("nan");
+  fs::path dir = testing::SyntheticViewData("nan");
   TrainOptions o = Options(dir, "run");
   o.stage1_epochs = 1;
   o.stage2_epochs = 3;
@@ -214,7 +223,7 @@ TEST_CASE("a loss that is not finite stops training and keeps the last good chec
 }
 
 TEST_CASE("the full generator imagines a next image", "[torch]") {
-  fs::path dir = SyntheticData("imagine");
+  fs::path dir = testing::SyntheticViewData("imagine");
   TrainOptions o = Options(dir, "run");
   o.model.pixel_decoder = true;
   o.stage1_epochs = 2;
@@ -233,7 +242,7 @@ TEST_CASE("the full generator imagines a next image", "[torch]") {
 }
 
 TEST_CASE("a file that is not a checkpoint fails naming it", "[torch]") {
-  fs::path dir = SyntheticData("badfile");
+  fs::path dir = testing::SyntheticViewData("badfile");
   fs::create_directories(dir / "run");
   std::ofstream(dir / "run" / "checkpoint.pt") << "not a torch archive";
   CHECK_THROWS_WITH(ReadCheckpointMeta(dir / "run" / "checkpoint.pt"), Catch::Contains("checkpoint.pt: cannot read the checkpoint"));

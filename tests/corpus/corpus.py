@@ -64,7 +64,9 @@ def case(name, args, expect=(), setup=None, control=False):
 # ---------------------------------------------------------------- fixtures
 
 FIX = None  # the fixtures folder, set in main()
-FIXTURES_DONE = "done.v3"  # a new name when the fixtures change, so old folders are rebuilt
+FIXTURES_DONE = "done.v4"
+# A baseline run of a few updates (the fixture ac_run and its --resume cases).
+AC_SHORT = ["--bc-updates", "2", "--updates", "2", "--chunk", "1", "--envs", "2"]  # a new name when the fixtures change, so old folders are rebuilt
 
 
 def run_mjnav(mjnav, args, cwd):
@@ -88,6 +90,8 @@ def build_fixtures(mjnav, fix):
                       "--tasks-per-group", "3", "--out", "bench"], fix)
     run_mjnav(mjnav, ["train", "--data", "data", "--split", "split.json", "--preset", "cpu",
                       "--epochs1", "1", "--epochs2", "1", "--optimizer", "adam", "--out", "run"], fix)
+    run_mjnav(mjnav, ["train", "--agent", "td-a3c", "--data", "data", "--split", "split.json", "--encoder", "run",
+                      "--schedule", "cpu"] + AC_SHORT + ["--out", "ac_run"], fix)
     run_mjnav(mjnav, ["export", "data/house_0000.h5", "--format", "avd", "--out", "avd"], fix)
     write(os.path.join(fix, "room.obj"), room_obj(4, 3))
     # A one-room scan, small enough (tens of kB of annotations) for the AVD fuzz target.
@@ -286,11 +290,11 @@ def mat_field(field, value):
     return fn
 
 
-def checkpoint_meta(fn):
-    """Setup: the fixture run with its checkpoint's meta JSON rewritten by fn(meta) -> text."""
+def checkpoint_meta(fn, run_name="run", file="checkpoint.pt"):
+    """Setup: a fixture run with its checkpoint's meta JSON rewritten by fn(meta) -> text."""
     def setup(w):
-        run = copy("run", w)
-        path = os.path.join(run, "checkpoint.pt")
+        run = copy(run_name, w)
+        path = os.path.join(run, file)
         with zipfile.ZipFile(path) as z:
             items = [(i, z.read(i.filename)) for i in z.infolist()]
         out = []
@@ -307,8 +311,7 @@ def checkpoint_meta(fn):
 def replace_pickled_meta(pkl, fn):
     """Replaces the BINUNICODE string holding the meta JSON in a torch archive's data.pkl.
     Pickle memo references are by index, not offset, so one op can change length."""
-    marker = b"mjnav-neonav-checkpoint"
-    at = pkl.find(marker)
+    at = max(pkl.find(b"mjnav-neonav-checkpoint"), pkl.find(b"mjnav-agent-checkpoint"))
     assert at >= 0, "no meta in the checkpoint"
     op = pkl.rfind(b"X", 0, at)  # BINUNICODE: 'X' + uint32 length + utf-8
     while True:
@@ -895,6 +898,71 @@ def checkpoint_cases():
          setup=inputs(checkpoint_meta(meta_set("format", "other"))))
     case("ckpt_bench_no_checkpoint", bench, ["run", "checkpoint.pt"],
          setup=inputs(lambda w: os.makedirs(os.path.join(w, "run"))))
+    baseline_checkpoint_cases(inputs)
+
+
+def baseline_checkpoint_cases(inputs):
+    """The actor-critic baselines: their flags, their checkpoints, runs of the wrong agent."""
+    base = ["--data", "{W}/data", "--split", "{W}/split.json"]
+    ac = ["train", "--agent", "td-a3c"] + base + ["--encoder", "{W}/run", "--schedule", "cpu", "--out", "{W}/out"]
+    bench = ["bench"] + base + ["--tasks-per-group", "3", "--out", "{W}/out"]
+    with_run = inputs(lambda w: copy("run", w))
+    with_both = inputs(lambda w: (copy("run", w), copy("ac_run", w)))
+    case("flag_train_agent_bogus", ac[:2] + ["bogus"] + ac[3:], ["--agent"], setup=with_run)
+    for flag, value in [("--updates", "0"), ("--updates", "-1"), ("--bc-updates", "-1"), ("--model-updates", "x"),
+                        ("--envs", "0"), ("--unroll", "0"), ("--chunk", "0"), ("--lr", "nan"), ("--lr", "0"),
+                        ("--schedule", "fast")]:
+        case("flag_train_ac%s_%s" % (flag.replace("-", "_"), value), ac + [flag, value], [flag], setup=with_run)
+    case("train_ac_no_encoder", ["train", "--agent", "td-a3c"] + base + ["--out", "{W}/out"], ["--encoder"],
+         setup=with_run)
+    no_encoder = ["train", "--agent", "td-a3c"] + base + ["--schedule", "cpu", "--out", "{W}/out"]
+    case("train_ac_encoder_missing", no_encoder + ["--encoder", "{W}/nonexistent"],
+         ["nonexistent", "checkpoint.pt"], setup=with_run)
+    case("train_ac_encoder_is_baseline", no_encoder + ["--encoder", "{W}/ac_run"],
+         ["ac_run", "a checkpoint of td-a3c, not of NeoNav"], setup=with_both)
+    case("train_ac_neonav_flag", ac + ["--lr1", "0.01"], ["--lr1", "not of td-a3c"], setup=with_run)
+    case("train_neonav_ac_flag", ["train"] + base + ["--updates", "5", "--out", "{W}/out"],
+         ["--updates", "not of --agent neonav"], setup=with_run)
+    case("train_ac_unsupervised_bc", ac[:2] + ["td-a3c-u"] + ac[3:] + ["--bc-updates", "5"],
+         ["--bc-updates", "without supervision"], setup=with_run)
+    case("train_ac_modality_mismatch", ac + ["--modality", "rgb"], ["--modality rgb", "takes depth"], setup=with_run)
+    case("bench_ac_wrong_kind", bench + ["--agent", "i2a:{W}/ac_run"], ["a run of td-a3c, not of i2a"], setup=with_both)
+    case("bench_ac_neonav_run", bench + ["--agent", "td-a3c:{W}/run"], ["a run of neonav, not of td-a3c"],
+         setup=with_both)
+    case("bench_neonav_given_ac_run", bench + ["--agent", "neonav:{W}/ac_run"], ["ac_run", "a checkpoint of td-a3c, not of NeoNav"],
+         setup=with_both)
+    case("bench_ac_semantic_suite", bench + ["--suite", "semantic", "--agent", "td-a3c:{W}/ac_run"],
+         ["TD-A3C (cpu) takes target views"], setup=with_both)
+    case("bench_ac_kind_unknown", bench + ["--agent", "a3c:{W}/ac_run"], ["--agent a3c:", "expected random"],
+         setup=with_both)
+    # The fixture run was trained from its folder with relative paths: --resume needs the same.
+    resume = ["train", "--agent", "td-a3c", "--data", "data", "--split", "split.json", "--encoder", "run",
+              "--schedule", "cpu"] + AC_SHORT + ["--out", "ac_run", "--resume"]
+    ac_bench = bench + ["--agent", "td-a3c:{W}/ac_run"]
+    def ac_file(name, data):
+        return inputs(lambda w: (copy("ac_run", w), write(os.path.join(w, "ac_run", name), data)))
+    def truncated(w):
+        copy("ac_run", w)
+        path = os.path.join(w, "ac_run", "best.pt")
+        with open(path, "r+b") as f:
+            f.truncate(os.path.getsize(path) // 2)
+    case("ckpt_ac_bench_not_torch", ac_bench, ["best.pt", "cannot read"], setup=ac_file("best.pt", "not torch"))
+    case("ckpt_ac_bench_truncated", ac_bench, ["best.pt"], setup=inputs(truncated))
+    case("ckpt_ac_bench_history_99", ac_bench, ["best.pt", "history"],
+         setup=inputs(checkpoint_meta(meta_set("model.history", 99), "ac_run", "best.pt")))
+    case("ckpt_ac_bench_agent_missing", ac_bench, ["best.pt", "meta.model.agent"],
+         setup=inputs(checkpoint_meta(meta_set("model.agent", "-"), "ac_run", "best.pt")))
+    case("ckpt_ac_bench_feature_mismatch", ac_bench, ["best.pt", "feature"],
+         setup=inputs(checkpoint_meta(meta_set("model.feature", 64), "ac_run", "best.pt")))
+    case("ckpt_ac_bench_encoder_missing", ac_bench, ["best.pt", "encoder"],
+         setup=inputs(checkpoint_meta(meta_set("encoder", "-"), "ac_run", "best.pt")))
+    case("ckpt_ac_resume_phase_9", resume, ["checkpoint.pt", "phase"],
+         setup=inputs(lambda w: (copy("run", w), checkpoint_meta(meta_set("phase", 9), "ac_run")(w))))
+    other_envs = [x if x != "2" or resume[i - 1] != "--envs" else "3" for i, x in enumerate(resume)]
+    case("ckpt_ac_resume_other_envs", other_envs, ["checkpoint.pt", "option schedule"],
+         setup=inputs(lambda w: (copy("run", w), copy("ac_run", w))))
+    case("ckpt_ac_resume_other_agent", ["train", "--agent", "gated-lstm-a3c"] + resume[3:],
+         ["checkpoint.pt", "model config field agent"], setup=inputs(lambda w: (copy("run", w), copy("ac_run", w))))
 
 
 def misc_cases():
