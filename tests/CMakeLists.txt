@@ -3,7 +3,8 @@ function(mjnav_add_test_executable name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE Catch2::Catch2)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})  # support/ helpers
-  catch_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+  # --warn NoTests: a name ctest cannot pass whole (CMake splits it at ';') runs nothing and fails.
+  catch_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} EXTRA_ARGS --warn NoTests
                        PROPERTIES ENVIRONMENT "MJNAV_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 endfunction()
 

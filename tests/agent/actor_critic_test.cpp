@@ -178,6 +178,7 @@ ActorCriticOptions Baseline(const fs::path& dir, const std::string& agent, const
   o.schedule = ActorCriticSchedule::For(agent, "cpu");
   o.schedule.model_updates = agent == "i2a" ? 150 : 0;
   o.schedule.chunk = 50;
+  o.schedule.envs = 8;  // half the cpu schedule's: the tests' house is small
   o.seed = 1;
   return o;
 }
@@ -197,24 +198,27 @@ benchmark::Scores ScoreOnTrainingHouse(const fs::path& dir, const std::string& r
   return benchmark::Score(benchmark::RunEpisodes({&d}, tasks, *policy, settings));
 }
 
-TEST_CASE("each actor-critic agent overfits a small house by behaviour cloning; RL keeps it", "[torch][slow]") {
+TEST_CASE("each actor-critic agent overfits a small house by behaviour cloning and RL keeps it", "[torch][slow]") {
   fs::path dir = testing::SyntheticViewData("ac_overfit");
   TrainEncoder(dir);
   for (const std::string agent : {"td-a3c", "gated-lstm-a3c", "i2a"}) {
     INFO(agent);
-    ActorCriticOptions o = Baseline(dir, agent, agent + "_bc");
+    ActorCriticOptions o = Baseline(dir, agent, agent);
+    o.schedule.envs = 16;  // the cpu schedule's
     o.schedule.bc_updates = 300;
-    o.schedule.updates = 1;  // one update: the run's best.pt is close to behaviour cloning alone
+    o.schedule.updates = 1;  // one actor-critic update: close to behaviour cloning alone
     TrainActorCritic(o);
-    benchmark::Scores bc = ScoreOnTrainingHouse(dir, agent + "_bc", agent);
+    // The latest weights (best.pt would be a chunk's best), after cloning and then after RL.
+    fs::remove(dir / agent / "best.pt");
+    benchmark::Scores bc = ScoreOnTrainingHouse(dir, agent, agent);
     CHECK(bc.success_rate >= 0.95);
-    // Then the actor-critic phase with the paper's supervised loss kept in.
-    o = Baseline(dir, agent, agent + "_rl");
-    o.schedule.bc_updates = 300;
-    o.schedule.updates = 100;
+    // The same run continued with the actor-critic phase, the supervised loss kept in.
+    o.schedule.updates = 101;
+    o.resume = true;
     ActorCriticReport r = TrainActorCritic(o);
     CHECK(r.best_success >= 0.9);
-    benchmark::Scores rl = ScoreOnTrainingHouse(dir, agent + "_rl", agent);
+    fs::remove(dir / agent / "best.pt");
+    benchmark::Scores rl = ScoreOnTrainingHouse(dir, agent, agent);
     CHECK(rl.success_rate >= 0.95);
     CHECK(rl.success_rate >= bc.success_rate - 0.02);
   }
@@ -224,6 +228,7 @@ TEST_CASE("actor-critic alone (TD-A3C-U) reaches the optimal return on a small h
   fs::path dir = testing::SyntheticViewData("ac_optimal");
   TrainEncoder(dir);
   ActorCriticOptions o = Baseline(dir, "td-a3c-u", "run");
+  o.schedule.envs = 16;
   o.schedule.updates = 1200;
   o.schedule.ac_lr = 1e-3;  // RL alone, at the rate cloning gets
   ActorCriticReport r = TrainActorCritic(o);
@@ -299,7 +304,7 @@ TEST_CASE("a resumed actor-critic run ends with the same weights as one run stra
   other.agent.lstm = 64;
   CHECK_THROWS_WITH(TrainActorCritic(other), Catch::Contains("model config field lstm: 64 here, 128 there"));
   other.agent.lstm = 128;
-  other.schedule.envs = 8;
+  other.schedule.envs = 4;
   CHECK_THROWS_WITH(TrainActorCritic(other), Catch::Contains("option schedule"));
 }
 

@@ -131,7 +131,7 @@ TEST_CASE("NeoNav overfits a small scene to at least 95% action accuracy", "[tor
                     Catch::Contains("nothing: no checkpoint.pt"));
 }
 
-TEST_CASE("NeoNav-Semantic learns label goals; label and view goals are not mixed", "[torch]") {
+TEST_CASE("NeoNav-Semantic learns label goals, and label and view goals are not mixed", "[torch]") {
   fs::path dir = testing::SyntheticViewData("semantic");
   TrainOptions o = Options(dir, "run");
   o.model.goal = "label";

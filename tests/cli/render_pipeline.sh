@@ -79,7 +79,7 @@ grep -q "2 scenes, but --train 2 and --test 1 ask for 3" "$work/err"
 # Benchmark inputs: an agent spec that does not parse, a run without a checkpoint, a suite
 # that cannot find its tasks (kitchens have no couch).
 if "$mjnav" bench --data "$work/full" --split "$work/split.json" --agent walker --out "$work/b" 2>"$work/err" >/dev/null; then exit 1; fi
-grep -q "\-\-agent walker: expected random, oracle or neonav:RUN_DIR" "$work/err"
+grep -q "\-\-agent walker: expected random, oracle, neonav:RUN_DIR" "$work/err"
 if "$mjnav" bench --data "$work/full" --split "$work/split.json" --agent "neonav:$work/nowhere" --out "$work/b" 2>"$work/err" >/dev/null; then exit 1; fi
 grep -q "nowhere: no checkpoint.pt" "$work/err"
 if "$mjnav" bench --data "$work/full" --split "$work/split.json" --agent random --out "$work/b" 2>"$work/err" >/dev/null; then exit 1; fi

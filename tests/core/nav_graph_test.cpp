@@ -33,7 +33,7 @@ TEST_CASE("translations follow the heading for K = 4, 6, 8", "[core]") {
   CHECK(TranslationOffset(12, 1, kMoveForward) == Off{1, 1});  // 30 deg -> 45
 }
 
-TEST_CASE("K rotations return to the start state; forward then back returns", "[core]") {
+TEST_CASE("K rotations return to the start state, forward then back returns", "[core]") {
   for (int views : {4, 6, 8, 12}) {
     NavGraph g = Lattice(6, 5, views, {{2, 2}});
     REQUIRE(g.num_nodes() == 29);
@@ -56,7 +56,7 @@ TEST_CASE("K rotations return to the start state; forward then back returns", "[
   }
 }
 
-TEST_CASE("collisions stay; stop keeps the state", "[core]") {
+TEST_CASE("collisions stay, stop keeps the state", "[core]") {
   NavGraph g = Lattice(3, 1, 4);
   int start = g.StateOf(g.FindNode(2, 0), 0);  // east end, facing east
   CHECK(g.Next(start, kMoveForward) == -1);

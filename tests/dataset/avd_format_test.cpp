@@ -168,7 +168,7 @@ TEST_CASE("target images per category become target-view candidates") {
                     Catch::Contains("targets.json: Couch: image '000110000990101.jpg' is not an image of"));
 }
 
-TEST_CASE("an AVD scan without images imports as a graph; a folder of images must be complete") {
+TEST_CASE("an AVD scan without images imports as a graph, a folder of images must be complete") {
   auto dir = FreshDir("noimages");
   Dataset d = LineDataset(16);
   Export(d, 1, dir / "Home_001_1");

@@ -42,7 +42,7 @@ TEST_CASE("an OBJ with no triangles is refused by name", "[scenes]") {
   std::filesystem::remove_all(dir);
 }
 
-TEST_CASE("models over the triangle limit are refused; within it they are simplified", "[scenes]") {
+TEST_CASE("models over the triangle limit are refused, within it they are simplified", "[scenes]") {
   auto dir = testing::FreshDir("triangle_limit");
   WriteFileAtomic(dir / "sphere.obj", SphereObj(60, 80));
   MeshLimits tight;
@@ -72,7 +72,7 @@ TEST_CASE("flat parts are made acceptable to MuJoCo", "[scenes]") {
   CHECK(quad.num_triangles() == 4);  // front plus 1 mm back faces
 }
 
-TEST_CASE("a whole scene keeps its nodes; per-vertex colours split the faces by colour", "[scenes]") {
+TEST_CASE("a whole scene keeps its nodes, per-vertex colours split the faces by colour", "[scenes]") {
   auto dir = testing::FreshDir("mesh_nodes");
   // A PLY with two red and two green triangles (no material colour at all).
   WriteFileAtomic(dir / "coloured.ply",

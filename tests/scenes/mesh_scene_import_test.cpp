@@ -179,7 +179,7 @@ TEST_CASE("furniture becomes objects: built-in names and --objects rules", "[sce
   std::filesystem::remove_all(dir);
 }
 
-TEST_CASE("units and axes: glTF and IFC are y up; implausible sizes suggest a --scale", "[scenes]") {
+TEST_CASE("units and axes: glTF and IFC are y up, implausible sizes suggest a --scale", "[scenes]") {
   CHECK(ResolveUpAxis("auto", "house.glb") == "y");
   CHECK(ResolveUpAxis("auto", "house.GLTF") == "y");
   CHECK(ResolveUpAxis("auto", "house.ifc") == "y");
