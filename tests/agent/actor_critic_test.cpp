@@ -163,6 +163,7 @@ fs::path TrainEncoder(const fs::path& dir) {
   o.stage1_accuracy = 0.9;
   o.stage1_epochs = 15;
   o.stage2_epochs = 0;
+  o.threads = 1;
   Train(o);
   return dir / "encoder";
 }
@@ -180,6 +181,7 @@ ActorCriticOptions Baseline(const fs::path& dir, const std::string& agent, const
   o.schedule.chunk = 50;
   o.schedule.envs = 8;  // half the cpu schedule's: the tests' house is small
   o.seed = 1;
+  o.threads = 1;  // ctest runs two cases at a time on two cores
   return o;
 }
 
