@@ -53,6 +53,7 @@ struct Progress {
   int64_t update = 0;  ///< updates finished in the phase
   double best_success = -1;
   double last_success = 0, last_spl = 0;
+  std::string optimizer_of;  ///< whose optimiser state the checkpoint holds (OptimizerOf)
 };
 
 /// Loss terms and counts of one update (or their sums over a log window).
@@ -66,8 +67,8 @@ struct UpdateTerms {
 
 class ActorCriticTrainer {
  public:
-  explicit ActorCriticTrainer(const ActorCriticOptions& o)
-      : opt_(o), device_(o.device == "cuda" ? torch::kCUDA : torch::kCPU), run_(o.out_dir),
+  ActorCriticTrainer(const ActorCriticOptions& o, benchmark::Split split)
+      : opt_(o), split_(std::move(split)), device_(o.device == "cuda" ? torch::kCUDA : torch::kCPU), run_(o.out_dir),
         log_(run_ / kLog, kLogHeader) {
     SetComputeThreads(o.threads);
     if (o.device == "cuda")
@@ -79,7 +80,10 @@ class ActorCriticTrainer {
  private:
   void LoadEncoder();
   void LoadData();
-  bool LoadCheckpoint(torch::optim::Optimizer* optimizer, Progress& p);
+  /// The weights and progress of checkpoint.pt (false when there is none), for --resume.
+  bool LoadCheckpoint(Progress& p);
+  /// Its optimiser state into `optimizer`, when it is the state of the phase `p` goes on with.
+  void LoadOptimizer(torch::optim::Optimizer& optimizer, const Progress& p);
   /// `optimizer` is the one of `optimizer_phase` (it may have ended: p.phase is the next).
   void SaveCheckpoint(const fs::path& file, const torch::optim::Optimizer* optimizer, const Progress& p,
                       int optimizer_phase);
@@ -93,10 +97,12 @@ class ActorCriticTrainer {
   int DrawHead(int scene, Rng& rng) const;
   UpdateTerms ModelUpdate(torch::optim::Optimizer& optimizer, Rng& rng);
   UpdateTerms PolicyUpdate(torch::optim::Optimizer& optimizer, bool cloning, Rng& rng);
-  void Step(torch::optim::Optimizer& optimizer, const std::vector<torch::Tensor>& params, torch::Tensor loss,
-            const char* what);
+  /// One optimiser step on `loss`, its parameters' gradient norm clipped (one group: the
+  /// phase's parameters); a loss that is not finite stops training.
+  void Step(torch::optim::Optimizer& optimizer, torch::Tensor loss, const char* what);
 
   ActorCriticOptions opt_;
+  benchmark::Split split_;
   torch::Device device_;
   fs::path run_;
   TrainingLog log_;
@@ -139,7 +145,7 @@ void ActorCriticTrainer::LoadEncoder() {
 }
 
 void ActorCriticTrainer::LoadData() {
-  benchmark::Split split = benchmark::ReadSplit(opt_.split_file);
+  benchmark::Split& split = split_;
   benchmark::CheckSplit(split, opt_.split_file, opt_.data_dir);
   auto files = dataset::ListDatasetFiles(opt_.data_dir);
   config_ = opt_.agent;
@@ -215,8 +221,7 @@ int ActorCriticTrainer::DrawHead(int scene, Rng& rng) const {
   return Uniform01(rng) < 0.5 ? int(config_.scenes.size()) : scene;  // the shared head, or the scene's
 }
 
-void ActorCriticTrainer::Step(torch::optim::Optimizer& optimizer, const std::vector<torch::Tensor>& params,
-                              torch::Tensor loss, const char* what) {
+void ActorCriticTrainer::Step(torch::optim::Optimizer& optimizer, torch::Tensor loss, const char* what) {
   const double value = loss.item<double>();
   MJNAV_CHECK(std::isfinite(value), PhaseName(progress_.phase)
                                         << " update " << progress_.update + 1 << ": the " << what << " loss is not finite ("
@@ -224,7 +229,7 @@ void ActorCriticTrainer::Step(torch::optim::Optimizer& optimizer, const std::vec
                                         << " keeps the last good chunk");
   optimizer.zero_grad();
   loss.backward();
-  torch::nn::utils::clip_grad_norm_(params, opt_.schedule.grad_clip);
+  torch::nn::utils::clip_grad_norm_(optimizer.param_groups().front().params(), opt_.schedule.grad_clip);
   optimizer.step();
 }
 
@@ -252,7 +257,7 @@ UpdateTerms ActorCriticTrainer::ModelUpdate(torch::optim::Optimizer& optimizer, 
       f.narrow(0, 0, n * k).reshape({n, k, -1}), f.narrow(0, n * k, n),
       torch::from_blob(action.data(), {n, 7}).clone().to(device_), f.narrow(0, n * k + n, n * k).reshape({n, k, -1}),
       torch::from_blob(reward.data(), {n}).clone().to(device_));
-  Step(optimizer, net_->environment_model_parameters(), loss, "environment-model");
+  Step(optimizer, loss, "environment-model");
   UpdateTerms t;
   t.loss = loss.item<double>();
   return t;
@@ -339,8 +344,7 @@ UpdateTerms ActorCriticTrainer::PolicyUpdate(torch::optim::Optimizer& optimizer,
     terms.policy = policy.item<double>();
     terms.value = value_loss.item<double>();
   }
-  std::vector<torch::Tensor> params = PhaseParameters(cloning ? kCloningPhase : kActorCriticPhase);
-  Step(optimizer, params, loss, cloning ? "behaviour-cloning" : "actor-critic");
+  Step(optimizer, loss, cloning ? "behaviour-cloning" : "actor-critic");
   memory_ = memory_.detach();  // BPTT is truncated at the update
   terms.loss = loss.item<double>();
   terms.entropy = H.mean().item<double>();
@@ -379,7 +383,7 @@ void ActorCriticTrainer::SaveCheckpoint(const fs::path& file, const torch::optim
   if (file.filename() == kCheckpoint) WriteJsonFile(run_ / kRunJson, meta);
 }
 
-bool ActorCriticTrainer::LoadCheckpoint(torch::optim::Optimizer* optimizer, Progress& p) {
+bool ActorCriticTrainer::LoadCheckpoint(Progress& p) {
   const fs::path file = run_ / kCheckpoint;
   if (!fs::exists(file)) return false;
   Json meta = ReadCheckpointMeta(file, kAgentCheckpointFormat);
@@ -400,31 +404,37 @@ bool ActorCriticTrainer::LoadCheckpoint(torch::optim::Optimizer* optimizer, Prog
   p.best_success = m["best_success"].Number();
   p.last_success = m["last_success"].Number();
   p.last_spl = m["last_spl"].Number();
+  p.optimizer_of = m["optimizer_of"].String();
   // The encoder the run started with (frozen, or as --joint left it), not the encoder run's now.
-  // Loaded into the modules in place: an optimiser holds their tensors.
   const ModelConfig encoder = ModelConfig::FromJson(m["encoder"]);
   if (!encoder_config_.FirstDifference(encoder).empty()) {
-    MJNAV_CHECK(!optimizer, file.string() << ": the encoder's config changed during the run");
     encoder_config_ = encoder;
     encoder_ = Encoder(encoder_config_);
     encoder_->to(device_);
   }
   LoadBaselineWeights(file, encoder_, *net_);
-  // The optimiser state, when it is the one of the phase that goes on (the policy's carries
-  // from behaviour cloning into actor-critic; the environment model's stays behind).
-  if (optimizer && m["optimizer_of"].String() == OptimizerOf(p.phase)) {
+  return true;
+}
+
+void ActorCriticTrainer::LoadOptimizer(torch::optim::Optimizer& optimizer, const Progress& p) {
+  // The policy's state carries from behaviour cloning into actor-critic; the environment
+  // model's stays behind.
+  if (p.optimizer_of != OptimizerOf(p.phase)) return;
+  const fs::path file = run_ / kCheckpoint;
+  try {
     torch::serialize::InputArchive archive, optim;
     archive.load_from(file.string());
     MJNAV_CHECK(archive.try_read("optimizer", optim), file.string() << ": no optimiser state");
-    LoadOptimizerState(*optimizer, optim);
+    LoadOptimizerState(optimizer, optim);
+  } catch (const c10::Error& e) {
+    MJNAV_FAIL(file.string() << ": the optimiser state does not fit (" << e.what_without_backtrace() << ")");
   }
-  return true;
 }
 
 void ActorCriticTrainer::RunPhase(int phase, int64_t total, Progress& p, torch::optim::Optimizer& optimizer,
                                   bool resumed) {
   const ActorCriticSchedule& s = opt_.schedule;
-  if (resumed) LoadCheckpoint(&optimizer, p);
+  if (resumed) LoadOptimizer(optimizer, p);
   for (auto& group : optimizer.param_groups())
     static_cast<torch::optim::AdamOptions&>(group.options()).lr(phase == kActorCriticPhase ? s.ac_lr : s.lr);
   ProgressBar bar(PhaseName(phase), total, "updates");
@@ -533,7 +543,7 @@ ActorCriticReport ActorCriticTrainer::Run() {
   // The data and the checkpoint are checked before the run folder is touched.
   Progress p;
   bool resumed = false;
-  if (opt_.resume) resumed = LoadCheckpoint(nullptr, p);
+  if (opt_.resume) resumed = LoadCheckpoint(p);
   OutputDir out(run_, "--out");
   if (!opt_.resume) {
     std::error_code ec;
@@ -596,10 +606,9 @@ ActorCriticReport ActorCriticTrainer::Run() {
 
 ActorCriticReport TrainActorCritic(const ActorCriticOptions& options) {
   ActorCriticOptions o = options;
-  benchmark::Split split = benchmark::ReadSplit(o.split_file);
-  MJNAV_CHECK(!split.train.empty(), o.split_file << ": no training scenes (a test-only split)");
+  benchmark::Split split = benchmark::ReadTrainingSplit(o.split_file);
   o.Validate();  // before the trainer sets torch's thread count from it
-  return ActorCriticTrainer(o).Run();
+  return ActorCriticTrainer(o, std::move(split)).Run();
 }
 
 }  // namespace mjnav::agent

@@ -12,6 +12,15 @@ const std::vector<std::string>& ActorCriticAgents() {
   return agents;
 }
 
+const std::vector<std::string>& LearnedAgents() {
+  static const std::vector<std::string> agents = [] {
+    std::vector<std::string> all = {"neonav", "neonav-semantic"};
+    for (const auto& a : ActorCriticAgents()) all.push_back(a);
+    return all;
+  }();
+  return agents;
+}
+
 BaselineConfig BaselineConfig::Preset(const std::string& agent, const std::string& preset) {
   const auto& known = ActorCriticAgents();
   MJNAV_CHECK(std::find(known.begin(), known.end(), agent) != known.end(),

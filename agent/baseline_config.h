@@ -13,6 +13,9 @@ namespace mjnav::agent {
 
 /// The actor-critic agents, as `--agent` names them.
 const std::vector<std::string>& ActorCriticAgents();
+/// Every learned agent `mjnav train` trains and `bench` scores: neonav, neonav-semantic, then
+/// ActorCriticAgents().
+const std::vector<std::string>& LearnedAgents();
 
 struct BaselineConfig {
   std::string agent = "td-a3c";  ///< td-a3c, td-a3c-u, gated-lstm-a3c or i2a

@@ -64,8 +64,7 @@ class BaselinePolicy : public benchmark::Policy {
       if (q.prev_action >= 0) prev[size_t(i * 7 + q.prev_action)] = 1;
       heads.push_back(head_[size_t(q.scene)]);
       auto it = memory_.find(q.episode);
-      if (q.step == 0 || it == memory_.end()) it = memory_.insert_or_assign(q.episode, torch::zeros({m}, f.options())).first;
-      memory.push_back(it->second);
+      memory.push_back(q.step > 0 && it != memory_.end() ? it->second : torch::zeros({m}, f.options()));
     }
     AgentStep in;
     in.views = torch::stack(views).reshape({b, k, -1});

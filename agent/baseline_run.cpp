@@ -14,16 +14,7 @@ fs::path BaselinePolicyFile(const fs::path& run_dir) {
 }
 
 void LoadBaselineWeights(const fs::path& file, Encoder& encoder, ActorCriticNet& net) {
-  try {
-    torch::serialize::InputArchive archive, enc, body;
-    archive.load_from(file.string());
-    archive.read("encoder", enc);
-    archive.read("net", body);
-    encoder->load(enc);
-    net.load(body);
-  } catch (const c10::Error& e) {
-    MJNAV_FAIL(file.string() << ": the weights do not fit this model (" << e.what_without_backtrace() << ")");
-  }
+  LoadModules(file, {{"encoder", encoder.get()}, {"net", &net}});
 }
 
 BaselineRun LoadBaselineCheckpoint(const fs::path& file, torch::Device device) {

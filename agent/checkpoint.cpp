@@ -58,17 +58,23 @@ void WriteArchiveFile(const std::filesystem::path& file, torch::serialize::Outpu
   WriteFileAtomic(file, bytes.str());
 }
 
-void LoadWeights(const std::filesystem::path& file, Encoder& encoder, NeoNavHeads& heads) {
+void LoadModules(const std::filesystem::path& file,
+                 const std::vector<std::pair<const char*, torch::nn::Module*>>& modules) {
   try {
-    torch::serialize::InputArchive archive, enc, hd;
+    torch::serialize::InputArchive archive;
     archive.load_from(file.string());
-    archive.read("encoder", enc);
-    archive.read("heads", hd);
-    encoder->load(enc);
-    heads->load(hd);
+    for (const auto& [name, module] : modules) {
+      torch::serialize::InputArchive part;
+      archive.read(name, part);
+      module->load(part);
+    }
   } catch (const c10::Error& e) {
     MJNAV_FAIL(file.string() << ": the weights do not fit this model (" << e.what_without_backtrace() << ")");
   }
+}
+
+void LoadWeights(const std::filesystem::path& file, Encoder& encoder, NeoNavHeads& heads) {
+  LoadModules(file, {{"encoder", encoder.get()}, {"heads", heads.get()}});
 }
 
 LoadedRun LoadRun(const std::filesystem::path& run_dir, torch::Device device) {

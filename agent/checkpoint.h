@@ -4,6 +4,8 @@
 // training options and the progress.
 
 #include <filesystem>
+#include <utility>
+#include <vector>
 
 #include "agent/neonav_model.h"
 #include "core/json_io.h"
@@ -23,6 +25,11 @@ std::string CheckpointAgent(const std::filesystem::path& file);
 /// Writes `archive` to `file` atomically; serialised in memory first, as LibTorch's own file
 /// writer throws from its destructor when the disk is full.
 void WriteArchiveFile(const std::filesystem::path& file, torch::serialize::OutputArchive& archive);
+
+/// Loads each module's weights from the archive of that name in `file` (modules built with the
+/// checkpoint's config); fails naming the file when they do not fit.
+void LoadModules(const std::filesystem::path& file,
+                 const std::vector<std::pair<const char*, torch::nn::Module*>>& modules);
 
 /// Loads the weights into modules built with the checkpoint's config.
 void LoadWeights(const std::filesystem::path& file, Encoder& encoder, NeoNavHeads& heads);

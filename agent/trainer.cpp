@@ -80,8 +80,8 @@ struct Progress {
 
 class Trainer {
  public:
-  explicit Trainer(const TrainOptions& o)
-      : opt_(o), device_(o.device == "cuda" ? torch::kCUDA : torch::kCPU), run_(o.out_dir),
+  Trainer(const TrainOptions& o, benchmark::Split split)
+      : opt_(o), split_(std::move(split)), device_(o.device == "cuda" ? torch::kCUDA : torch::kCPU), run_(o.out_dir),
         log_(run_ / kLog, kLogHeader) {
     SetComputeThreads(o.threads);
     torch::manual_seed(o.seed);  // the initial weights come from the seed too
@@ -123,6 +123,7 @@ class Trainer {
   BatchIndex MakeBatch(const std::vector<int>& samples, size_t begin, size_t end, Rng& rng) const;
 
   TrainOptions opt_;
+  benchmark::Split split_;
   torch::Device device_;
   Encoder encoder_{nullptr};
   NeoNavHeads heads_{nullptr};
@@ -143,7 +144,7 @@ std::unique_ptr<torch::optim::Optimizer> Trainer::MakeOptimizer(std::vector<torc
 }
 
 void Trainer::LoadData() {
-  benchmark::Split split = benchmark::ReadSplit(opt_.split_file);
+  benchmark::Split& split = split_;
   benchmark::CheckSplit(split, opt_.split_file, opt_.data_dir);
   auto files = dataset::ListDatasetFiles(opt_.data_dir);
   std::vector<torch::Tensor> images;
@@ -505,8 +506,7 @@ TrainReport Trainer::Run() {
 
 TrainReport Train(const TrainOptions& options) {
   TrainOptions o = options;
-  benchmark::Split split = benchmark::ReadSplit(o.split_file);
-  MJNAV_CHECK(!split.train.empty(), o.split_file << ": no training scenes (a test-only split)");
+  benchmark::Split split = benchmark::ReadTrainingSplit(o.split_file);
   if (o.model.views == 0) {  // K of the data
     auto files = dataset::ListDatasetFiles(o.data_dir);
     MJNAV_CHECK(files.count(split.train.front()),
@@ -514,7 +514,7 @@ TrainReport Train(const TrainOptions& options) {
     o.model.views = dataset::DatasetReader(files[split.train.front()]).meta().grid.views;
   }
   o.Validate();  // before the trainer sets torch's thread count from it
-  return Trainer(o).Run();
+  return Trainer(o, std::move(split)).Run();
 }
 
 }  // namespace mjnav::agent

@@ -64,6 +64,12 @@ Split Split::FromJson(const Json& j, const std::string& file) {
 
 Split ReadSplit(const fs::path& file) { return Split::FromJson(ReadJsonFile(file), file.string()); }
 
+Split ReadTrainingSplit(const fs::path& file) {
+  Split split = ReadSplit(file);
+  MJNAV_CHECK(!split.train.empty(), file.string() << ": no training scenes (a test-only split)");
+  return split;
+}
+
 void WriteSplit(const fs::path& file, const Split& split) { WriteJsonFile(file, split.ToJson()); }
 
 const std::vector<std::string>& TargetCategoryOrder() {

@@ -33,6 +33,8 @@ struct Split {
 };
 
 Split ReadSplit(const std::filesystem::path& file);
+/// ReadSplit for training: fails naming `file` when it has no training scenes (a test-only split).
+Split ReadTrainingSplit(const std::filesystem::path& file);
 void WriteSplit(const std::filesystem::path& file, const Split& split);
 
 /// The paper's five target categories first, then the rest of the scenes' categories.

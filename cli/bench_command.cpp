@@ -8,6 +8,7 @@
 #include <memory>
 #include <sstream>
 
+#include "agent/baseline_config.h"
 #include "agent/baseline_policy.h"
 #include "agent/neonav_policy.h"
 #include "benchmark/basic_policies.h"
@@ -45,15 +46,10 @@ struct AgentSpec {
   std::vector<std::string> runs;  // empty for random and oracle
 };
 
-/// The learned agents --agent takes as KIND:RUN_DIR[,RUN_DIR...].
-const std::vector<std::string>& LearnedAgents() {
-  static const std::vector<std::string> kinds = {"neonav", "neonav-semantic", "td-a3c", "td-a3c-u", "gated-lstm-a3c", "i2a"};
-  return kinds;
-}
-
+/// What --agent takes: random, oracle, or KIND:RUN_DIR[,RUN_DIR...] for a learned agent.
 std::string AgentChoices() {
   std::string s = "random, oracle";
-  for (const auto& k : LearnedAgents()) s += ", " + k + ":RUN_DIR[,RUN_DIR...]";
+  for (const auto& k : agent::LearnedAgents()) s += ", " + k + ":RUN_DIR[,RUN_DIR...]";
   return s;
 }
 
@@ -67,7 +63,7 @@ std::vector<AgentSpec> ParseAgents(const std::vector<std::string>& agents) {
     }
     const size_t colon = a.find(':');
     const std::string kind = a.substr(0, colon);
-    const auto& kinds = LearnedAgents();
+    const auto& kinds = agent::LearnedAgents();
     MJNAV_CHECK(colon != std::string::npos && colon + 1 < a.size() &&
                     std::find(kinds.begin(), kinds.end(), kind) != kinds.end(),
                 "--agent " << a << ": expected " << AgentChoices());

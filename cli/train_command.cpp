@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "agent/actor_critic_train.h"
+#include "agent/baseline_config.h"
 #include "agent/train.h"
 #include "benchmark/task_sampler.h"
 #include "cli/commands.h"
@@ -116,7 +117,7 @@ void SetupTrainCommand(CLI::App& app) {
   cmd->add_option("--agent", f->agent,
                   "neonav, neonav-semantic (NeoNav with a category label as the goal), td-a3c, td-a3c-u (no "
                   "supervision), gated-lstm-a3c or i2a")
-      ->check(CLI::IsMember({"neonav", "neonav-semantic", "td-a3c", "td-a3c-u", "gated-lstm-a3c", "i2a"}))
+      ->check(CLI::IsMember(agent::LearnedAgents()))
       ->capture_default_str();
   cmd->add_option("--schedule", f->schedule,
                   "paper (the published recipe: long) or cpu (short, for the demo split in minutes); flags given "

@@ -152,17 +152,9 @@ TEST_CASE("the networks have the documented shapes for both presets and K = 1, 4
 
 /// NeoNav's stage 1 on the synthetic house: the encoder every baseline of a test shares.
 fs::path TrainEncoder(const fs::path& dir) {
-  TrainOptions o;
-  o.data_dir = (dir / "data").string();
-  o.split_file = (dir / "split.json").string();
-  o.out_dir = (dir / "encoder").string();
-  o.model = ModelConfig::Preset("cpu");
-  o.optimizer = "adam";
-  o.stage1_lr = 3e-3;
-  o.batch = 16;
-  o.stage1_accuracy = 0.9;
-  o.stage1_epochs = 15;
+  TrainOptions o = testing::SyntheticTrainOptions(dir, "encoder");
   o.stage2_epochs = 0;
+  o.stop_label = "goal-region";
   o.threads = 1;
   Train(o);
   return dir / "encoder";
@@ -185,16 +177,22 @@ ActorCriticOptions Baseline(const fs::path& dir, const std::string& agent, const
   return o;
 }
 
-/// The trained run's success rate with stop from every start of the split's two targets.
-benchmark::Scores ScoreOnTrainingHouse(const fs::path& dir, const std::string& run, const std::string& agent) {
-  auto policy = LoadBaselinePolicy(dir / run, {dir / "data" / "grid.h5"}, agent);
-  dataset::Dataset d = dataset::ReadDataset(dir / "data" / "grid.h5", false);
+/// Every task of the split's two targets: from each state that reaches it, outside its goal region.
+std::vector<benchmark::Task> TrainingHouseTasks(const dataset::Dataset& d) {
   std::vector<benchmark::Task> tasks;
   for (int target : {5, 30}) {
     std::vector<int> steps = benchmark::ActionsTo(d, target);
     for (int s = 0; s < d.num_states(); ++s)
       if (steps[s] > 0 && !benchmark::InGoalRegion(d, s, target, 1.0, 90.0)) tasks.push_back({0, s, target, "train", -1});
   }
+  return tasks;
+}
+
+/// The trained run's success rate with stop from every start of the split's two targets.
+benchmark::Scores ScoreOnTrainingHouse(const fs::path& dir, const std::string& run, const std::string& agent) {
+  auto policy = LoadBaselinePolicy(dir / run, {dir / "data" / "grid.h5"}, agent);
+  dataset::Dataset d = dataset::ReadDataset(dir / "data" / "grid.h5", false);
+  std::vector<benchmark::Task> tasks = TrainingHouseTasks(d);
   benchmark::EpisodeSettings settings;
   settings.seed = 5;
   return benchmark::Score(benchmark::RunEpisodes({&d}, tasks, *policy, settings));
@@ -241,12 +239,7 @@ TEST_CASE("actor-critic alone (TD-A3C-U) reaches the optimal return on a small h
   dataset::Dataset d = dataset::ReadDataset(dir / "data" / "grid.h5", false);
   RewardSettings s;
   double optimal = 0, achieved = 0;
-  std::vector<benchmark::Task> tasks;
-  for (int target : {5, 30}) {
-    std::vector<int> steps = benchmark::ActionsTo(d, target);
-    for (int start = 0; start < d.num_states(); ++start)
-      if (steps[start] > 0 && !benchmark::InGoalRegion(d, start, target, 1.0, 90.0)) tasks.push_back({0, start, target, "", -1});
-  }
+  std::vector<benchmark::Task> tasks = TrainingHouseTasks(d);
   benchmark::EpisodeSettings settings;
   settings.seed = 3;
   auto episodes = benchmark::RunEpisodes({&d}, tasks, *policy, settings);

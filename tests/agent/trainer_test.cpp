@@ -25,24 +25,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-TrainOptions Options(const fs::path& dir, const std::string& run) {
-  TrainOptions o;
-  o.data_dir = (dir / "data").string();
-  o.split_file = (dir / "split.json").string();
-  o.out_dir = (dir / run).string();
-  o.model = ModelConfig::Preset("cpu");
-  o.optimizer = "adam";
-  o.stage1_lr = 3e-3;
-  o.stage2_lr = 3e-3;
-  o.batch = 16;
-  o.stage1_accuracy = 0.9;
-  o.stage1_epochs = 15;
-  o.stage2_epochs = 40;
-  o.validation_fraction = 0.1;
-  o.stop_label = "target";  // the paper's labels: what the overfitting check was sized for
-  return o;
-}
-
 TEST_CASE("a model of K views takes every (views per node / K)-th view, never the first K") {
   // 12 headings, 30 degrees apart, as AVD's locations have them.
   GridParams grid;
@@ -89,7 +71,7 @@ TEST_CASE("stop is the label at the target view or in its whole goal region") {
 
 TEST_CASE("NeoNav overfits a small scene to at least 95% action accuracy", "[torch]") {
   fs::path dir = testing::SyntheticViewData("overfit");
-  TrainReport r = Train(Options(dir, "run"));
+  TrainReport r = Train(testing::SyntheticTrainOptions(dir, "run"));
   CHECK(r.samples == 96);
   CHECK(r.stage1_epochs >= 1);
   CHECK(r.train_accuracy >= 0.95);
@@ -133,7 +115,7 @@ TEST_CASE("NeoNav overfits a small scene to at least 95% action accuracy", "[tor
 
 TEST_CASE("NeoNav-Semantic learns label goals, and label and view goals are not mixed", "[torch]") {
   fs::path dir = testing::SyntheticViewData("semantic");
-  TrainOptions o = Options(dir, "run");
+  TrainOptions o = testing::SyntheticTrainOptions(dir, "run");
   o.model.goal = "label";
   o.model.labels = int(benchmark::SemanticCategories().size());
   o.semantic_steps = 1;  // the house is 4 x 3: stop within one action of a view
@@ -164,7 +146,7 @@ TEST_CASE("NeoNav-Semantic learns label goals, and label and view goals are not 
   CHECK_THROWS_WITH(policy->Act({{0, 1, 5, -1, -1}}), Catch::Contains("takes a category label as the goal"));
   // A split whose training scenes show none of the semantic categories has no label goals.
   fs::path bare = testing::SyntheticViewData("semantic_bare", false);
-  TrainOptions none = Options(bare, "run");
+  TrainOptions none = testing::SyntheticTrainOptions(bare, "run");
   none.model.goal = "label";
   CHECK_THROWS_WITH(Train(none), Catch::Contains("split.json: no training scene has a view of Couch, Table"));
   CHECK_FALSE(fs::exists(bare / "run"));
@@ -172,10 +154,10 @@ TEST_CASE("NeoNav-Semantic learns label goals, and label and view goals are not 
 
 TEST_CASE("a resumed run ends with the same weights as one run straight through", "[torch]") {
   fs::path dir = testing::SyntheticViewData("resume");
-  TrainOptions full = Options(dir, "full");
+  TrainOptions full = testing::SyntheticTrainOptions(dir, "full");
   full.stage2_epochs = 3;
   Train(full);
-  TrainOptions part = Options(dir, "part");
+  TrainOptions part = testing::SyntheticTrainOptions(dir, "part");
   part.stage2_epochs = 1;  // as if interrupted after the first stage-2 epoch
   Train(part);
   part.stage2_epochs = 3;
@@ -196,7 +178,7 @@ TEST_CASE("a resumed run ends with the same weights as one run straight through"
 
 TEST_CASE("resuming with another config names the differing field", "[torch]") {
   fs::path dir = testing::SyntheticViewData("config");
-  TrainOptions o = Options(dir, "run");
+  TrainOptions o = testing::SyntheticTrainOptions(dir, "run");
   o.stage1_epochs = 1;
   o.stage2_epochs = 1;
   Train(o);
@@ -210,7 +192,7 @@ TEST_CASE("resuming with another config names the differing field", "[torch]") {
 
 TEST_CASE("a loss that is not finite stops training and keeps the last good checkpoint", "[torch]") {
   fs::path dir = testing::SyntheticViewData("nan");
-  TrainOptions o = Options(dir, "run");
+  TrainOptions o = testing::SyntheticTrainOptions(dir, "run");
   o.stage1_epochs = 1;
   o.stage2_epochs = 3;
   o.optimizer = "sgd";
@@ -224,7 +206,7 @@ TEST_CASE("a loss that is not finite stops training and keeps the last good chec
 
 TEST_CASE("the full generator imagines a next image", "[torch]") {
   fs::path dir = testing::SyntheticViewData("imagine");
-  TrainOptions o = Options(dir, "run");
+  TrainOptions o = testing::SyntheticTrainOptions(dir, "run");
   o.model.pixel_decoder = true;
   o.stage1_epochs = 2;
   o.stage2_epochs = 5;

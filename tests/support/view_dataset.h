@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "agent/train.h"
 #include "benchmark/split.h"
 #include "core/nav_graph.h"
 #include "dataset/dataset.h"
@@ -40,7 +41,11 @@ inline std::filesystem::path SyntheticViewData(const std::string& name, bool obj
       for (int x = 0; x < 64; ++x) d.views.depth[size_t(s) * 4096 + y * 64 + x] = values[std::min(2, y / 22)];
   }
   if (objects) {
-    d.objects = {{1, "Couch", "couch"}, {2, "Table", "table"}};
+    d.objects.resize(2);
+    d.objects[0].id = 1;
+    d.objects[0].category = d.objects[0].name = "Couch";
+    d.objects[1].id = 2;
+    d.objects[1].category = d.objects[1].name = "Table";
     d.visibility = {{5, 1, 0.2f, {0, 0, 63, 63}, 1.0f, true}, {30, 2, 0.2f, {0, 0, 63, 63}, 1.0f, true}};
   }
   dataset::WriteDatasetFile(dir / "data" / "grid.h5", d);
@@ -50,6 +55,27 @@ inline std::filesystem::path SyntheticViewData(const std::string& name, bool obj
   split.targets["grid"] = {{5, 0, "Table", d.name[5]}, {30, 0, "Sink", d.name[30]}};
   benchmark::WriteSplit(dir / "split.json", split);
   return dir;
+}
+
+/// NeoNav training options on SyntheticViewData(`dir`), into `dir`/`run`: Adam at 3e-3, batch 16,
+/// stage 1 to 0.9 validation accuracy (at most 15 epochs), 40 stage-2 epochs, the paper's
+/// target-only stop label (what the overfitting checks were sized for).
+inline agent::TrainOptions SyntheticTrainOptions(const std::filesystem::path& dir, const std::string& run) {
+  agent::TrainOptions o;
+  o.data_dir = (dir / "data").string();
+  o.split_file = (dir / "split.json").string();
+  o.out_dir = (dir / run).string();
+  o.model = agent::ModelConfig::Preset("cpu");
+  o.optimizer = "adam";
+  o.stage1_lr = 3e-3;
+  o.stage2_lr = 3e-3;
+  o.batch = 16;
+  o.stage1_accuracy = 0.9;
+  o.stage1_epochs = 15;
+  o.stage2_epochs = 40;
+  o.validation_fraction = 0.1;
+  o.stop_label = "target";
+  return o;
 }
 
 }  // namespace mjnav::testing
