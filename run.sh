@@ -9,7 +9,7 @@ PACKAGES=(
   libmujoco-dev libqhull-dev libassimp-dev libzip-dev libmeshoptimizer-dev libeigen3-dev
   nlohmann-json3-dev libcli11-dev catch2 libstb-dev
   libosmesa6-dev libhdf5-dev libmatio-dev libpng-dev
-  python3-h5py python3-scipy python3-numpy python3-pil
+  python3-h5py python3-scipy python3-numpy python3-pil python3-torch
   libtorch-dev libopenblas0-pthread
   sweethome3d-furniture assimp-testmodels
 )

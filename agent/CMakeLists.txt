@@ -22,6 +22,7 @@ add_library(mjnav_agent
   trainer.cpp
   training_envs.cpp
   training_log.cpp
+  torchscript_policy.cpp
   training_samples.cpp
   view_features.cpp
 )

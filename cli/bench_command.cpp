@@ -11,6 +11,7 @@
 #include "agent/baseline_config.h"
 #include "agent/baseline_policy.h"
 #include "agent/neonav_policy.h"
+#include "agent/torchscript_policy.h"
 #include "benchmark/basic_policies.h"
 #include "benchmark/episodes.h"
 #include "benchmark/split.h"
@@ -50,7 +51,7 @@ struct AgentSpec {
 std::string AgentChoices() {
   std::string s = "random, oracle";
   for (const auto& k : agent::LearnedAgents()) s += ", " + k + ":RUN_DIR[,RUN_DIR...]";
-  return s;
+  return s + ", torchscript:MODEL.pt[,MODEL.pt...]";
 }
 
 std::vector<AgentSpec> ParseAgents(const std::vector<std::string>& agents) {
@@ -65,11 +66,16 @@ std::vector<AgentSpec> ParseAgents(const std::vector<std::string>& agents) {
     const std::string kind = a.substr(0, colon);
     const auto& kinds = agent::LearnedAgents();
     MJNAV_CHECK(colon != std::string::npos && colon + 1 < a.size() &&
-                    std::find(kinds.begin(), kinds.end(), kind) != kinds.end(),
+                    (kind == "torchscript" || std::find(kinds.begin(), kinds.end(), kind) != kinds.end()),
                 "--agent " << a << ": expected " << AgentChoices());
     AgentSpec s{a, kind, {}};
     std::stringstream in(a.substr(colon + 1));
     for (std::string run; std::getline(in, run, ',');) {
+      if (kind == "torchscript") {
+        MJNAV_CHECK(fs::is_regular_file(run), "--agent " << a << ": " << run << ": no such file (a TorchScript module)");
+        s.runs.push_back(run);
+        continue;
+      }
       const bool trained = kind.rfind("neonav", 0) == 0 ? fs::exists(fs::path(run) / "checkpoint.pt")
                                             : fs::exists(fs::path(run) / "best.pt") || fs::exists(fs::path(run) / "checkpoint.pt");
       MJNAV_CHECK(trained, "--agent " << a << ": " << run << ": no checkpoint.pt");
@@ -91,6 +97,7 @@ std::unique_ptr<benchmark::Policy> MakePolicy(const AgentSpec& spec, const std::
                            << (policy->semantic_goals() ? "neonav-semantic" : "neonav") << ":RUN)");
     return policy;
   }
+  if (spec.kind == "torchscript") return agent::LoadTorchScriptPolicy(run, scenes.files);
   return agent::LoadBaselinePolicy(run, scenes.files, spec.kind);
 }
 
@@ -245,7 +252,8 @@ void SetupBenchCommand(CLI::App& app) {
   cmd->add_option("--split", f->split, "split.json")->required();
   cmd->add_option("--agent", f->agents,
                   "random, oracle, or KIND:RUN_DIR[,RUN_DIR...] with KIND neonav, neonav-semantic, td-a3c, td-a3c-u, "
-                  "gated-lstm-a3c or i2a (several runs = seeds); repeatable")
+                  "gated-lstm-a3c or i2a (several runs = seeds), or torchscript:MODEL.pt[,MODEL.pt...] for a "
+                  "TorchScript module of your own (README \"Bring your own agent\"); repeatable")
       ->required();
   cmd->add_option("--suite", f->suite,
                   "cross-scene (target views in the test scenes by category), cross-target (novel target views "

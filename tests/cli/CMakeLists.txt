@@ -48,6 +48,10 @@ add_test(NAME cli.avd_formats
 # THOR-h5 and Habitat exports read by copies of Zhu et al.'s and habitat-lab's readers; glTF.
 add_test(NAME cli.thor_habitat
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/thor_habitat.py $<TARGET_FILE:mjnav> ${OUT}/thor_habitat)
+# Bring your own agent: TorchScript modules written by PyTorch (python3-torch) scored by bench.
+add_test(NAME cli.torchscript_agent
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/torchscript_agent.py $<TARGET_FILE:mjnav> ${OUT}/torchscript
+                 ${PROJECT_SOURCE_DIR}/README.md)
 # scenes import on assimp's own test models: the furnished two-storey IFC house, glTF.
 add_test(NAME cli.mesh_import
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/mesh_import.py $<TARGET_FILE:mjnav> ${OUT}/mesh_import)

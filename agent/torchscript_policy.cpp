@@ -1,0 +1,163 @@
+#include "agent/torchscript_policy.h"
+
+#include <torch/script.h>
+
+#include "agent/training_samples.h"
+#include "benchmark/task_sampler.h"
+#include "core/error.h"
+#include "dataset/native_format.h"
+
+namespace mjnav::agent {
+
+namespace {
+
+/// The views of every state as the contract has them: depth in metres, RGB 0..255, [S, C, H, W].
+torch::Tensor RawViews(const dataset::Dataset& d, const std::string& modality, const std::string& where) {
+  const bool rgb = modality != "depth", depth = modality != "rgb";
+  MJNAV_CHECK(d.views.count == d.num_states(), where << ": holds no views; a TorchScript agent needs rendered images");
+  MJNAV_CHECK(!rgb || d.modalities.rgb, where << ": has no rgb views; the module takes " << modality);
+  MJNAV_CHECK(!depth || d.modalities.depth, where << ": has no depth views; the module takes " << modality);
+  const int64_t s = d.num_states(), h = d.height, w = d.width;
+  std::vector<torch::Tensor> parts;
+  if (rgb)
+    parts.push_back(torch::from_blob(const_cast<uint8_t*>(d.views.rgb.data()), {s, h, w, 3}, torch::kUInt8)
+                        .permute({0, 3, 1, 2})
+                        .to(torch::kFloat));
+  if (depth)
+    parts.push_back(torch::from_blob(const_cast<float*>(d.views.depth.data()), {s, 1, h, w}, torch::kFloat).clone());
+  return torch::cat(parts, 1).contiguous();
+}
+
+class TorchScriptPolicy : public benchmark::Policy {
+ public:
+  TorchScriptPolicy(const std::filesystem::path& file, const std::vector<std::filesystem::path>& files,
+                    const std::string& device)
+      : file_(file.string()), device_(device == "cuda" ? torch::kCUDA : torch::kCPU) {
+    MJNAV_CHECK(std::filesystem::is_regular_file(file), file_ << ": no such file (a TorchScript module, torch.jit.save)");
+    try {
+      module_ = torch::jit::load(file_, device_);
+    } catch (const c10::Error& e) {
+      MJNAV_FAIL(file_ << ": not a TorchScript module (" << e.what_without_backtrace() << ")");
+    }
+    module_.eval();
+    modality_ = Text("mjnav_modality", "depth");
+    MJNAV_CHECK(modality_ == "depth" || modality_ == "rgb" || modality_ == "rgbd",
+                file_ << ": mjnav_modality: '" << modality_ << "' (expected depth, rgb or rgbd)");
+    const int64_t views = Number("mjnav_views", 1);
+    MJNAV_CHECK(views >= 1 && views <= 12, file_ << ": mjnav_views: " << views << " is out of range [1, 12]");
+    views_ = int(views);
+    goal_ = Text("mjnav_goal", "view");
+    MJNAV_CHECK(goal_ == "view" || goal_ == "label", file_ << ": mjnav_goal: '" << goal_ << "' (expected view or label)");
+    name_ = Text("mjnav_name", file.stem().string());
+    MJNAV_CHECK(!name_.empty() && name_.size() <= 200, file_ << ": mjnav_name: empty or longer than 200 characters");
+    stochastic_ = Flag("mjnav_stochastic", false);
+    for (const auto& f : files) {
+      dataset::Dataset d = dataset::ReadDataset(f);
+      CheckModelViews(d, views_, file_ + ": mjnav_views: " + f.string());
+      images_.push_back(RawViews(d, modality_, f.string()).to(device_));
+      std::vector<int64_t> node_views;
+      for (int s = 0; s < d.num_states(); ++s)
+        for (int v : NodeViews(d, s, views_)) node_views.push_back(v);
+      node_views_.push_back(std::move(node_views));
+    }
+    // One decision on the first scene before any episode runs, so that a module breaking the
+    // contract fails here, before bench writes anything.
+    if (!images_.empty()) {
+      benchmark::PolicyQuery probe;
+      probe.goal_label = goal_ == "label" ? 0 : -1;
+      Act({probe});
+    }
+  }
+
+  std::string name() const override { return name_; }
+  bool stochastic() const override { return stochastic_; }
+  bool semantic_goals() const override { return goal_ == "label"; }
+  bool view_goals() const override { return goal_ == "view"; }
+
+  std::vector<benchmark::ActionProbabilities> Act(const std::vector<benchmark::PolicyQuery>& queries) override {
+    torch::NoGradGuard no_grad;
+    const int64_t b = int64_t(queries.size()), k = views_;
+    std::vector<benchmark::ActionProbabilities> out(static_cast<size_t>(b));
+    if (b == 0) return out;
+    const int64_t labels = int64_t(benchmark::SemanticCategories().size());
+    std::vector<torch::Tensor> views, goals;
+    std::vector<float> one_hot(size_t(goal_ == "label" ? b * labels : 0), 0.f);
+    std::vector<int64_t> prev;
+    for (int64_t i = 0; i < b; ++i) {
+      const auto& q = queries[size_t(i)];
+      MJNAV_CHECK(q.scene >= 0 && q.scene < int(images_.size()), "policy: scene " << q.scene << " out of range");
+      const auto& nv = node_views_[size_t(q.scene)];
+      views.push_back(images_[size_t(q.scene)].index_select(
+          0, torch::tensor(std::vector<int64_t>(nv.begin() + q.state * k, nv.begin() + (q.state + 1) * k), torch::kLong)
+                 .to(device_)));
+      if (goal_ == "label") {
+        MJNAV_CHECK(q.goal_label >= 0 && q.goal_label < labels,
+                    name_ << ": takes a category label as the goal (mjnav_goal label), not a target view");
+        one_hot[size_t(i * labels + q.goal_label)] = 1;
+      } else {
+        MJNAV_CHECK(q.goal_label < 0, name_ << ": takes target views as goals (mjnav_goal view), not category labels");
+        goals.push_back(images_[size_t(q.scene)][q.target]);
+      }
+      prev.push_back(q.prev_action);
+    }
+    torch::Tensor goal = goal_ == "label" ? torch::from_blob(one_hot.data(), {b, labels}).clone().to(device_)
+                                          : torch::stack(goals);
+    torch::Tensor logits;
+    try {
+      c10::IValue result = module_.forward({torch::stack(views), goal, torch::tensor(prev, torch::kLong).to(device_)});
+      MJNAV_CHECK(result.isTensor(), file_ << ": forward returned a " << result.tagKind() << ", not a tensor of logits");
+      logits = result.toTensor();
+    } catch (const c10::Error& e) {
+      MJNAV_FAIL(file_ << ": forward failed on the documented inputs (" << e.what_without_backtrace() << ")");
+    }
+    MJNAV_CHECK(logits.dim() == 2 && logits.size(0) == b && logits.size(1) == kNumActions,
+                file_ << ": forward returned " << logits.sizes() << ", expected [" << b << ", 7] action logits");
+    torch::Tensor p = torch::softmax(logits.to(torch::kCPU).to(torch::kFloat), 1).contiguous();
+    MJNAV_CHECK(torch::isfinite(p).all().item<bool>(), file_ << ": forward returned logits that are not finite");
+    const float* data = p.data_ptr<float>();
+    for (int64_t i = 0; i < b; ++i) std::copy(data + 7 * i, data + 7 * i + 7, out[size_t(i)].begin());
+    return out;
+  }
+
+ private:
+  c10::IValue Attribute(const char* key) {
+    return module_.hasattr(key) ? module_.attr(key) : c10::IValue();
+  }
+  std::string Text(const char* key, const std::string& fallback) {
+    c10::IValue v = Attribute(key);
+    if (v.isNone()) return fallback;
+    MJNAV_CHECK(v.isString(), file_ << ": " << key << ": not a string");
+    return v.toStringRef();
+  }
+  int64_t Number(const char* key, int64_t fallback) {
+    c10::IValue v = Attribute(key);
+    if (v.isNone()) return fallback;
+    MJNAV_CHECK(v.isInt(), file_ << ": " << key << ": not an integer");
+    return v.toInt();
+  }
+  bool Flag(const char* key, bool fallback) {
+    c10::IValue v = Attribute(key);
+    if (v.isNone()) return fallback;
+    MJNAV_CHECK(v.isBool(), file_ << ": " << key << ": not a bool");
+    return v.toBool();
+  }
+
+  std::string file_;
+  torch::Device device_;
+  torch::jit::script::Module module_;
+  std::string modality_, goal_, name_;
+  int views_ = 1;
+  bool stochastic_ = false;
+  std::vector<torch::Tensor> images_;                // per scene: [S, C, H, W]
+  std::vector<std::vector<int64_t>> node_views_;     // per scene: K view states per state
+};
+
+}  // namespace
+
+std::unique_ptr<benchmark::Policy> LoadTorchScriptPolicy(const std::filesystem::path& module_file,
+                                                         const std::vector<std::filesystem::path>& dataset_files,
+                                                         const std::string& device) {
+  return std::make_unique<TorchScriptPolicy>(module_file, dataset_files, device);
+}
+
+}  // namespace mjnav::agent
