@@ -2,6 +2,7 @@
 // phases (agent/actor_critic_train.h) on rendered datasets.
 
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 
 #include "agent/actor_critic_train.h"
@@ -10,6 +11,7 @@
 #include "benchmark/task_sampler.h"
 #include "cli/commands.h"
 #include "cli/validators.h"
+#include "results/training_curves.h"
 #include "core/error.h"
 
 namespace mjnav::cli {
@@ -63,8 +65,10 @@ void RunActorCritic(const TrainFlags& f, const CLI::App* cmd) {
   o.device = t.device;
   o.resume = t.resume;
   agent::ActorCriticReport r = agent::TrainActorCritic(o);
+  const std::filesystem::path run = o.out_dir;
+  results::WriteTrainingCurves(run / "log.csv", run / "training_curves.svg", o.agent.AgentName());
   std::printf("done: %lld actor-critic updates; training success rate %.3f (best %.3f, in best.pt), SPL %.3f; "
-              "run in %s\n",
+              "run in %s (training_curves.svg)\n",
               static_cast<long long>(r.updates), r.last_success, r.best_success, r.last_spl, o.out_dir.c_str());
 }
 

@@ -6,6 +6,7 @@ add_library(mjnav_results
   report.cpp
   svg_plot.cpp
   tables.cpp
+  training_curves.cpp
   trajectory_map.cpp
 )
 add_library(mjnav::results ALIAS mjnav_results)
