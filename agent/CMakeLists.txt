@@ -19,6 +19,7 @@ add_library(mjnav_agent
   neonav_model.cpp
   neonav_policy.cpp
   td_a3c.cpp
+  td_semantic.cpp
   trainer.cpp
   training_envs.cpp
   training_log.cpp

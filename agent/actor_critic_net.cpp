@@ -14,6 +14,7 @@ std::shared_ptr<ActorCriticNet> MakeActorCriticNet(const BaselineConfig& config)
   if (config.agent == "td-a3c" || config.agent == "td-a3c-u") return MakeTdA3c(config);
   if (config.agent == "gated-lstm-a3c") return MakeGatedLstmA3c(config);
   if (config.agent == "i2a") return MakeI2a(config);
+  if (config.agent == "td-semantic") return MakeTdSemantic(config);
   MJNAV_FAIL("agent: unknown actor-critic agent '" << config.agent << "'");
 }
 

@@ -3,7 +3,8 @@
 // episodes from their K view features, the target view's feature, the previous action and a
 // per-episode memory (TD-A3C's stacked past observations, Gated-LSTM's LSTM state; zeros at an
 // episode start), to action logits and a value. One file per agent: td_a3c.cpp,
-// gated_lstm_a3c.cpp, i2a.cpp.
+// gated_lstm_a3c.cpp, i2a.cpp, td_semantic.cpp (its views are the images themselves and its
+// target a one-hot category).
 
 #include <memory>
 #include <vector>
@@ -16,9 +17,10 @@ namespace mjnav::agent {
 
 struct AgentStep {
   torch::Tensor views;   ///< [B, K, F] features of the K views at the node, view 0 the heading
-  torch::Tensor target;  ///< [B, F] the target view's feature
+  torch::Tensor target;  ///< [B, F] the target view's feature; TD-Semantic: [B, 5] one-hot category
   torch::Tensor prev;    ///< [B, 7] one-hot previous action, zeros at an episode start
   torch::Tensor head;    ///< [B] long, CPU: TD-A3C's scene head; config.scenes.size() = the shared head
+  bool embedded = false; ///< views are [B, K, E], already through EmbedViews
 };
 
 struct AgentOutput {
@@ -26,6 +28,7 @@ struct AgentOutput {
   torch::Tensor value;     ///< [B]
   torch::Tensor memory;    ///< [B, M] the memory after this step
   torch::Tensor aux_loss;  ///< [B] an agent's own extra loss (I2A's distillation), or undefined
+  torch::Tensor action_values;  ///< [B, 7] TD-Semantic's regressed action values, or undefined
 };
 
 class ActorCriticNet : public torch::nn::Module {
@@ -35,6 +38,10 @@ class ActorCriticNet : public torch::nn::Module {
   /// Width M of the per-episode memory (0 for a reactive agent).
   virtual int64_t memory_size() const = 0;
   virtual AgentOutput Step(const AgentStep& in, const torch::Tensor& memory) = 0;
+  /// TD-Semantic: each view's embedding [N, E] from its image [N, F] (the convolutions and their
+  /// FC), so a policy with fixed weights computes it once per state (AgentStep.embedded); the
+  /// others' features are their embedding.
+  virtual torch::Tensor EmbedViews(const torch::Tensor& views) { return views; }
   /// The parameters the policy losses train (I2A's environment model is trained before and
   /// stays frozen).
   virtual std::vector<torch::Tensor> policy_parameters() { return parameters(); }
@@ -56,5 +63,6 @@ std::shared_ptr<ActorCriticNet> MakeActorCriticNet(const BaselineConfig& config)
 std::shared_ptr<ActorCriticNet> MakeTdA3c(const BaselineConfig& config);
 std::shared_ptr<ActorCriticNet> MakeGatedLstmA3c(const BaselineConfig& config);
 std::shared_ptr<ActorCriticNet> MakeI2a(const BaselineConfig& config);
+std::shared_ptr<ActorCriticNet> MakeTdSemantic(const BaselineConfig& config);
 
 }  // namespace mjnav::agent

@@ -4,6 +4,7 @@
 
 #include "agent/actor_critic_train.h"
 #include "agent/model_config.h"
+#include "agent/model_inputs.h"
 #include "core/error.h"
 
 namespace mjnav::agent {
@@ -53,6 +54,8 @@ void ActorCriticSchedule::Validate() const {
   MJNAV_CHECK(std::isfinite(reward.zeta) && std::isfinite(reward.success_reward) && std::isfinite(reward.collision_reward),
               "rewards must be finite");
   MJNAV_CHECK(reward.max_steps >= 1 && reward.max_steps <= 100000, "--max-steps: " << reward.max_steps << " is out of range");
+  MJNAV_CHECK(reward.semantic_steps >= 0 && reward.semantic_steps <= 1000,
+              "--semantic-steps: " << reward.semantic_steps << " is out of range [0, 1000]");
   MJNAV_CHECK(std::isfinite(reward.success_distance) && reward.success_distance > 0 &&
                   std::isfinite(reward.success_angle_deg) && reward.success_angle_deg >= 0 && reward.success_angle_deg <= 180,
               "the goal region needs a positive distance and an angle in [0, 180]");
@@ -65,7 +68,7 @@ Json ActorCriticSchedule::ToJson() const {
           {"chunk", chunk}, {"zeta", reward.zeta}, {"success_reward", reward.success_reward},
           {"collision_reward", reward.collision_reward}, {"max_steps", reward.max_steps},
           {"success_distance", reward.success_distance}, {"success_angle_deg", reward.success_angle_deg},
-          {"stop_in_goal_region", reward.stop_in_goal_region}};
+          {"stop_in_goal_region", reward.stop_in_goal_region}, {"semantic_steps", reward.semantic_steps}};
 }
 
 Json ActorCriticOptions::ToJson() const {
@@ -80,10 +83,16 @@ void ActorCriticOptions::Validate() const {
   schedule.Validate();
   MJNAV_CHECK(device == "cpu" || device == "cuda", "--device: '" << device << "' (expected cpu or cuda)");
   MJNAV_CHECK(threads >= 1 && threads <= 256, "--threads: " << threads << " is not in [1, 256]");
-  MJNAV_CHECK(!encoder_run.empty() || joint,
-              "--encoder: give a NeoNav run of this split (mjnav train --agent neonav): its encoder gives every "
-              "baseline the same frozen view features; or --joint to train an encoder with the agent");
-  if (!modality.empty()) ChannelsOf(modality);
+  if (agent.TakesImages()) {
+    MJNAV_CHECK(encoder_run.empty() && !joint,
+                (joint ? "--joint" : "--encoder") << ": td-semantic learns its own convolutions on the images (no shared encoder)");
+    if (!modality.empty()) TdSemanticChannels(modality);
+  } else {
+    MJNAV_CHECK(!encoder_run.empty() || joint,
+                "--encoder: give a NeoNav run of this split (mjnav train --agent neonav): its encoder gives every "
+                "baseline the same frozen view features; or --joint to train an encoder with the agent");
+    if (!modality.empty()) ChannelsOf(modality);
+  }
   MJNAV_CHECK(agent.agent != "td-a3c-u" || (schedule.bc_updates == 0 && schedule.alpha_gt == 0),
               "--bc-updates: td-a3c-u trains without supervision (no behaviour cloning, no ground-truth loss)");
 }

@@ -23,6 +23,7 @@
 #include "agent/training_samples.h"
 #include "benchmark/metrics.h"
 #include "benchmark/split.h"
+#include "benchmark/task_sampler.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/progress.h"
@@ -44,7 +45,10 @@ constexpr const char* kLogHeader =
 
 enum Phase : int { kModelPhase = 0, kCloningPhase = 1, kActorCriticPhase = 2 };
 const char* OptimizerOf(int phase) { return phase == kModelPhase ? "model" : "policy"; }
-const char* PhaseName(int phase) {
+/// TD-Semantic regresses action values in both policy phases: on the expert's episodes, then on
+/// its own (the actor-critic phase's place: training SR and best.pt come from there).
+const char* PhaseName(int phase, bool regression) {
+  if (regression) return phase == kCloningPhase ? "value regression (expert's actions)" : "value regression (own actions)";
   return phase == kModelPhase ? "environment model" : phase == kCloningPhase ? "behaviour cloning" : "actor-critic";
 }
 
@@ -68,7 +72,7 @@ struct UpdateTerms {
 class ActorCriticTrainer {
  public:
   ActorCriticTrainer(const ActorCriticOptions& o, benchmark::Split split)
-      : opt_(o), split_(std::move(split)), device_(o.device == "cuda" ? torch::kCUDA : torch::kCPU), run_(o.out_dir),
+      : opt_(o), raw_(o.agent.TakesImages()), split_(std::move(split)), device_(o.device == "cuda" ? torch::kCUDA : torch::kCPU), run_(o.out_dir),
         log_(run_ / kLog, kLogHeader) {
     SetComputeThreads(o.threads);
     if (o.device == "cuda")
@@ -78,6 +82,7 @@ class ActorCriticTrainer {
   ActorCriticReport Run();
 
  private:
+  const char* PhaseName(int phase) const { return agent::PhaseName(phase, raw_); }
   void LoadEncoder();
   void LoadData();
   /// The weights and progress of checkpoint.pt (false when there is none), for --resume.
@@ -102,6 +107,7 @@ class ActorCriticTrainer {
   void Step(torch::optim::Optimizer& optimizer, torch::Tensor loss, const char* what);
 
   ActorCriticOptions opt_;
+  bool raw_;  ///< TD-Semantic: the images are the features, label goals, value regression
   benchmark::Split split_;
   torch::Device device_;
   fs::path run_;
@@ -125,6 +131,10 @@ class ActorCriticTrainer {
 };
 
 void ActorCriticTrainer::LoadEncoder() {
+  if (raw_) {  // its own convolutions, no shared encoder
+    modality_ = opt_.modality = opt_.modality.empty() ? "semantic" : opt_.modality;
+    return;
+  }
   if (!opt_.encoder_run.empty()) {
     LoadedRun run = LoadRun(opt_.encoder_run, device_);
     encoder_config_ = run.config;
@@ -150,7 +160,7 @@ void ActorCriticTrainer::LoadData() {
   auto files = dataset::ListDatasetFiles(opt_.data_dir);
   config_ = opt_.agent;
   config_.feature = encoder_config_.feature;
-  config_.in_channels = encoder_config_.in_channels;
+  config_.in_channels = raw_ ? TdSemanticChannels(modality_) : encoder_config_.in_channels;
   config_.scenes = split.train;
   std::vector<torch::Tensor> images;
   std::vector<std::vector<int>> targets;
@@ -159,10 +169,13 @@ void ActorCriticTrainer::LoadData() {
     dataset::Dataset d = dataset::ReadDataset(files[scene]);
     if (config_.views == 0) config_.views = d.grid.views;
     CheckModelViews(d, config_.views, files[scene].string());
-    torch::Tensor x = ModelInputs(d, modality_, files[scene].string());
-    MJNAV_CHECK(x.size(2) == encoder_config_.image_size && x.size(3) == encoder_config_.image_size,
-                files[scene].string() << ": images are " << x.size(3) << "x" << x.size(2) << ", the encoder takes "
-                                      << encoder_config_.image_size);
+    torch::Tensor x = raw_ ? TdSemanticInputs(d, modality_, files[scene].string())
+                           : ModelInputs(d, modality_, files[scene].string());
+    const int64_t side = raw_ && images.empty() ? x.size(3) : raw_ ? images[0].size(3) : encoder_config_.image_size;
+    MJNAV_CHECK(x.size(2) == side && x.size(3) == side, files[scene].string() << ": images are " << x.size(3) << "x"
+                                                                              << x.size(2) << ", " << (raw_ ? "the first scene's are " : "the encoder takes ")
+                                                                              << side);
+    if (raw_) config_.feature = int(x.size(1) * side * side);
     images.push_back(x);
     offset_.push_back(total);
     for (int s = 0; s < d.num_states(); ++s)
@@ -178,7 +191,17 @@ void ActorCriticTrainer::LoadData() {
   images_ = torch::cat(images, 0);  // encoded once the encoder's weights are settled (Run)
   std::vector<const dataset::Dataset*> pointers;
   for (const auto& d : scenes_) pointers.push_back(&d);
-  envs_ = std::make_unique<TrainingEnvs>(pointers, targets, opt_.schedule.reward, opt_.schedule.envs);
+  if (raw_) {
+    bool any = false;
+    for (const auto& d : scenes_)
+      for (const auto& c : benchmark::SemanticCategories()) any = any || !dataset::CategoryViews(d, c).empty();
+    std::string names;
+    for (const auto& c : benchmark::SemanticCategories()) names += (names.empty() ? "" : ", ") + c;
+    MJNAV_CHECK(any, opt_.split_file << ": no training scene has a view of " << names
+                                     << " (the label goals TD-Semantic trains on)");
+  }
+  envs_ = raw_ ? std::make_unique<TrainingEnvs>(pointers, opt_.schedule.reward, opt_.schedule.envs)
+               : std::make_unique<TrainingEnvs>(pointers, targets, opt_.schedule.reward, opt_.schedule.envs);
 }
 
 torch::Tensor ActorCriticTrainer::Features(const std::vector<int64_t>& states, bool grad) {
@@ -203,14 +226,19 @@ AgentStep ActorCriticTrainer::Inputs(bool grad) {
     if (o.prev_action >= 0) prev[size_t(i * 7 + o.prev_action)] = 1;
     heads[size_t(i)] = head_[size_t(i)];
   }
+  const int64_t labels = int64_t(benchmark::SemanticCategories().size());
+  std::vector<float> one_hot(size_t(raw_ ? e * labels : 0), 0.f);
   for (int64_t i = 0; i < e; ++i) {
     const EnvObservation& o = envs_->observation(int(i));
-    states.push_back(offset_[size_t(o.scene)] + o.target);
+    if (raw_)
+      one_hot[size_t(i * labels + o.goal_label)] = 1;
+    else
+      states.push_back(offset_[size_t(o.scene)] + o.target);
   }
   torch::Tensor f = Features(states, grad);
   AgentStep in;
   in.views = f.narrow(0, 0, e * k).reshape({e, k, -1});
-  in.target = f.narrow(0, e * k, e);
+  in.target = raw_ ? torch::from_blob(one_hot.data(), {e, labels}).clone().to(device_) : f.narrow(0, e * k, e);
   in.prev = torch::from_blob(prev.data(), {e, 7}).clone().to(device_);
   in.head = torch::tensor(heads, torch::kLong);
   return in;
@@ -266,7 +294,7 @@ UpdateTerms ActorCriticTrainer::ModelUpdate(torch::optim::Optimizer& optimizer, 
 UpdateTerms ActorCriticTrainer::PolicyUpdate(torch::optim::Optimizer& optimizer, bool cloning, Rng& rng) {
   const ActorCriticSchedule& s = opt_.schedule;
   const int e = envs_->size();
-  std::vector<torch::Tensor> logp, entropy, value, ce, aux;
+  std::vector<torch::Tensor> logp, entropy, value, ce, aux, regression;
   std::vector<std::vector<double>> rewards(size_t(s.unroll), std::vector<double>(size_t(e)));
   std::vector<std::vector<char>> done(size_t(s.unroll), std::vector<char>(size_t(e)));
   double correct = 0;
@@ -276,6 +304,13 @@ UpdateTerms ActorCriticTrainer::PolicyUpdate(torch::optim::Optimizer& optimizer,
       for (int a = 0; a < kNumActions; ++a) optimal[size_t(i * 7 + a)] = float((envs_->observation(i).optimal >> a) & 1);
     torch::Tensor optimal_mask = torch::from_blob(optimal.data(), {e, 7}).clone().to(device_);
     AgentOutput out = net_->Step(Inputs(opt_.joint), memory_);
+    if (raw_) {
+      std::vector<float> targets;
+      for (int i = 0; i < e; ++i)
+        for (float v : envs_->ActionValues(i)) targets.push_back(v);
+      torch::Tensor goal = torch::from_blob(targets.data(), {e, 7}).clone().to(device_);
+      regression.push_back((out.action_values - goal).pow(2).mean(1));
+    }
     torch::Tensor log_probs = torch::log_softmax(out.logits, 1);
     torch::Tensor probs = log_probs.exp();
     torch::Tensor p = probs.detach().to(torch::kCPU).contiguous();
@@ -320,7 +355,7 @@ UpdateTerms ActorCriticTrainer::PolicyUpdate(torch::optim::Optimizer& optimizer,
     memory_ = out.memory * torch::from_blob(keep.data(), {e, 1}).clone().to(device_);
   }
   std::vector<double> bootstrap(size_t(e), 0.0);
-  if (!cloning) {
+  if (!cloning && !raw_) {
     torch::NoGradGuard no_grad;
     torch::Tensor v = net_->Step(Inputs(false), memory_).value.to(torch::kCPU).to(torch::kDouble).contiguous();
     for (int i = 0; i < e; ++i) bootstrap[size_t(i)] = v.data_ptr<double>()[i];
@@ -335,7 +370,10 @@ UpdateTerms ActorCriticTrainer::PolicyUpdate(torch::optim::Optimizer& optimizer,
   torch::Tensor AUX = aux.empty() ? torch::zeros({}, R.options()) : torch::stack(aux).mean();
   UpdateTerms terms;
   torch::Tensor loss;
-  if (cloning) {
+  if (raw_) {  // TD-Semantic: the action values' squared error, in both phases
+    loss = torch::stack(regression).mean();
+    terms.value = loss.item<double>();
+  } else if (cloning) {
     loss = CE + AUX;
   } else {
     torch::Tensor policy = -(L * (R - V).detach()).mean() - s.alpha_h * H.mean();
@@ -344,7 +382,7 @@ UpdateTerms ActorCriticTrainer::PolicyUpdate(torch::optim::Optimizer& optimizer,
     terms.policy = policy.item<double>();
     terms.value = value_loss.item<double>();
   }
-  Step(optimizer, loss, cloning ? "behaviour-cloning" : "actor-critic");
+  Step(optimizer, loss, raw_ ? "value-regression" : cloning ? "behaviour-cloning" : "actor-critic");
   memory_ = memory_.detach();  // BPTT is truncated at the update
   terms.loss = loss.item<double>();
   terms.entropy = H.mean().item<double>();
@@ -364,14 +402,17 @@ std::vector<torch::Tensor> ActorCriticTrainer::PhaseParameters(int phase) {
 
 void ActorCriticTrainer::SaveCheckpoint(const fs::path& file, const torch::optim::Optimizer* optimizer,
                                         const Progress& p, int optimizer_phase) {
-  Json meta = {{"format", kAgentCheckpointFormat}, {"model", config_.ToJson()}, {"encoder", encoder_config_.ToJson()},
+  Json meta = {{"format", kAgentCheckpointFormat}, {"model", config_.ToJson()},
+               {"encoder", raw_ ? Json() : encoder_config_.ToJson()},
                {"options", opt_.ToJson()}, {"phase", p.phase}, {"update", p.update},
                {"best_success", p.best_success}, {"last_success", p.last_success}, {"last_spl", p.last_spl},
                {"optimizer_of", OptimizerOf(optimizer_phase)}, {"software_version", MJNAV_VERSION}};
   torch::serialize::OutputArchive archive, enc, body, optim;
-  encoder_->save(enc);
+  if (!raw_) {
+    encoder_->save(enc);
+    archive.write("encoder", enc);
+  }
   net_->save(body);
-  archive.write("encoder", enc);
   archive.write("net", body);
   if (optimizer) {
     SaveOptimizerState(*optimizer, optim);
@@ -406,7 +447,7 @@ bool ActorCriticTrainer::LoadCheckpoint(Progress& p) {
   p.last_spl = m["last_spl"].Number();
   p.optimizer_of = m["optimizer_of"].String();
   // The encoder the run started with (frozen, or as --joint left it), not the encoder run's now.
-  const ModelConfig encoder = ModelConfig::FromJson(m["encoder"]);
+  const ModelConfig encoder = raw_ ? encoder_config_ : ModelConfig::FromJson(m["encoder"]);
   if (!encoder_config_.FirstDifference(encoder).empty()) {
     encoder_config_ = encoder;
     encoder_ = Encoder(encoder_config_);
@@ -565,7 +606,10 @@ ActorCriticReport ActorCriticTrainer::Run() {
     }
   }
   out.Keep();
-  if (!opt_.joint) {  // the shared frozen features, once
+  if (raw_) {  // TD-Semantic's features are the images
+    features_ = images_.flatten(1).to(device_);
+    images_ = torch::Tensor();
+  } else if (!opt_.joint) {  // the shared frozen features, once
     encoder_->eval();
     features_ = EncodeAll(encoder_, images_, device_);
     images_ = torch::Tensor();

@@ -8,7 +8,7 @@
 namespace mjnav::agent {
 
 const std::vector<std::string>& ActorCriticAgents() {
-  static const std::vector<std::string> agents = {"td-a3c", "td-a3c-u", "gated-lstm-a3c", "i2a"};
+  static const std::vector<std::string> agents = {"td-a3c", "td-a3c-u", "gated-lstm-a3c", "i2a", "td-semantic"};
   return agents;
 }
 
@@ -40,6 +40,13 @@ BaselineConfig BaselineConfig::Preset(const std::string& agent, const std::strin
     c.rollout_hidden = 256;
     c.model_hidden = 512;
   }
+  if (agent == "td-semantic") {
+    // Mousavian et al.: each input's convolutions and the goal to FC 128, then 2 x FC 2048 and an
+    // LSTM 2048 (cpu: 256 each).
+    c.in_channels = 6;
+    c.embed = 128;
+    c.fusion = c.lstm = preset == "paper" ? 2048 : 256;
+  }
   return c;
 }
 
@@ -48,13 +55,16 @@ void BaselineConfig::Validate() const {
   MJNAV_CHECK(std::find(known.begin(), known.end(), agent) != known.end(), "agent: unknown agent '" << agent << "'");
   MJNAV_CHECK(preset == "cpu" || preset == "paper", "preset: '" << preset << "' (expected cpu or paper)");
   MJNAV_CHECK(views >= 1 && views <= 12, "views: " << views << " is out of range [1, 12]");
-  MJNAV_CHECK(in_channels == 2 || in_channels == 3 || in_channels == 5,
-              "in_channels: " << in_channels << " (expected 2 depth, 3 rgb or 5 rgbd)");
+  MJNAV_CHECK(in_channels == 2 || in_channels == 3 || in_channels == 5 || (TakesImages() && in_channels == 6),
+              "in_channels: " << in_channels << " (expected 2 depth, 3 rgb, 5 rgbd or TD-Semantic's 6 masks)");
   MJNAV_CHECK(history >= 1 && history <= 16, "history: " << history << " is out of range [1, 16]");
   MJNAV_CHECK(rollout_depth >= 1 && rollout_depth <= 32, "rollout_depth: " << rollout_depth << " is out of range [1, 32]");
   constexpr int kMaxWidth = 16384;
-  for (int w : {feature, embed, fusion, head, lstm, rollout_hidden, model_hidden})
+  for (int w : {embed, fusion, head, lstm, rollout_hidden, model_hidden})
     MJNAV_CHECK(w >= 1 && w <= kMaxWidth, "a layer width is not in [1, " << kMaxWidth << "]: " << w);
+  // TD-Semantic's input is an image of in_channels x side x side, at most 1024 pixels a side.
+  const int max_feature = TakesImages() ? 6 * 1024 * 1024 : kMaxWidth;
+  MJNAV_CHECK(feature >= 1 && feature <= max_feature, "feature: " << feature << " is not in [1, " << max_feature << "]");
   MJNAV_CHECK(std::isfinite(distill_weight) && distill_weight >= 0, "distill_weight: " << distill_weight << " is not a weight");
   MJNAV_CHECK(scenes.size() <= 100000, "scenes: " << scenes.size() << " scene heads");
 }
@@ -97,8 +107,10 @@ BaselineConfig BaselineConfig::FromJson(const JsonField& f) {
 
 std::string BaselineConfig::AgentName() const {
   std::string name = agent == "td-a3c" ? "TD-A3C" : agent == "td-a3c-u" ? "TD-A3C-U"
-                     : agent == "gated-lstm-a3c" ? "Gated-LSTM-A3C" : "I2A";
+                     : agent == "gated-lstm-a3c" ? "Gated-LSTM-A3C" : agent == "i2a" ? "I2A" : "TD-Semantic";
   name += " (";
+  if (TakesImages() && in_channels == 6) name += "masks, ";
+  if (TakesImages() && in_channels == 2) name += "depth, ";
   if (views == 1) name += "K=1, ";
   if (in_channels == 3) name += "RGB, ";
   if (in_channels == 5) name += "RGB-D, ";

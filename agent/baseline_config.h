@@ -1,8 +1,9 @@
 #pragma once
 // The configuration of the paper's learned baselines (DESIGN.md section 8): which agent, its
 // widths from a preset, the input it takes (K views of `feature` values each, from the shared
-// frozen encoder) and the training scenes of TD-A3C's scene-specific heads. Plain struct, JSON
-// round trip, first differing field named (for checkpoints). No torch here.
+// frozen encoder; TD-Semantic's are the images themselves, in_channels x side x side) and the
+// training scenes of TD-A3C's scene-specific heads. Plain struct, JSON round trip, first
+// differing field named (for checkpoints). No torch here.
 
 #include <string>
 #include <vector>
@@ -18,16 +19,16 @@ const std::vector<std::string>& ActorCriticAgents();
 const std::vector<std::string>& LearnedAgents();
 
 struct BaselineConfig {
-  std::string agent = "td-a3c";  ///< td-a3c, td-a3c-u, gated-lstm-a3c or i2a
+  std::string agent = "td-a3c";  ///< td-a3c, td-a3c-u, gated-lstm-a3c, i2a or td-semantic
   std::string preset = "cpu";    ///< what the widths came from: cpu or paper
   int views = 4;                 ///< K views per observation (1: the front view only)
   int feature = 256;             ///< one view's feature width: the shared encoder's
-  int in_channels = 2;           ///< of the encoder's images: depth 2, RGB 3, RGB-D 5 (for names)
+  int in_channels = 2;           ///< of the images: depth 2, RGB 3, RGB-D 5, TD-Semantic's masks 6
   int history = 4;               ///< TD-A3C: observations stacked, the current and the previous three
-  int embed = 128;               ///< TD-A3C siamese FC, Gated-LSTM feature FC, I2A model-free FC
-  int fusion = 128;              ///< TD-A3C fusion layer
+  int embed = 128;               ///< TD-A3C siamese FC, Gated-LSTM feature FC, I2A model-free FC, TD-Semantic tower and goal FC
+  int fusion = 128;              ///< TD-A3C fusion layer, TD-Semantic's two FC layers
   int head = 128;                ///< TD-A3C scene FC; Gated-LSTM and I2A policy/value hidden layer
-  int lstm = 128;                ///< Gated-LSTM's LSTM
+  int lstm = 128;                ///< Gated-LSTM's and TD-Semantic's LSTM
   int rollout_depth = 3;         ///< I2A: imagined steps per action
   int rollout_hidden = 64;       ///< I2A: the rollout encoder's GRU
   int model_hidden = 256;        ///< I2A: the environment model's hidden layer
@@ -42,6 +43,9 @@ struct BaselineConfig {
   static BaselineConfig FromJson(const JsonField& f);
   /// The agent's name in tables, e.g. "TD-A3C (cpu)", "I2A (RGB, paper)", "Gated-LSTM-A3C (K=1, cpu)".
   std::string AgentName() const;
+  /// TD-Semantic: label goals (a one-hot category) and its own convolutions on the images, no
+  /// shared encoder; it regresses action values instead of learning a policy and a value.
+  bool TakesImages() const { return agent == "td-semantic"; }
   /// "" when equal, else "FIELD: A here, B there" for the first field that differs.
   std::string FirstDifference(const BaselineConfig& other) const;
 };

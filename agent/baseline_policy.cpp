@@ -7,6 +7,7 @@
 #include "agent/checkpoint.h"
 #include "agent/model_inputs.h"
 #include "agent/training_samples.h"
+#include "benchmark/task_sampler.h"
 #include "core/error.h"
 #include "dataset/native_format.h"
 
@@ -30,7 +31,20 @@ class BaselinePolicy : public benchmark::Policy {
     for (const auto& f : files) {
       dataset::Dataset d = dataset::ReadDataset(f);
       CheckModelViews(d, config_.views, f.string());
-      features_.push_back(EncodeAll(run.encoder, ModelInputs(d, run.modality, f.string()), device_));
+      if (config_.TakesImages()) {
+        torch::Tensor x = TdSemanticInputs(d, run.modality, f.string());
+        MJNAV_CHECK(x.size(1) * x.size(2) * x.size(3) == config_.feature,
+                    f.string() << ": images are " << x.size(3) << "x" << x.size(2) << ", " << name_ << " takes "
+                               << config_.feature / config_.in_channels << " pixels");
+        // Its convolutions once per state (the weights are fixed here), in slices.
+        torch::NoGradGuard no_grad;
+        std::vector<torch::Tensor> embedded;
+        for (int64_t i = 0; i < x.size(0); i += 256)
+          embedded.push_back(net_->EmbedViews(x.narrow(0, i, std::min<int64_t>(256, x.size(0) - i)).flatten(1).to(device_)));
+        features_.push_back(torch::cat(embedded, 0));
+      } else {
+        features_.push_back(EncodeAll(run.encoder, ModelInputs(d, run.modality, f.string()), device_));
+      }
       std::vector<int64_t> views;
       for (int s = 0; s < d.num_states(); ++s)
         for (int v : NodeViews(d, s, config_.views)) views.push_back(v);
@@ -41,26 +55,37 @@ class BaselinePolicy : public benchmark::Policy {
   }
 
   std::string name() const override { return name_; }
-  // A3C acts by sampling its policy (what it was trained to do, with an entropy bonus).
-  bool stochastic() const override { return true; }
+  // A3C acts by sampling its policy (what it was trained to do, with an entropy bonus);
+  // TD-Semantic takes the action of the highest value.
+  bool stochastic() const override { return !config_.TakesImages(); }
+  bool semantic_goals() const override { return config_.TakesImages(); }
+  bool view_goals() const override { return !config_.TakesImages(); }
 
   std::vector<benchmark::ActionProbabilities> Act(const std::vector<benchmark::PolicyQuery>& queries) override {
     torch::NoGradGuard no_grad;
     const int64_t b = int64_t(queries.size()), k = config_.views, m = net_->memory_size();
     std::vector<benchmark::ActionProbabilities> out(static_cast<size_t>(b));
     if (b == 0) return out;
+    const int64_t labels = int64_t(benchmark::SemanticCategories().size());
     std::vector<torch::Tensor> views, targets, memory;
+    std::vector<float> one_hot(size_t(config_.TakesImages() ? b * labels : 0), 0.f);
     std::vector<float> prev(size_t(b * 7), 0.f);
     std::vector<int64_t> heads;
     for (int64_t i = 0; i < b; ++i) {
       const auto& q = queries[size_t(i)];
-      MJNAV_CHECK(q.goal_label < 0, name_ << ": semantic goals need an agent trained on label goals; this one takes target views");
+      if (config_.TakesImages()) {
+        MJNAV_CHECK(q.goal_label >= 0 && q.goal_label < labels,
+                    name_ << ": takes a category label as the goal, not a target view");
+        one_hot[size_t(i * labels + q.goal_label)] = 1;
+      } else {
+        MJNAV_CHECK(q.goal_label < 0, name_ << ": semantic goals need an agent trained on label goals; this one takes target views");
+      }
       MJNAV_CHECK(q.scene >= 0 && q.scene < int(features_.size()), "policy: scene " << q.scene << " out of range");
       const torch::Tensor& f = features_[size_t(q.scene)];
       const auto& nv = views_[size_t(q.scene)];
       views.push_back(f.index_select(0, torch::tensor(std::vector<int64_t>(nv.begin() + q.state * k, nv.begin() + (q.state + 1) * k),
                                                       torch::kLong).to(device_)));
-      targets.push_back(f[q.target]);
+      if (!config_.TakesImages()) targets.push_back(f[q.target]);
       if (q.prev_action >= 0) prev[size_t(i * 7 + q.prev_action)] = 1;
       heads.push_back(head_[size_t(q.scene)]);
       auto it = memory_.find(q.episode);
@@ -68,9 +93,11 @@ class BaselinePolicy : public benchmark::Policy {
     }
     AgentStep in;
     in.views = torch::stack(views).reshape({b, k, -1});
-    in.target = torch::stack(targets);
+    in.target = config_.TakesImages() ? torch::from_blob(one_hot.data(), {b, labels}).clone().to(device_)
+                                      : torch::stack(targets);
     in.prev = torch::from_blob(prev.data(), {b, 7}).clone().to(device_);
     in.head = torch::tensor(heads, torch::kLong);
+    in.embedded = config_.TakesImages();
     AgentOutput o = net_->Step(in, torch::stack(memory));
     // Every call holds every episode still running (policy.h): the others' memory goes.
     std::map<int, torch::Tensor> kept;

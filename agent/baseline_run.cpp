@@ -1,6 +1,7 @@
 #include "agent/baseline_run.h"
 
 #include "agent/checkpoint.h"
+#include "agent/model_inputs.h"
 #include "core/error.h"
 
 namespace mjnav::agent {
@@ -14,7 +15,10 @@ fs::path BaselinePolicyFile(const fs::path& run_dir) {
 }
 
 void LoadBaselineWeights(const fs::path& file, Encoder& encoder, ActorCriticNet& net) {
-  LoadModules(file, {{"encoder", encoder.get()}, {"net", &net}});
+  if (encoder.is_empty())  // TD-Semantic: no shared encoder
+    LoadModules(file, {{"net", &net}});
+  else
+    LoadModules(file, {{"encoder", encoder.get()}, {"net", &net}});
 }
 
 BaselineRun LoadBaselineCheckpoint(const fs::path& file, torch::Device device) {
@@ -22,8 +26,18 @@ BaselineRun LoadBaselineCheckpoint(const fs::path& file, torch::Device device) {
   JsonField m(meta, file.string());
   BaselineRun run;
   run.config = BaselineConfig::FromJson(m["model"]);
-  run.encoder_config = ModelConfig::FromJson(m["encoder"]);
   run.modality = m["options"]["modality"].String();
+  if (run.config.TakesImages()) {
+    MJNAV_CHECK(TdSemanticChannels(run.modality) == run.config.in_channels,
+                file.string() << ": options.modality " << run.modality << " does not fit model.in_channels "
+                              << run.config.in_channels);
+    run.net = MakeActorCriticNet(run.config);
+    LoadBaselineWeights(file, run.encoder, *run.net);
+    run.net->to(device);
+    run.net->eval();
+    return run;
+  }
+  run.encoder_config = ModelConfig::FromJson(m["encoder"]);
   MJNAV_CHECK(ChannelsOf(run.modality) == run.encoder_config.in_channels,
               file.string() << ": options.modality " << run.modality << " does not fit the encoder's "
                             << run.encoder_config.in_channels << " channels");

@@ -15,7 +15,7 @@ struct BaselineRun {
   BaselineConfig config;
   ModelConfig encoder_config;
   std::string modality;
-  Encoder encoder{nullptr};
+  Encoder encoder{nullptr};  ///< empty for TD-Semantic, which takes the images
   std::shared_ptr<ActorCriticNet> net;
 };
 

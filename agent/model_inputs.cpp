@@ -1,6 +1,10 @@
 #include "agent/model_inputs.h"
 
+#include <algorithm>
+#include <map>
+
 #include "agent/model_config.h"
+#include "benchmark/task_sampler.h"
 #include "core/error.h"
 
 namespace mjnav::agent {
@@ -23,6 +27,39 @@ torch::Tensor ModelInputs(const dataset::Dataset& d, const std::string& modality
     out.narrow(1, first, 1).copy_((z / kDepthRange).clamp(0, 1));
     out.narrow(1, first + 1, 1).copy_((z > 0).to(torch::kFloat));
   }
+  return out;
+}
+
+int TdSemanticChannels(const std::string& modality) {
+  if (modality == "semantic") return int(benchmark::SemanticCategories().size()) + 1;
+  MJNAV_CHECK(modality == "depth" || modality == "rgb" || modality == "rgbd",
+              "--modality: '" << modality << "' (TD-Semantic takes semantic, depth, rgb or rgbd)");
+  return ChannelsOf(modality);
+}
+
+torch::Tensor TdSemanticInputs(const dataset::Dataset& d, const std::string& modality, const std::string& where) {
+  const int64_t channels = TdSemanticChannels(modality);
+  if (modality != "semantic") return ModelInputs(d, modality, where);
+  MJNAV_CHECK(d.views.count == d.num_states() && d.modalities.semantic,
+              where << ": has no segmentation views; --modality semantic needs them (render with semantic)");
+  // Channel of every object id: its category's, or the last one for any other object.
+  const auto& categories = benchmark::SemanticCategories();
+  std::map<int, int64_t> channel_of;
+  for (const auto& [id, category] : d.ObjectCategories()) {
+    auto it = std::find(categories.begin(), categories.end(), category);
+    channel_of[id] = it == categories.end() ? channels - 1 : int64_t(it - categories.begin());
+  }
+  const int64_t s = d.num_states(), pixels = int64_t(d.height) * d.width;
+  torch::Tensor out = torch::zeros({s, channels, d.height, d.width});
+  float* o = out.data_ptr<float>();
+  const int32_t* ids = d.views.semantic.data();
+  for (int64_t v = 0; v < s; ++v)
+    for (int64_t p = 0; p < pixels; ++p) {
+      const int32_t id = ids[v * pixels + p];
+      if (id < 0) continue;  // structure or nothing
+      auto it = channel_of.find(id);
+      o[(v * channels + (it == channel_of.end() ? channels - 1 : it->second)) * pixels + p] = 1;
+    }
   return out;
 }
 

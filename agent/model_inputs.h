@@ -16,4 +16,10 @@ inline constexpr float kDepthRange = 10.0f;  ///< m; depth / kDepthRange, clippe
 torch::Tensor ModelInputs(const dataset::Dataset& data, const std::string& modality,
                           const std::string& where);
 
+/// TD-Semantic's inputs: "semantic" is 6 masks from the rendered instance segmentation (one per
+/// benchmark::SemanticCategories() category, then one of every other object: our ground-truth
+/// stand-in for the reference's off-the-shelf detector), else ModelInputs' depth, rgb or rgbd.
+int TdSemanticChannels(const std::string& modality);
+torch::Tensor TdSemanticInputs(const dataset::Dataset& data, const std::string& modality, const std::string& where);
+
 }  // namespace mjnav::agent

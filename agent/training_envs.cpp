@@ -1,8 +1,12 @@
 #include "agent/training_envs.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
+#include <set>
 
 #include "benchmark/scene_graph.h"
+#include "benchmark/task_sampler.h"
 #include "core/error.h"
 
 namespace mjnav::agent {
@@ -26,19 +30,73 @@ TrainingEnvs::TrainingEnvs(std::vector<const dataset::Dataset*> scenes, const st
       goal.steps = benchmark::ActionsTo(d, g);
       goal.geodesic = benchmark::GeodesicTo(d, d.node[g]);
       goal.inside.resize(size_t(d.num_states()));
-      std::vector<int>& reach = goal.reach;
-      for (int s = 0; s < d.num_states(); ++s) {
+      for (int s = 0; s < d.num_states(); ++s)
         goal.inside[size_t(s)] = benchmark::InGoalRegion(d, s, g, settings.success_distance, settings.success_angle_deg);
-        if (goal.steps[s] > 0) reach.push_back(s);  // the target itself is added last
-        if (goal.steps[s] > 0 && !goal.inside[size_t(s)]) goal.starts.push_back(s);
-      }
-      if (goal.steps[g] == 0) reach.push_back(g);
-      if (goal.starts.empty()) goal.starts = reach;  // a target whose region holds every reaching state
-      if (goal.reach.size() > 1) goals_.push_back(std::move(goal));
+      if (Complete(d, goal)) goals_.push_back(std::move(goal));
     }
   }
   MJNAV_CHECK(!goals_.empty(), "training environments: no target can be reached from another state");
   envs_.resize(size_t(count));
+}
+
+TrainingEnvs::TrainingEnvs(std::vector<const dataset::Dataset*> scenes, const RewardSettings& settings, int count)
+    : scenes_(std::move(scenes)), settings_(settings) {
+  MJNAV_CHECK(count >= 1, "training environments: " << count << " is not positive");
+  labels_.stop_in_goal_region = settings.stop_in_goal_region;
+  const auto& categories = benchmark::SemanticCategories();
+  for (size_t k = 0; k < scenes_.size(); ++k) {
+    const dataset::Dataset& d = *scenes_[k];
+    for (size_t c = 0; c < categories.size(); ++c) {
+      const std::vector<int> views = dataset::CategoryViews(d, categories[c]);
+      if (views.empty()) continue;
+      Goal goal;
+      goal.scene = int(k);
+      goal.label = int(c);
+      goal.target = views.front();
+      goal.steps = benchmark::ActionsToAny(d, views, &goal.nearest);
+      goal.geodesic.assign(size_t(d.num_nodes()), std::numeric_limits<double>::infinity());
+      std::set<int> nodes;
+      for (int v : views) nodes.insert(d.node[v]);
+      for (int n : nodes) {
+        const std::vector<double> to = benchmark::GeodesicTo(d, n);
+        for (size_t i = 0; i < to.size(); ++i) goal.geodesic[i] = std::min(goal.geodesic[i], to[i]);
+      }
+      goal.inside.resize(size_t(d.num_states()));
+      for (int s = 0; s < d.num_states(); ++s)
+        goal.inside[size_t(s)] = goal.steps[s] >= 0 && goal.steps[s] <= settings.semantic_steps;
+      if (Complete(d, goal)) goals_.push_back(std::move(goal));
+    }
+  }
+  std::string names;
+  for (const auto& c : categories) names += (names.empty() ? "" : ", ") + c;
+  MJNAV_CHECK(!goals_.empty(), "training environments: no training scene has target views of " << names
+                                   << " (label goals need them)");
+  envs_.resize(size_t(count));
+}
+
+bool TrainingEnvs::Complete(const dataset::Dataset& d, Goal& goal) const {
+  const int n = d.num_states();
+  const bool label = goal.label >= 0;
+  std::vector<int> region;
+  goal.optimal.assign(size_t(n), 0);
+  for (int s = 0; s < n; ++s) {
+    if (goal.inside[size_t(s)] && goal.steps[s] >= 0) region.push_back(s);
+    const bool reaches = goal.steps[s] > 0 || (label && goal.steps[s] == 0);
+    if (!label && goal.steps[s] > 0) goal.reach.push_back(s);  // the target itself is added last
+    if (label && reaches) goal.reach.push_back(s);
+    if (reaches && !goal.inside[size_t(s)]) goal.starts.push_back(s);
+    if (goal.steps[s] < 0) continue;
+    if (!label) {
+      goal.optimal[size_t(s)] = OptimalActions(d, goal.steps, s, goal.target, labels_);
+    } else {  // stop where the semantic suite succeeds (at a view with the target label), else closer
+      const bool stop_here = labels_.stop_in_goal_region ? bool(goal.inside[size_t(s)]) : goal.steps[s] == 0;
+      goal.optimal[size_t(s)] = stop_here ? uint8_t(1u << kStop) : MovesCloser(d, goal.steps, s);
+    }
+  }
+  if (!label && goal.steps[goal.target] == 0) goal.reach.push_back(goal.target);
+  if (goal.starts.empty()) goal.starts = goal.reach;  // a target whose region holds every reaching state
+  goal.to_region = benchmark::ActionsToAny(d, region);
+  return goal.reach.size() > 1;
 }
 
 void TrainingEnvs::Begin(Env& env, Rng& rng) {
@@ -46,9 +104,10 @@ void TrainingEnvs::Begin(Env& env, Rng& rng) {
   const int start = g.starts[size_t(UniformInt(rng, int(g.starts.size())))];
   const dataset::Dataset& d = *scenes_[size_t(g.scene)];
   env.goal = &g;
-  env.obs = {g.scene, start, g.target, -1, 0, OptimalActions(d, g.steps, start, g.target, labels_)};
+  const int target = g.label >= 0 ? g.nearest[size_t(start)] : g.target;
+  env.obs = {g.scene, start, target, g.label, -1, 0, g.optimal[size_t(start)]};
   env.episode = {};
-  env.episode.task = {g.scene, start, g.target, "train", -1};
+  env.episode.task = {g.scene, start, target, "train", g.label};
   env.episode.states = {start};
   env.episode.geodesic_m = g.geodesic[size_t(d.node[start])];
   env.episode.shortest_actions = g.steps[start];
@@ -112,8 +171,23 @@ StepOutcome TrainingEnvs::Step(int env, int action, Rng& rng) {
   e.obs.state = next;
   e.obs.prev_action = action;
   ++e.obs.step;
-  e.obs.optimal = OptimalActions(d, g.steps, next, g.target, labels_);
+  e.obs.optimal = g.optimal[size_t(next)];
   return out;
+}
+
+std::array<float, kNumActions> TrainingEnvs::ActionValues(int env) const {
+  const Env& e = envs_[size_t(env)];
+  const Goal& g = *e.goal;
+  const dataset::Dataset& d = *scenes_[size_t(g.scene)];
+  const int s = e.obs.state, here = g.to_region[size_t(s)];
+  std::array<float, kNumActions> values{};
+  for (int a = 0; a < kNumMoves; ++a) {
+    const int t = d.next[s][a];
+    const int there = t >= 0 ? g.to_region[size_t(t)] : -1;
+    values[size_t(a)] = there < 0 || here < 0 ? -1.f : 0.5f * float(here - there);
+  }
+  values[kStop] = g.inside[size_t(s)] ? 0.5f : -1.f;
+  return values;
 }
 
 TrainingEnvs::Transition TrainingEnvs::SampleTransition(Rng& rng) const {

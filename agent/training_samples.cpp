@@ -27,9 +27,6 @@ std::vector<int> NodeViews(const dataset::Dataset& data, int state, int k) {
   return views;
 }
 
-namespace {
-
-/// The moves one action closer by `steps`, with their next states in `next_view`.
 uint8_t MovesCloser(const dataset::Dataset& data, const std::vector<int>& steps, int state,
                     std::array<int, kNumActions>* next_view) {
   uint8_t optimal = 0;
@@ -42,8 +39,6 @@ uint8_t MovesCloser(const dataset::Dataset& data, const std::vector<int>& steps,
   }
   return optimal;
 }
-
-}  // namespace
 
 uint8_t OptimalActions(const dataset::Dataset& data, const std::vector<int>& steps, int state, int target,
                        const SampleOptions& options, std::array<int, kNumActions>* next_view) {

@@ -47,6 +47,11 @@ struct SampleOptions {
   double stop_angle_deg = 90.0;
 };
 
+/// The moves one action closer by `steps` (fewest actions to a goal per state) at `state`, as
+/// bits; `next_view`, when given, receives their next states (the others untouched).
+uint8_t MovesCloser(const dataset::Dataset& data, const std::vector<int>& steps, int state,
+                    std::array<int, kNumActions>* next_view = nullptr);
+
 /// The multi-hot optimal actions at `state` towards `target`, given `steps` (fewest actions
 /// from every state to `target`, benchmark::ActionsTo): `stop` at the target (with the
 /// goal-region label: anywhere in its goal region), else every move one action closer.

@@ -252,7 +252,7 @@ void SetupBenchCommand(CLI::App& app) {
   cmd->add_option("--split", f->split, "split.json")->required();
   cmd->add_option("--agent", f->agents,
                   "random, oracle, or KIND:RUN_DIR[,RUN_DIR...] with KIND neonav, neonav-semantic, td-a3c, td-a3c-u, "
-                  "gated-lstm-a3c or i2a (several runs = seeds), or torchscript:MODEL.pt[,MODEL.pt...] for a "
+                  "gated-lstm-a3c, i2a or td-semantic (several runs = seeds), or torchscript:MODEL.pt[,MODEL.pt...] for a "
                   "TorchScript module of your own (README \"Bring your own agent\"); repeatable")
       ->required();
   cmd->add_option("--suite", f->suite,

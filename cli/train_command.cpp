@@ -67,9 +67,9 @@ void RunActorCritic(const TrainFlags& f, const CLI::App* cmd) {
   agent::ActorCriticReport r = agent::TrainActorCritic(o);
   const std::filesystem::path run = o.out_dir;
   results::WriteTrainingCurves(run / "log.csv", run / "training_curves.svg", o.agent.AgentName());
-  std::printf("done: %lld actor-critic updates; training success rate %.3f (best %.3f, in best.pt), SPL %.3f; "
+  std::printf("done: %lld %s updates; training success rate %.3f (best %.3f, in best.pt), SPL %.3f; "
               "run in %s (training_curves.svg)\n",
-              static_cast<long long>(r.updates), r.last_success, r.best_success, r.last_spl, o.out_dir.c_str());
+              static_cast<long long>(r.updates), o.agent.TakesImages() ? "value-regression (own actions)" : "actor-critic", r.last_success, r.best_success, r.last_spl, o.out_dir.c_str());
 }
 
 void RunTrain(TrainFlags f, const CLI::App* cmd) {
@@ -120,7 +120,8 @@ void SetupTrainCommand(CLI::App& app) {
   cmd->add_option("--split", o.split_file, "split.json (mjnav split make)")->required();
   cmd->add_option("--agent", f->agent,
                   "neonav, neonav-semantic (NeoNav with a category label as the goal), td-a3c, td-a3c-u (no "
-                  "supervision), gated-lstm-a3c or i2a")
+                  "supervision), gated-lstm-a3c, i2a or td-semantic (a category label as the goal, its own "
+                  "convolutions on the images, regressing action values)")
       ->check(CLI::IsMember(agent::LearnedAgents()))
       ->capture_default_str();
   cmd->add_option("--schedule", f->schedule,
@@ -133,9 +134,9 @@ void SetupTrainCommand(CLI::App& app) {
                   "features; with --joint it is the starting point (none: from scratch)");
   cmd->add_option("--model-updates", f->model_updates, "I2A: environment-model updates (default: the schedule's)")
       ->check(CLI::Range(int64_t(0), agent::kMaxUpdates));
-  cmd->add_option("--bc-updates", f->bc_updates, "baselines: behaviour-cloning updates (default: the schedule's)")
+  cmd->add_option("--bc-updates", f->bc_updates, "baselines: behaviour-cloning updates (td-semantic: value regression on the expert's episodes; default: the schedule's)")
       ->check(CLI::Range(int64_t(0), agent::kMaxUpdates));
-  cmd->add_option("--updates", f->updates, "baselines: actor-critic updates, at least 1 (default: the schedule's)")
+  cmd->add_option("--updates", f->updates, "baselines: actor-critic updates, at least 1 (td-semantic: value regression on its own episodes; default: the schedule's)")
       ->check(CLI::Range(int64_t(1), agent::kMaxUpdates));
   cmd->add_option("--chunk", f->chunk, "baselines: updates between checkpoints (default: the schedule's)")
       ->check(CLI::Range(int64_t(1), agent::kMaxUpdates));
@@ -149,8 +150,10 @@ void SetupTrainCommand(CLI::App& app) {
   cmd->add_option("--preset", f->preset, "cpu (compact encoder, narrow layers) or paper (ResNet-50, paper widths)")
       ->check(CLI::IsMember({"cpu", "paper"}))
       ->capture_default_str();
-  cmd->add_option("--modality", o.modality, "depth (+ validity mask), rgb or rgbd")
-      ->check(CLI::IsMember({"depth", "rgb", "rgbd"}))
+  cmd->add_option("--modality", o.modality,
+                  "depth (+ validity mask), rgb or rgbd; td-semantic also semantic (its default: a mask per goal "
+                  "category and one of every other object, from the rendered segmentation)")
+      ->check(CLI::IsMember({"depth", "rgb", "rgbd", "semantic"}))
       ->capture_default_str();
   cmd->add_option("--views", f->views, "K views at the current node (1 = FrontView ablation; 0 = the data's K)")
       ->check(CLI::Range(0, 12))

@@ -116,14 +116,15 @@ TEST_CASE("the networks have the documented shapes for both presets and K = 1, 4
         INFO(agent << " " << preset << " K=" << k);
         BaselineConfig c = BaselineConfig::Preset(agent, preset);
         c.views = k;
-        c.feature = std::string(preset) == "paper" ? 2048 : 256;
+        // TD-Semantic takes the images (6 masks of 64 x 64) and a one-hot category.
+        c.feature = c.TakesImages() ? 6 * 64 * 64 : std::string(preset) == "paper" ? 2048 : 256;
         c.scenes = {"a", "b"};
         torch::manual_seed(1);
         auto net = MakeActorCriticNet(c);
         const int64_t b = 3;
         AgentStep in;
         in.views = torch::randn({b, k, c.feature});
-        in.target = torch::randn({b, c.feature});
+        in.target = c.TakesImages() ? torch::eye(5).narrow(0, 1, b) : torch::randn({b, c.feature});
         in.prev = torch::zeros({b, 7});
         in.head = torch::tensor(std::vector<int64_t>{0, 2, 1}, torch::kLong);
         torch::Tensor memory = torch::zeros({b, net->memory_size()});
@@ -135,7 +136,15 @@ TEST_CASE("the networks have the documented shapes for both presets and K = 1, 4
         // A second step with the memory the first left: TD-A3C's stack and the LSTM's state.
         AgentOutput again = net->Step(in, out.memory);
         CHECK(again.logits.sizes() == torch::IntArrayRef({b, 7}));
-        if (agent == "gated-lstm-a3c") CHECK_FALSE(again.logits.equal(out.logits));
+        if (agent == "gated-lstm-a3c" || agent == "td-semantic") CHECK_FALSE(again.logits.equal(out.logits));
+        if (agent == "td-semantic") {
+          CHECK(out.action_values.sizes() == torch::IntArrayRef({b, 7}));
+          // The embeddings computed once per state give the same decision as the images.
+          AgentStep embedded = in;
+          embedded.views = net->EmbedViews(in.views.reshape({b * k, -1})).reshape({b, k, -1});
+          embedded.embedded = true;
+          CHECK(torch::allclose(net->Step(embedded, memory).logits, out.logits, 1e-5, 1e-5));
+        }
         torch::serialize::OutputArchive archive;
         net->save(archive);
         std::ostringstream bytes;
@@ -348,6 +357,113 @@ TEST_CASE("a trained baseline decides in batches as it does one episode at a tim
   o.schedule.updates = 0;
   CHECK_THROWS_WITH(TrainActorCritic(o), Catch::Contains("--updates: 0"));
   CHECK_FALSE(fs::exists(dir / "x"));
+}
+
+/// A label goal's views on the synthetic house: the Couch is seen from state 5, the Table from 30.
+std::vector<benchmark::Task> LabelTasks(const dataset::Dataset& d, int semantic_steps) {
+  std::vector<benchmark::Task> tasks;
+  for (int label : {0, 1}) {
+    std::vector<int> nearest;
+    std::vector<int> steps = benchmark::ActionsToAny(d, {label == 0 ? 5 : 30}, &nearest);
+    for (int s = 0; s < d.num_states(); ++s)
+      if (steps[s] > semantic_steps) tasks.push_back({0, s, nearest[size_t(s)], "train", label});
+  }
+  return tasks;
+}
+
+TEST_CASE("TD-Semantic's regression targets are half the cost-to-go differences, -1 for collisions and early stops") {
+  dataset::Dataset d = testing::LatticeDataset(6, 1, {}, "line");  // 6 nodes along +x, 4 headings
+  d.objects.resize(1);
+  d.objects[0].id = 1;
+  d.objects[0].category = "Couch";
+  d.visibility = {{5 * 4, 1, 0.2f, {0, 0, 9, 9}, 1.0f, true}};  // seen from the last node, heading +x
+  RewardSettings settings;
+  settings.semantic_steps = 1;
+  TrainingEnvs envs({&d}, settings, 64);
+  Rng rng(3);
+  envs.Restart(rng);
+  // The goal region by hand: within one action of state 20; d = fewest actions into it.
+  std::vector<int> near = benchmark::ActionsToAny(d, {20}), region;
+  for (int s = 0; s < d.num_states(); ++s)
+    if (near[s] >= 0 && near[s] <= 1) region.push_back(s);
+  std::vector<int> cost = benchmark::ActionsToAny(d, region);
+  int checked = 0;
+  for (int e = 0; e < envs.size(); ++e) {
+    const EnvObservation& o = envs.observation(e);
+    CHECK(o.goal_label == 0);
+    CHECK(o.target == 20);
+    const auto values = envs.ActionValues(e);
+    for (int a = 0; a < kNumMoves; ++a) {
+      const int t = d.next[o.state][a];
+      CHECK(values[size_t(a)] == Approx(t < 0 ? -1.0 : 0.5 * (cost[o.state] - cost[t])));
+    }
+    CHECK(values[kStop] == Approx(cost[o.state] == 0 ? 0.5 : -1.0));
+    ++checked;
+  }
+  CHECK(checked == 64);
+  // Stop inside the region succeeds; the expert's action there is stop.
+  for (int i = 0; i < 200; ++i) {
+    const int e = 0;
+    if (cost[envs.observation(e).state] == 0) {
+      CHECK(envs.ExpertAction(e, rng) == kStop);
+      CHECK(envs.Step(e, kStop, rng).success);
+      break;
+    }
+    envs.Step(e, envs.ExpertAction(e, rng), rng);
+  }
+  // A house without views of any label-goal category is refused.
+  dataset::Dataset bare = testing::LatticeDataset(3, 1, {}, "bare");
+  CHECK_THROWS_WITH(TrainingEnvs({&bare}, settings, 4), Catch::Contains("no training scene has target views of Couch"));
+}
+
+TEST_CASE("TD-Semantic overfits label goals on a small house by value regression and keeps it on its own episodes",
+          "[torch][slow]") {
+  fs::path dir = testing::SyntheticViewData("ac_semantic");
+  ActorCriticOptions o = Baseline(dir, "td-semantic", "run");
+  o.encoder_run.clear();  // its own convolutions
+  o.modality = "depth";   // the synthetic house has no segmentation
+  o.schedule.envs = 16;
+  o.schedule.reward.semantic_steps = 1;
+  o.schedule.bc_updates = 300;
+  o.schedule.updates = 1;
+  TrainActorCritic(o);
+  fs::remove(dir / "run" / "best.pt");
+  dataset::Dataset d = dataset::ReadDataset(dir / "data" / "grid.h5", false);
+  std::vector<benchmark::Task> tasks = LabelTasks(d, 1);
+  REQUIRE(tasks.size() > 20);
+  benchmark::EpisodeSettings settings;
+  settings.semantic_steps = 1;
+  auto score = [&] {
+    auto policy = LoadBaselinePolicy(dir / "run", {dir / "data" / "grid.h5"}, "td-semantic");
+    CHECK(policy->name() == "TD-Semantic (depth, cpu)");
+    CHECK(policy->semantic_goals());
+    CHECK_FALSE(policy->view_goals());
+    CHECK_FALSE(policy->stochastic());
+    CHECK_THROWS_WITH(policy->Act({{0, 1, 5, -1, -1, 0, 0}}), Catch::Contains("takes a category label as the goal"));
+    return benchmark::Score(benchmark::RunEpisodes({&d}, tasks, *policy, settings));
+  };
+  benchmark::Scores regression = score();
+  CHECK(regression.success_rate >= 0.95);
+  o.schedule.updates = 101;
+  o.resume = true;
+  ActorCriticReport r = TrainActorCritic(o);
+  CHECK(r.best_success >= 0.9);
+  fs::remove(dir / "run" / "best.pt");
+  benchmark::Scores own = score();
+  CHECK(own.success_rate >= 0.95);
+  // A split whose training scenes show none of the label goals' categories is refused.
+  fs::path bare = testing::SyntheticViewData("ac_semantic_bare", false);
+  ActorCriticOptions no_labels = o;
+  no_labels.data_dir = (bare / "data").string();
+  no_labels.split_file = (bare / "split.json").string();
+  no_labels.out_dir = (bare / "run").string();
+  no_labels.resume = false;
+  CHECK_THROWS_WITH(TrainActorCritic(no_labels),
+                    Catch::Contains("split.json: no training scene has a view of Couch, Table, Refrigerator, Microwave, TV"));
+  CHECK_FALSE(fs::exists(bare / "run"));
+  // A shared encoder is refused: TD-Semantic learns its own.
+  ActorCriticOptions shared = Baseline(dir, "td-semantic", "shared");
+  CHECK_THROWS_WITH(TrainActorCritic(shared), Catch::Contains("--encoder: td-semantic learns its own convolutions"));
 }
 
 }  // namespace

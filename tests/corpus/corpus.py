@@ -64,7 +64,7 @@ def case(name, args, expect=(), setup=None, control=False):
 # ---------------------------------------------------------------- fixtures
 
 FIX = None  # the fixtures folder, set in main()
-FIXTURES_DONE = "done.v4"
+FIXTURES_DONE = "done.v5"
 # A baseline run of a few updates (the fixture ac_run and its --resume cases).
 AC_SHORT = ["--bc-updates", "2", "--updates", "2", "--chunk", "1", "--envs", "2"]  # a new name when the fixtures change, so old folders are rebuilt
 
@@ -933,6 +933,16 @@ def baseline_checkpoint_cases(inputs):
          setup=with_both)
     case("bench_ac_semantic_suite", bench + ["--suite", "semantic", "--agent", "td-a3c:{W}/ac_run"],
          ["TD-A3C (cpu) takes target views"], setup=with_both)
+    case("train_td_semantic_encoder", ac[:2] + ["td-semantic"] + ac[3:], ["--encoder: td-semantic learns its own"],
+         setup=with_run)
+    case("train_td_semantic_joint", ["train", "--agent", "td-semantic"] + base + ["--joint", "--out", "{W}/out"],
+         ["--joint: td-semantic learns its own"], setup=with_run)
+    case("train_neonav_semantic_modality", ["train"] + base + ["--modality", "semantic", "--out", "{W}/out"],
+         ["--modality: 'semantic'"], setup=with_run)
+    case("bench_td_semantic_given_ac_run", bench + ["--suite", "semantic", "--agent", "td-semantic:{W}/ac_run"],
+         ["a run of td-a3c, not of td-semantic"], setup=with_both)
+    case("bench_td_semantic_given_neonav", bench + ["--suite", "semantic", "--agent", "td-semantic:{W}/run"],
+         ["a run of neonav, not of td-semantic"], setup=with_both)
     case("bench_ac_kind_unknown", bench + ["--agent", "a3c:{W}/ac_run"], ["--agent a3c:", "expected random"],
          setup=with_both)
     # The fixture run was trained from its folder with relative paths: --resume needs the same.
