@@ -123,6 +123,9 @@ demo() {
     $mjnav train --agent "$baseline" --data "$out/data" --split "$out/split.json" --schedule cpu \
       --encoder "$out/runs/neonav_cpu_seed0" --seed 0 --out "$out/runs/${baseline}_cpu_seed0"
   done
+  say "Demo: TD-Semantic (cpu schedule; per-category masks from the rendered segmentation)"
+  $mjnav train --agent td-semantic --data "$out/data" --split "$out/split.json" --schedule cpu --seed 0 \
+    --out "$out/runs/td-semantic_cpu_seed0"
   say "Demo: NeoNav-Semantic (a category label as the goal)"
   $mjnav train --agent neonav-semantic --data "$out/data" --split "$out/split.json" --schedule cpu \
     --preset cpu --modality depth --stage1-accuracy 0.7 --seed 0 --out "$out/runs/neonav_semantic_cpu_seed0"
@@ -143,8 +146,9 @@ demo() {
       "${tasks[@]}" --stop "$stop" --seed 0 --out "$out/bench/cross_target_stop_$stop"
   done
   for stop in on off; do
-    say "Demo: semantic goals (random, oracle and NeoNav-Semantic), stop $stop"
+    say "Demo: semantic goals (random, oracle, TD-Semantic and NeoNav-Semantic), stop $stop"
     $mjnav bench --data "$out/data" --split "$out/split.json" --suite semantic --agent random --agent oracle \
+      --agent "td-semantic:$out/runs/td-semantic_cpu_seed0" \
       --agent "neonav-semantic:$out/runs/neonav_semantic_cpu_seed0" "${tasks[@]}" --stop "$stop" --seed 0 \
       --out "$out/bench/semantic_stop_$stop"
   done
@@ -152,7 +156,8 @@ demo() {
   say "Done. Open $out/report.md for the tables, curves and trajectory maps; $out/scenes/*/map.png"
   echo "    for the houses, $out/contact_sheet.png for the views at one node, $out/data/*.h5 with h5py,"
   echo "    any scene.xml with MuJoCo's simulate, $out/runs/*/log.csv for every loss term and the"
-  echo "    baselines' training SR and SPL; every episode is in $out/bench/*/results.json"
+  echo "    baselines' training SR and SPL (and their training_curves.svg); every episode is in"
+  echo "    $out/bench/*/results.json"
 }
 
 case "${1:-}" in

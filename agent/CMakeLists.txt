@@ -7,6 +7,7 @@ add_library(mjnav_agent
   baseline_config.cpp
   baseline_policy.cpp
   baseline_run.cpp
+  bench_baselines.cpp
   bench_train.cpp
   checkpoint.cpp
   compute_threads.cpp

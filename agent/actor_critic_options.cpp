@@ -87,11 +87,8 @@ void ActorCriticOptions::Validate() const {
     MJNAV_CHECK(encoder_run.empty() && !joint,
                 (joint ? "--joint" : "--encoder") << ": td-semantic learns its own convolutions on the images (no shared encoder)");
     if (!modality.empty()) TdSemanticChannels(modality);
-  } else {
-    MJNAV_CHECK(!encoder_run.empty() || joint,
-                "--encoder: give a NeoNav run of this split (mjnav train --agent neonav): its encoder gives every "
-                "baseline the same frozen view features; or --joint to train an encoder with the agent");
-    if (!modality.empty()) ChannelsOf(modality);
+  } else if (!modality.empty()) {
+    ChannelsOf(modality);
   }
   MJNAV_CHECK(agent.agent != "td-a3c-u" || (schedule.bc_updates == 0 && schedule.alpha_gt == 0),
               "--bc-updates: td-a3c-u trains without supervision (no behaviour cloning, no ground-truth loss)");

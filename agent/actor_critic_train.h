@@ -52,7 +52,8 @@ struct ActorCriticOptions {
   std::string data_dir;
   std::string split_file;
   std::string out_dir;
-  std::string encoder_run;      ///< a NeoNav run whose encoder gives the shared features
+  std::string encoder_run;      ///< a NeoNav run whose encoder gives the shared features; none and
+                                ///< no --joint: a fresh frozen encoder (random features: timing only)
   bool joint = false;           ///< train the encoder with the agent (from the run's, or from scratch)
   std::string modality;         ///< with --joint and no encoder run: depth, rgb or rgbd
   BaselineConfig agent;         ///< widths from a preset; views, feature and scenes set by training
@@ -72,6 +73,7 @@ struct ActorCriticReport {
   double best_success = 0;   ///< highest training success rate of a chunk (best.pt)
   double last_success = 0;   ///< of the last chunk
   double last_spl = 0;
+  double updates_per_second = 0;  ///< of the last phase's updates in this call (0: none ran)
 };
 
 /// Runs (or resumes) training; progress on stderr, one line per chunk on stdout.

@@ -128,6 +128,8 @@ class ActorCriticTrainer {
   std::vector<double> finished_returns_;
   Progress progress_;
   int64_t log_every_ = 1;
+  double phase_seconds_ = 0;  // the running phase's time and updates in this call
+  int64_t phase_updates_ = 0;
 };
 
 void ActorCriticTrainer::LoadEncoder() {
@@ -143,7 +145,8 @@ void ActorCriticTrainer::LoadEncoder() {
     MJNAV_CHECK(opt_.modality.empty() || opt_.modality == modality_,
                 "--modality " << opt_.modality << ": the encoder of " << opt_.encoder_run << " takes " << modality_);
   } else {
-    // --joint from scratch: the preset's encoder for the modality.
+    // --joint from scratch: the preset's encoder for the modality (without --joint it stays as
+    // initialised: random features, for timing).
     modality_ = opt_.modality.empty() ? "depth" : opt_.modality;
     encoder_config_ = ModelConfig::Preset(opt_.agent.preset);
     encoder_config_.in_channels = ChannelsOf(modality_);
@@ -195,9 +198,7 @@ void ActorCriticTrainer::LoadData() {
     bool any = false;
     for (const auto& d : scenes_)
       for (const auto& c : benchmark::SemanticCategories()) any = any || !dataset::CategoryViews(d, c).empty();
-    std::string names;
-    for (const auto& c : benchmark::SemanticCategories()) names += (names.empty() ? "" : ", ") + c;
-    MJNAV_CHECK(any, opt_.split_file << ": no training scene has a view of " << names
+    MJNAV_CHECK(any, opt_.split_file << ": no training scene has a view of " << benchmark::SemanticCategoryList()
                                      << " (the label goals TD-Semantic trains on)");
   }
   envs_ = raw_ ? std::make_unique<TrainingEnvs>(pointers, opt_.schedule.reward, opt_.schedule.envs)
@@ -479,6 +480,8 @@ void ActorCriticTrainer::RunPhase(int phase, int64_t total, Progress& p, torch::
   for (auto& group : optimizer.param_groups())
     static_cast<torch::optim::AdamOptions&>(group.options()).lr(phase == kActorCriticPhase ? s.ac_lr : s.lr);
   ProgressBar bar(PhaseName(phase), total, "updates");
+  phase_seconds_ = 0;
+  phase_updates_ = 0;
   bar.Update(p.update);
   while (p.update < total) {
     const int64_t chunk = p.update / s.chunk, end = std::min(total, (chunk + 1) * s.chunk);
@@ -537,6 +540,10 @@ void ActorCriticTrainer::RunPhase(int phase, int64_t total, Progress& p, torch::
       bar.Update(u + 1);
     }
     p.update = end;
+    // The rate of the updates themselves; writing the checkpoints below is not in it.
+    const double seconds = SecondsSince(t0), n = double(end - chunk * s.chunk), rate = n / seconds;
+    phase_seconds_ += seconds;
+    phase_updates_ += int64_t(n);
     benchmark::Scores sc = benchmark::Score(chunk_episodes);
     if (phase != kModelPhase) {
       p.last_success = sc.success_rate;
@@ -548,7 +555,6 @@ void ActorCriticTrainer::RunPhase(int phase, int64_t total, Progress& p, torch::
       SaveCheckpoint(run_ / kBest, nullptr, p, phase);
     }
     SaveCheckpoint(run_ / kCheckpoint, &optimizer, p, phase);
-    const double rate = double(end - chunk * s.chunk) / SecondsSince(t0), n = double(end - chunk * s.chunk);
     if (phase == kModelPhase)
       std::printf("%s: %lld/%lld updates, loss %.4f, %.1f updates/s\n", PhaseName(phase), static_cast<long long>(end),
                   static_cast<long long>(total), chunk_terms.loss / n, rate);
@@ -643,6 +649,7 @@ ActorCriticReport ActorCriticTrainer::Run() {
   r.best_success = std::max(0.0, p.best_success);
   r.last_success = p.last_success;
   r.last_spl = p.last_spl;
+  r.updates_per_second = phase_seconds_ > 0 ? double(phase_updates_) / phase_seconds_ : 0.0;
   return r;
 }
 

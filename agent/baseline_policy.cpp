@@ -28,6 +28,8 @@ class BaselinePolicy : public benchmark::Policy {
     config_ = run.config;
     net_ = run.net;
     name_ = config_.AgentName();
+    std::vector<torch::Tensor> features;
+    int64_t rows = 0;
     for (const auto& f : files) {
       dataset::Dataset d = dataset::ReadDataset(f);
       CheckModelViews(d, config_.views, f.string());
@@ -41,10 +43,12 @@ class BaselinePolicy : public benchmark::Policy {
         std::vector<torch::Tensor> embedded;
         for (int64_t i = 0; i < x.size(0); i += 256)
           embedded.push_back(net_->EmbedViews(x.narrow(0, i, std::min<int64_t>(256, x.size(0) - i)).flatten(1).to(device_)));
-        features_.push_back(torch::cat(embedded, 0));
+        features.push_back(torch::cat(embedded, 0));
       } else {
-        features_.push_back(EncodeAll(run.encoder, ModelInputs(d, run.modality, f.string()), device_));
+        features.push_back(EncodeAll(run.encoder, ModelInputs(d, run.modality, f.string()), device_));
       }
+      offset_.push_back(rows);
+      rows += d.num_states();
       std::vector<int64_t> views;
       for (int s = 0; s < d.num_states(); ++s)
         for (int v : NodeViews(d, s, config_.views)) views.push_back(v);
@@ -52,6 +56,7 @@ class BaselinePolicy : public benchmark::Policy {
       auto head = std::find(config_.scenes.begin(), config_.scenes.end(), d.scene);
       head_.push_back(head == config_.scenes.end() ? int64_t(config_.scenes.size()) : int64_t(head - config_.scenes.begin()));
     }
+    if (!features.empty()) features_ = torch::cat(features, 0);
   }
 
   std::string name() const override { return name_; }
@@ -67,7 +72,8 @@ class BaselinePolicy : public benchmark::Policy {
     std::vector<benchmark::ActionProbabilities> out(static_cast<size_t>(b));
     if (b == 0) return out;
     const int64_t labels = int64_t(benchmark::SemanticCategories().size());
-    std::vector<torch::Tensor> views, targets, memory;
+    std::vector<torch::Tensor> memory;
+    std::vector<int64_t> view_rows, target_rows;  // rows of features_
     std::vector<float> one_hot(size_t(config_.TakesImages() ? b * labels : 0), 0.f);
     std::vector<float> prev(size_t(b * 7), 0.f);
     std::vector<int64_t> heads;
@@ -80,21 +86,20 @@ class BaselinePolicy : public benchmark::Policy {
       } else {
         MJNAV_CHECK(q.goal_label < 0, name_ << ": semantic goals need an agent trained on label goals; this one takes target views");
       }
-      MJNAV_CHECK(q.scene >= 0 && q.scene < int(features_.size()), "policy: scene " << q.scene << " out of range");
-      const torch::Tensor& f = features_[size_t(q.scene)];
+      MJNAV_CHECK(q.scene >= 0 && q.scene < int(views_.size()), "policy: scene " << q.scene << " out of range");
       const auto& nv = views_[size_t(q.scene)];
-      views.push_back(f.index_select(0, torch::tensor(std::vector<int64_t>(nv.begin() + q.state * k, nv.begin() + (q.state + 1) * k),
-                                                      torch::kLong).to(device_)));
-      if (!config_.TakesImages()) targets.push_back(f[q.target]);
+      const int64_t first = offset_[size_t(q.scene)];
+      for (int64_t v = 0; v < k; ++v) view_rows.push_back(first + nv[size_t(q.state * k + v)]);
+      if (!config_.TakesImages()) target_rows.push_back(first + q.target);
       if (q.prev_action >= 0) prev[size_t(i * 7 + q.prev_action)] = 1;
       heads.push_back(head_[size_t(q.scene)]);
       auto it = memory_.find(q.episode);
-      memory.push_back(q.step > 0 && it != memory_.end() ? it->second : torch::zeros({m}, f.options()));
+      memory.push_back(q.step > 0 && it != memory_.end() ? it->second : torch::zeros({m}, features_.options()));
     }
     AgentStep in;
-    in.views = torch::stack(views).reshape({b, k, -1});
+    in.views = features_.index_select(0, torch::tensor(view_rows, torch::kLong).to(device_)).reshape({b, k, -1});
     in.target = config_.TakesImages() ? torch::from_blob(one_hot.data(), {b, labels}).clone().to(device_)
-                                      : torch::stack(targets);
+                                      : features_.index_select(0, torch::tensor(target_rows, torch::kLong).to(device_));
     in.prev = torch::from_blob(prev.data(), {b, 7}).clone().to(device_);
     in.head = torch::tensor(heads, torch::kLong);
     in.embedded = config_.TakesImages();
@@ -114,7 +119,8 @@ class BaselinePolicy : public benchmark::Policy {
   std::string name_;
   BaselineConfig config_;
   std::shared_ptr<ActorCriticNet> net_;
-  std::vector<torch::Tensor> features_;       // per scene: [S, F]
+  torch::Tensor features_;                    // every scene's states, one after another: [sum S, F]
+  std::vector<int64_t> offset_;               // per scene: its first row
   std::vector<std::vector<int64_t>> views_;   // per scene: K view states per state
   std::vector<int64_t> head_;                 // per scene
   std::map<int, torch::Tensor> memory_;       // per episode: [M]

@@ -38,6 +38,7 @@ void BenchTrain(const BenchTrainOptions& o) {
                 torch::get_num_threads(), mm * 2 * 2048.0 * 2048 * 2048 / 1e9, thin * 2 * 64.0 * 5120 * 5120 / 1e9);
   }
   for (const char* preset : {"cpu", "paper"}) {
+    if (o.preset != "all" && o.preset != preset) continue;
     ModelConfig c = ModelConfig::Preset(preset);
     Encoder encoder(c);
     NeoNavHeads heads(c);

@@ -71,7 +71,8 @@ class I2a : public ActorCriticNet {
         imagined_obs.push_back(next);
         imagined_reward.push_back(r.unsqueeze(1));
         o = next;
-        a = torch::one_hot(rollout_policy_->forward(torch::cat({o, g}, 1)).argmax(1), 7).to(obs.dtype());
+        if (d + 1 < config_.rollout_depth)  // the rollout policy picks the next imagined action
+          a = torch::one_hot(rollout_policy_->forward(torch::cat({o, g}, 1)).argmax(1), 7).to(obs.dtype());
       }
     }
     torch::Tensor code = torch::zeros({7 * b, h}, obs.options());

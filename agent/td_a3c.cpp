@@ -36,7 +36,10 @@ class TdA3c : public ActorCriticNet {
     torch::Tensor past = torch::where(started, memory.narrow(1, 0, past_width), obs.repeat({1, config_.history - 1}));
     torch::Tensor stacked = torch::cat({past, obs}, 1);
     torch::Tensor e_obs = torch::relu(embed_(stacked));
-    torch::Tensor e_target = torch::relu(embed_(in.target.repeat({1, config_.history * config_.views})));
+    // The target repeated to the stack's width through the same FC: W (t, ..., t) is the sum of
+    // W's column blocks times t, computed without the repeated copies.
+    torch::Tensor w = embed_->weight.reshape({embed_->weight.size(0), int64_t(config_.history) * config_.views, config_.feature});
+    torch::Tensor e_target = torch::relu(torch::nn::functional::linear(in.target, w.sum(1), embed_->bias));
     torch::Tensor fused = torch::relu(fusion_(torch::cat({e_obs, e_target}, 1)));
     AgentOutput out;
     out.logits = torch::zeros({b, 7}, fused.options());

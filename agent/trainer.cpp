@@ -173,9 +173,7 @@ void Trainer::LoadData() {
     total += d.num_states();
   }
   if (opt_.model.goal == "label") {
-    std::string names;
-    for (const auto& c : benchmark::SemanticCategories()) names += (names.empty() ? "" : ", ") + c;
-    MJNAV_CHECK(!samples_.empty(), opt_.split_file << ": no training scene has a view of " << names
+    MJNAV_CHECK(!samples_.empty(), opt_.split_file << ": no training scene has a view of " << benchmark::SemanticCategoryList()
                                                    << " (the label goals NeoNav-Semantic trains on)");
   }
   images_ = torch::cat(images, 0);

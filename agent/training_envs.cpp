@@ -67,9 +67,8 @@ TrainingEnvs::TrainingEnvs(std::vector<const dataset::Dataset*> scenes, const Re
       if (Complete(d, goal)) goals_.push_back(std::move(goal));
     }
   }
-  std::string names;
-  for (const auto& c : categories) names += (names.empty() ? "" : ", ") + c;
-  MJNAV_CHECK(!goals_.empty(), "training environments: no training scene has target views of " << names
+  MJNAV_CHECK(!goals_.empty(), "training environments: no training scene has target views of "
+                                   << benchmark::SemanticCategoryList()
                                    << " (label goals need them)");
   envs_.resize(size_t(count));
 }

@@ -30,6 +30,12 @@ const std::vector<std::string>& SemanticCategories() {
   return c;
 }
 
+std::string SemanticCategoryList() {
+  std::string names;
+  for (const auto& c : SemanticCategories()) names += (names.empty() ? "" : ", ") + c;
+  return names;
+}
+
 const std::vector<std::pair<int, int>>& CrossTargetBins() {
   static const std::vector<std::pair<int, int>> bins = {{2, 3}, {4, 5}, {6, 7}, {11, 13}, {14, 16}};
   return bins;

@@ -76,6 +76,8 @@ const std::vector<std::string>& CrossSceneCategories();
 
 /// The semantic-goal labels (DESIGN.md section 6), in one-hot order.
 const std::vector<std::string>& SemanticCategories();
+/// "Couch, Table, Refrigerator, Microwave, TV", for messages.
+std::string SemanticCategoryList();
 
 /// The cross-target bins, in actions from the nearest trained target: [2,3] ... [14,16].
 const std::vector<std::pair<int, int>>& CrossTargetBins();

@@ -1,5 +1,7 @@
 // The mjnav executable: wires the subcommands and turns errors into one line and exit 1.
 
+#include <malloc.h>
+
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
@@ -35,6 +37,12 @@ std::string OneLine(const std::string& text) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // LibTorch allocates and frees tensors of tens of MB at every training step (a paper-width
+  // layer's gradients and temporaries). glibc maps each of those afresh, and the page faults cost
+  // more than the arithmetic (TD-A3C at paper widths: 0.1 -> 1.9 updates/s, docs/PERFORMANCE.md).
+  // Keep them on the heap, which keeps freed memory for the next step.
+  mallopt(M_MMAP_MAX, 0);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
   mju_user_error = ThrowMujocoError;
   mju_user_warning = PrintMujocoWarning;
 

@@ -49,6 +49,9 @@ void RunActorCritic(const TrainFlags& f, const CLI::App* cmd) {
   o.joint = t.joint;
   if (Given(cmd, "--modality")) o.modality = t.modality;
   o.agent = agent::BaselineConfig::Preset(f.agent, f.preset);
+  MJNAV_CHECK(!o.encoder_run.empty() || o.joint || o.agent.TakesImages(),
+              "--encoder: give a NeoNav run of this split (mjnav train --agent neonav): its encoder gives every "
+              "baseline the same frozen view features; or --joint to train an encoder with the agent");
   o.agent.views = f.views;
   o.schedule = agent::ActorCriticSchedule::For(f.agent, f.schedule);
   o.schedule.reward.stop_in_goal_region = t.stop_label == "goal-region";
