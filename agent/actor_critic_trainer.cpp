@@ -174,10 +174,11 @@ void ActorCriticTrainer::LoadData() {
     CheckModelViews(d, config_.views, files[scene].string());
     torch::Tensor x = raw_ ? TdSemanticInputs(d, modality_, files[scene].string())
                            : ModelInputs(d, modality_, files[scene].string());
-    const int64_t side = raw_ && images.empty() ? x.size(3) : raw_ ? images[0].size(3) : encoder_config_.image_size;
-    MJNAV_CHECK(x.size(2) == side && x.size(3) == side, files[scene].string() << ": images are " << x.size(3) << "x"
-                                                                              << x.size(2) << ", " << (raw_ ? "the first scene's are " : "the encoder takes ")
-                                                                              << side);
+    // The encoder's image size; TD-Semantic's convolutions take the first scene's.
+    const int64_t side = !raw_ ? encoder_config_.image_size : images.empty() ? x.size(3) : images[0].size(3);
+    MJNAV_CHECK(x.size(2) == side && x.size(3) == side,
+                files[scene].string() << ": images are " << x.size(3) << "x" << x.size(2) << ", "
+                                      << (raw_ ? "the first scene's are " : "the encoder takes ") << side);
     if (raw_) config_.feature = int(x.size(1) * side * side);
     images.push_back(x);
     offset_.push_back(total);
