@@ -1,5 +1,6 @@
 // mjnav dataset info | show: what a dataset file holds, and a contact sheet of one node.
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <map>
@@ -21,6 +22,26 @@ struct InfoFlags {
   bool json = false;
 };
 
+/// The share of depth pixels with no return (0: nothing within the far plane, e.g. above walls
+/// without a ceiling) over the states with views; -1 without depth.
+double NoReturnFraction(const dataset::DatasetReader& reader) {
+  const dataset::Dataset& d = reader.meta();
+  if (!d.modalities.depth || d.width == 0) return -1;
+  int64_t none = 0, pixels = 0;
+  constexpr int kSlice = 256;
+  for (int begin = 0; begin < d.num_states(); begin += kSlice) {
+    const int count = std::min(kSlice, d.num_states() - begin);
+    const dataset::Views v = reader.ReadViews(begin, count);
+    const size_t n = size_t(d.width) * d.height;
+    for (int i = 0; i < count; ++i) {
+      if (!d.has_view[size_t(begin + i)]) continue;
+      for (size_t p = 0; p < n; ++p) none += v.depth[size_t(i) * n + p] == 0.0f;
+      pixels += int64_t(n);
+    }
+  }
+  return pixels == 0 ? -1 : double(none) / double(pixels);
+}
+
 void RunInfo(const InfoFlags& f) {
   dataset::DatasetReader reader(f.file);
   const dataset::Dataset& d = reader.meta();
@@ -32,6 +53,7 @@ void RunInfo(const InfoFlags& f) {
   for (const auto& r : d.visibility)
     if (r.target_candidate) ++candidates[category_of[r.object]];
   const auto bytes = fs::file_size(f.file);
+  const double no_return = NoReturnFraction(reader);
   if (f.json) {
     Json j;
     j["file"] = f.file;
@@ -50,6 +72,7 @@ void RunInfo(const InfoFlags& f) {
     j["objects_per_category"] = objects;
     j["target_candidates_per_category"] = candidates;
     j["visibility_records"] = d.visibility.size();
+    if (no_return >= 0) j["depth_no_return_fraction"] = no_return;
     j["bytes"] = bytes;
     std::printf("%s\n", j.dump(1).c_str());
     return;
@@ -63,6 +86,8 @@ void RunInfo(const InfoFlags& f) {
               d.grid.camera_height, d.grid.fov_deg);
   std::printf("images      %dx%d %s\n", d.width, d.height,
               d.modalities.ToString().empty() ? "(none)" : d.modalities.ToString().c_str());
+  if (no_return >= 0)
+    std::printf("depth       no return in %.1f%% of the pixels (nothing within the far plane)\n", 100 * no_return);
   std::printf("visibility  %zu records; target rule: >= %.0f%% of the image, <= %.1f m\n",
               d.visibility.size(), 100 * d.target_rule.min_fraction, d.target_rule.max_distance);
   std::printf("objects     %zu\n", d.objects.size());
@@ -112,7 +137,8 @@ void SetupDatasetCommand(CLI::App& app) {
 
   auto info = std::make_shared<InfoFlags>();
   CLI::App* i = dataset->add_subcommand(
-      "info", "Scene, states, images, objects and target-view candidates per category of a dataset");
+      "info", "Scene, states, images, the share of depth pixels with no return, objects and target-view\n"
+      "candidates per category of a dataset");
   i->add_option("FILE", info->file, "a dataset file (.h5) written by render or import-avd")
       ->required();
   i->add_flag("--json", info->json, "print JSON instead of a table");

@@ -48,6 +48,9 @@ add_test(NAME cli.avd_formats
 # THOR-h5 and Habitat exports read by copies of Zhu et al.'s and habitat-lab's readers; glTF.
 add_test(NAME cli.thor_habitat
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/thor_habitat.py $<TARGET_FILE:mjnav> ${OUT}/thor_habitat)
+# dataset info against h5py: states, images, the share of depth pixels with no return.
+add_test(NAME cli.dataset_info
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/dataset_info.py $<TARGET_FILE:mjnav> ${OUT}/dataset_info)
 # Bring your own agent: TorchScript modules written by PyTorch (python3-torch) scored by bench.
 add_test(NAME cli.torchscript_agent
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/torchscript_agent.py $<TARGET_FILE:mjnav> ${OUT}/torchscript
