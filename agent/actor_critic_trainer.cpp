@@ -182,8 +182,8 @@ void ActorCriticTrainer::LoadData() {
     if (raw_) config_.feature = int(x.size(1) * side * side);
     images.push_back(x);
     offset_.push_back(total);
-    for (int s = 0; s < d.num_states(); ++s)
-      for (int v : NodeViews(d, s, config_.views)) node_views_.push_back(total + v);
+    const std::vector<int64_t> views = AllNodeViews(d, config_.views, total);
+    node_views_.insert(node_views_.end(), views.begin(), views.end());
     std::vector<int> t;
     for (const auto& view : split.targets[scene]) t.push_back(view.state);
     targets.push_back(t);

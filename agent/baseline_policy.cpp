@@ -48,11 +48,8 @@ class BaselinePolicy : public benchmark::Policy {
         features.push_back(EncodeAll(run.encoder, ModelInputs(d, run.modality, f.string()), device_));
       }
       offset_.push_back(rows);
+      views_.push_back(AllNodeViews(d, config_.views, rows));
       rows += d.num_states();
-      std::vector<int64_t> views;
-      for (int s = 0; s < d.num_states(); ++s)
-        for (int v : NodeViews(d, s, config_.views)) views.push_back(v);
-      views_.push_back(std::move(views));
       auto head = std::find(config_.scenes.begin(), config_.scenes.end(), d.scene);
       head_.push_back(head == config_.scenes.end() ? int64_t(config_.scenes.size()) : int64_t(head - config_.scenes.begin()));
     }
@@ -88,9 +85,8 @@ class BaselinePolicy : public benchmark::Policy {
       }
       MJNAV_CHECK(q.scene >= 0 && q.scene < int(views_.size()), "policy: scene " << q.scene << " out of range");
       const auto& nv = views_[size_t(q.scene)];
-      const int64_t first = offset_[size_t(q.scene)];
-      for (int64_t v = 0; v < k; ++v) view_rows.push_back(first + nv[size_t(q.state * k + v)]);
-      if (!config_.TakesImages()) target_rows.push_back(first + q.target);
+      view_rows.insert(view_rows.end(), nv.begin() + q.state * k, nv.begin() + (q.state + 1) * k);
+      if (!config_.TakesImages()) target_rows.push_back(offset_[size_t(q.scene)] + q.target);
       if (q.prev_action >= 0) prev[size_t(i * 7 + q.prev_action)] = 1;
       heads.push_back(head_[size_t(q.scene)]);
       auto it = memory_.find(q.episode);
@@ -121,7 +117,7 @@ class BaselinePolicy : public benchmark::Policy {
   std::shared_ptr<ActorCriticNet> net_;
   torch::Tensor features_;                    // every scene's states, one after another: [sum S, F]
   std::vector<int64_t> offset_;               // per scene: its first row
-  std::vector<std::vector<int64_t>> views_;   // per scene: K view states per state
+  std::vector<std::vector<int64_t>> views_;   // per scene: K rows of features_ per state
   std::vector<int64_t> head_;                 // per scene
   std::map<int, torch::Tensor> memory_;       // per episode: [M]
 };

@@ -29,9 +29,12 @@ namespace {
 
 /// A 10 x 10 lattice house with 4 headings and 64 x 64 views (depth bands by node and heading;
 /// a Couch in the segmentation of the views facing the +x wall), two target views.
+constexpr int kSide = 10;                      // nodes a side
+constexpr int kStates = kSide * kSide * 4;     // 4 headings
+
 void WriteBenchHouse(const fs::path& dir) {
   fs::create_directories(dir / "data");
-  const int n = 10;
+  const int n = kSide;
   GridParams grid;
   NavGraph graph = BuildLatticeGraph(grid, {0, 0}, n, n, std::vector<uint8_t>(size_t(n * n), 1),
                                      [](const Eigen::Vector2d&, const Eigen::Vector2d&) { return true; });
@@ -79,18 +82,16 @@ ActorCriticReport TimeLoop(const fs::path& dir, const std::string& agent, const 
   o.schedule.updates = updates;
   o.schedule.chunk = updates;
   o.schedule.envs = envs;
-  o.schedule.alpha_gt = agent == "td-a3c-u" ? 0 : o.schedule.alpha_gt;
   return TrainActorCritic(o);
 }
 
 /// Decisions per second of the trained run: `batch` episodes per call.
 double DecisionRate(const fs::path& run, const fs::path& data, int batch, double seconds) {
   auto policy = LoadBaselinePolicy(run, {data});
-  const int states = 400;
   std::vector<benchmark::PolicyQuery> queries;
   for (int i = 0; i < batch; ++i) {
     benchmark::PolicyQuery q;
-    q.state = (i * 37) % states;
+    q.state = (i * 37) % kStates;
     q.target = 0;
     q.goal_label = policy->semantic_goals() ? 0 : -1;
     q.episode = i;

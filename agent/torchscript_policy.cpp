@@ -51,22 +51,23 @@ class TorchScriptPolicy : public benchmark::Policy {
     name_ = Text("mjnav_name", file.stem().string());
     MJNAV_CHECK(!name_.empty() && name_.size() <= 200, file_ << ": mjnav_name: empty or longer than 200 characters");
     stochastic_ = Flag("mjnav_stochastic", false);
+    std::vector<torch::Tensor> images;
+    int64_t rows = 0;
     for (const auto& f : files) {
       dataset::Dataset d = dataset::ReadDataset(f);
       CheckModelViews(d, views_, file_ + ": mjnav_views: " + f.string());
-      images_.push_back(RawViews(d, modality_, f.string()).to(device_));
-      std::vector<int64_t> node_views;
-      for (int s = 0; s < d.num_states(); ++s)
-        for (int v : NodeViews(d, s, views_)) node_views.push_back(v);
-      node_views_.push_back(std::move(node_views));
+      images.push_back(RawViews(d, modality_, f.string()));
+      offset_.push_back(rows);
+      node_views_.push_back(AllNodeViews(d, views_, rows));
+      rows += d.num_states();
     }
+    if (images.empty()) return;
+    images_ = torch::cat(images, 0).to(device_);
     // One decision on the first scene before any episode runs, so that a module breaking the
     // contract fails here, before bench writes anything.
-    if (!images_.empty()) {
-      benchmark::PolicyQuery probe;
-      probe.goal_label = goal_ == "label" ? 0 : -1;
-      Act({probe});
-    }
+    benchmark::PolicyQuery probe;
+    probe.goal_label = goal_ == "label" ? 0 : -1;
+    Act({probe});
   }
 
   std::string name() const override { return name_; }
@@ -80,31 +81,33 @@ class TorchScriptPolicy : public benchmark::Policy {
     std::vector<benchmark::ActionProbabilities> out(static_cast<size_t>(b));
     if (b == 0) return out;
     const int64_t labels = int64_t(benchmark::SemanticCategories().size());
-    std::vector<torch::Tensor> views, goals;
+    std::vector<int64_t> view_rows, goal_rows, prev;  // rows of images_
     std::vector<float> one_hot(size_t(goal_ == "label" ? b * labels : 0), 0.f);
-    std::vector<int64_t> prev;
     for (int64_t i = 0; i < b; ++i) {
       const auto& q = queries[size_t(i)];
-      MJNAV_CHECK(q.scene >= 0 && q.scene < int(images_.size()), "policy: scene " << q.scene << " out of range");
+      MJNAV_CHECK(q.scene >= 0 && q.scene < int(node_views_.size()), "policy: scene " << q.scene << " out of range");
       const auto& nv = node_views_[size_t(q.scene)];
-      views.push_back(images_[size_t(q.scene)].index_select(
-          0, torch::tensor(std::vector<int64_t>(nv.begin() + q.state * k, nv.begin() + (q.state + 1) * k), torch::kLong)
-                 .to(device_)));
+      view_rows.insert(view_rows.end(), nv.begin() + q.state * k, nv.begin() + (q.state + 1) * k);
       if (goal_ == "label") {
         MJNAV_CHECK(q.goal_label >= 0 && q.goal_label < labels,
                     name_ << ": takes a category label as the goal (mjnav_goal label), not a target view");
         one_hot[size_t(i * labels + q.goal_label)] = 1;
       } else {
         MJNAV_CHECK(q.goal_label < 0, name_ << ": takes target views as goals (mjnav_goal view), not category labels");
-        goals.push_back(images_[size_t(q.scene)][q.target]);
+        goal_rows.push_back(offset_[size_t(q.scene)] + q.target);
       }
       prev.push_back(q.prev_action);
     }
+    auto gather = [&](const std::vector<int64_t>& rows) {
+      return images_.index_select(0, torch::tensor(rows, torch::kLong).to(device_));
+    };
+    torch::Tensor views = gather(view_rows);
+    views = views.reshape({b, k, views.size(1), views.size(2), views.size(3)});
     torch::Tensor goal = goal_ == "label" ? torch::from_blob(one_hot.data(), {b, labels}).clone().to(device_)
-                                          : torch::stack(goals);
+                                          : gather(goal_rows);
     torch::Tensor logits;
     try {
-      c10::IValue result = module_.forward({torch::stack(views), goal, torch::tensor(prev, torch::kLong).to(device_)});
+      c10::IValue result = module_.forward({views, goal, torch::tensor(prev, torch::kLong).to(device_)});
       MJNAV_CHECK(result.isTensor(), file_ << ": forward returned a " << result.tagKind() << ", not a tensor of logits");
       logits = result.toTensor();
     } catch (const c10::Error& e) {
@@ -148,8 +151,9 @@ class TorchScriptPolicy : public benchmark::Policy {
   std::string modality_, goal_, name_;
   int views_ = 1;
   bool stochastic_ = false;
-  std::vector<torch::Tensor> images_;                // per scene: [S, C, H, W]
-  std::vector<std::vector<int64_t>> node_views_;     // per scene: K view states per state
+  torch::Tensor images_;                             // every scene's states, one after another: [sum S, C, H, W]
+  std::vector<int64_t> offset_;                      // per scene: its first row of images_
+  std::vector<std::vector<int64_t>> node_views_;     // per scene: K rows of images_ per state
 };
 
 }  // namespace

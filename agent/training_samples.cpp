@@ -27,6 +27,14 @@ std::vector<int> NodeViews(const dataset::Dataset& data, int state, int k) {
   return views;
 }
 
+std::vector<int64_t> AllNodeViews(const dataset::Dataset& data, int k, int64_t offset) {
+  std::vector<int64_t> all;
+  all.reserve(size_t(data.num_states()) * size_t(k));
+  for (int s = 0; s < data.num_states(); ++s)
+    for (int v : NodeViews(data, s, k)) all.push_back(offset + v);
+  return all;
+}
+
 uint8_t MovesCloser(const dataset::Dataset& data, const std::vector<int>& steps, int state,
                     std::array<int, kNumActions>* next_view) {
   uint8_t optimal = 0;

@@ -37,6 +37,10 @@ void CheckModelViews(const dataset::Dataset& data, int k, const std::string& whe
 /// views, 30 degrees apart, give the paper's 6 views 60 degrees apart for k = 6).
 std::vector<int> NodeViews(const dataset::Dataset& data, int state, int k);
 
+/// NodeViews of every state, one after another (state s's K views at s * k), each plus `offset`
+/// (the scene's first row in a table of several scenes' states).
+std::vector<int64_t> AllNodeViews(const dataset::Dataset& data, int k, int64_t offset = 0);
+
 struct SampleOptions {
   double start_fraction = 0.2;  ///< share of samples with no previous action (episode starts)
   /// Where `stop` is the label: at the target view only (the paper's, a 1-in-hundreds class),

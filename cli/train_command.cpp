@@ -70,9 +70,11 @@ void RunActorCritic(const TrainFlags& f, const CLI::App* cmd) {
   agent::ActorCriticReport r = agent::TrainActorCritic(o);
   const std::filesystem::path run = o.out_dir;
   results::WriteTrainingCurves(run / "log.csv", run / "training_curves.svg", o.agent.AgentName());
+  const char* last_phase = o.agent.TakesImages() ? "value-regression (own actions)" : "actor-critic";
   std::printf("done: %lld %s updates; training success rate %.3f (best %.3f, in best.pt), SPL %.3f; "
               "run in %s (training_curves.svg)\n",
-              static_cast<long long>(r.updates), o.agent.TakesImages() ? "value-regression (own actions)" : "actor-critic", r.last_success, r.best_success, r.last_spl, o.out_dir.c_str());
+              static_cast<long long>(r.updates), last_phase, r.last_success, r.best_success, r.last_spl,
+              o.out_dir.c_str());
 }
 
 void RunTrain(TrainFlags f, const CLI::App* cmd) {
