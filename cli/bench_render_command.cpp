@@ -41,13 +41,21 @@ void RunBenchRender(const BenchRenderFlags& f) {
   auto catalog = scenes::OpenCatalog(f.catalog);
   scenes::ModelOptions models;
   models.cache_dir = scenes::DefaultCacheDir();
-  scenes::GeneratedScene house =
-      scenes::GenerateSceneFolder({}, *catalog, models, ChildRng(f.seed, 0)(), "house", tmp);
+  // The default (realistic) house, and the same house in the flat style: what ceilings,
+  // windows, textures and lamps cost.
+  const uint64_t seed = ChildRng(f.seed, 0)();
+  scenes::GeneratedScene house = scenes::GenerateSceneFolder({}, *catalog, models, seed, "house", tmp);
+  scenes::GeneratorParams flat_params;
+  flat_params.style = scenes::kStyleFlat;
+  scenes::GeneratedScene flat_house =
+      scenes::GenerateSceneFolder(flat_params, *catalog, models, seed, "flat", tmp);
   const fs::path scene_dir = tmp / "house";
   scenes::ModelPtr model = scenes::LoadMjcf(scene_dir / scenes::kSceneXml);
+  scenes::ModelPtr flat_model = scenes::LoadMjcf(tmp / "flat" / scenes::kSceneXml);
   const int states = house.graph.num_states();
-  std::printf("house: %d nodes, %d states, %d mesh faces; %dx%d rgb+depth+semantic\n",
-              house.graph.num_nodes(), states, model->nmeshface, f.size, f.size);
+  std::printf("house: %d nodes, %d states, %d mesh faces, %d textures, %d lights; %dx%d rgb+depth+semantic\n",
+              house.graph.num_nodes(), states, model->nmeshface, model->ntex, model->nlight, f.size,
+              f.size);
 
   std::vector<renderer::CameraPose> poses;
   for (int s = 0; s < states; ++s) {
@@ -90,6 +98,22 @@ void RunBenchRender(const BenchRenderFlags& f) {
   std::printf("ours:  %d views, first pass %.2f s (%.0f views/s), second %.2f s (%.0f views/s), %d jobs\n",
               states, ours_cold, states / ours_cold, ours_warm, states / ours_warm, f.jobs);
 
+  // The same poses in the flat house (its lattice is the same points), on the same pool,
+  // alternating with the realistic house; the best of five passes each, as the two differ
+  // by less than this machine's run-to-run noise.
+  const renderer::RoomPortals flat_portals(flat_house.spec);
+  auto flat_run = [&] {
+    pool.Render(flat_model.get(), ours, poses, ours.max_tiles, discard, &flat_portals);
+  };
+  time_it(flat_run);
+  double flat_warm = time_it(flat_run);
+  for (int pass = 0; pass < 4; ++pass) {
+    ours_warm = std::min(ours_warm, time_it(ours_run));
+    flat_warm = std::min(flat_warm, time_it(flat_run));
+  }
+  std::printf("flat:  the same %d views in --style flat; best of 5 passes: realistic %.0f views/s, flat %.0f views/s\n",
+              states, states / ours_warm, states / flat_warm);
+
   // The whole house into a dataset file on a fresh pool: contexts, rendering, visibility,
   // compression and HDF5, as `mjnav render` does for one scene.
   renderer::SceneRenderSettings settings;
@@ -107,6 +131,8 @@ void RunBenchRender(const BenchRenderFlags& f) {
               naive_count / naive_cold);
   std::printf("views_per_s=%.0f naive_views_per_s=%.0f ratio=%.1f\n", rate, naive_rate,
               rate / naive_rate);
+  std::printf("flat_views_per_s=%.0f realistic_vs_flat=%.2f (target >= 0.70)\n",
+              states / flat_warm, flat_warm / ours_warm);
 }
 
 }  // namespace
@@ -116,7 +142,7 @@ void SetupBenchRenderCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "bench-render",
       "Time rendering every state of a default house: MuJoCo's naive defaults against mjnav's\n"
-      "tiled, culled, parallel renderer, in the same run");
+      "tiled, culled, parallel renderer, and the same house in --style flat, in the same run");
   cmd->add_option("--size", f->size, "image width and height in pixels")
       ->check(CLI::Range(16, 512))
       ->capture_default_str();

@@ -25,6 +25,7 @@ struct GenerateOptions {
   std::string kind = "house";
   std::string rooms = "3:8";
   std::string catalog = "sweethome3d";
+  std::string style = scenes::kStyleRealistic;
   GridFlags grid;
   int triangle_budget = 1500;
   bool no_cache = false;
@@ -47,6 +48,7 @@ void RunGenerate(const GenerateOptions& opt) {
   ParseRooms(opt.rooms, params.min_rooms, params.max_rooms);
   params.grid = opt.grid.ToParams();
   params.triangle_budget = opt.triangle_budget;
+  params.style = opt.style;
   params.Validate();
   EnsureWritableDir(opt.out, "--out");
   auto catalog = scenes::OpenCatalog(opt.catalog);
@@ -97,6 +99,12 @@ void SetupScenesGenerateCommand(CLI::App& scenes) {
   cmd->add_option("--catalog", opt->catalog,
                   "sweethome3d, primitives, a .sh3f file, a folder of .sh3f files, or a mesh "
                   "folder with manifest.json")
+      ->capture_default_str();
+  cmd->add_option("--style", opt->style,
+                  "realistic: ceilings, windows, textured floors and walls, a lamp per room; "
+                  "flat: material colours, no ceilings or windows (the look before styles existed: the "
+                  "same seed gives the same bytes as then)")
+      ->check(CLI::IsMember({scenes::kStyleRealistic, scenes::kStyleFlat}))
       ->capture_default_str();
   AddGridFlags(*cmd, opt->grid);
   cmd->add_option("--triangle-budget", opt->triangle_budget,

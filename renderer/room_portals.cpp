@@ -25,16 +25,20 @@ RoomPortals::RoomPortals(const scenes::SceneSpec& spec) {
   half_thickness_ = thickness / 2;
   wall_height_ = spec.wall_height;
   for (const auto& r : spec.rooms) rooms_.push_back(r.rect);
-  for (const auto& d : spec.doors) {
+  auto add_opening = [&](const Eigen::Vector2d& center, bool along_x, double width, int room_a,
+                         int room_b) {
     Opening o;
-    Eigen::Vector2d half = d.along_x ? Eigen::Vector2d(d.width / 2, 0) : Eigen::Vector2d(0, d.width / 2);
-    o.a = d.center - half;
-    o.b = d.center + half;
-    o.along_x = d.along_x;
-    o.rooms[0] = d.rooms[0];
-    o.rooms[1] = d.rooms[1];
+    Eigen::Vector2d half = along_x ? Eigen::Vector2d(width / 2, 0) : Eigen::Vector2d(0, width / 2);
+    o.a = center - half;
+    o.b = center + half;
+    o.along_x = along_x;
+    o.rooms[0] = room_a;
+    o.rooms[1] = room_b;
     openings_.push_back(o);
-  }
+  };
+  for (const auto& d : spec.doors) add_opening(d.center, d.along_x, d.width, d.rooms[0], d.rooms[1]);
+  // Windows open onto the outside, where their backdrops are.
+  for (const auto& w : spec.windows) add_opening(w.center, w.along_x, w.width, w.room, -1);
 }
 
 RoomPortals::View RoomPortals::From(const Eigen::Vector3d& eye) const {

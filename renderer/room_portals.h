@@ -1,6 +1,6 @@
 #pragma once
 // Occlusion culling for houses: walls are solid and as high as the tallest furniture, so from
-// inside a room only that room and what its door openings frame can be seen. Used to skip
+// inside a room only that room and what its doors and windows frame can be seen. Used to skip
 // geoms before drawing; conservative (never drops a geom a pixel could see).
 
 #include <array>

@@ -18,6 +18,9 @@ constexpr int kMinSize = 16;
 constexpr int kMaxSize = 512;
 // Largest framebuffer side used for tiles; llvmpipe allows 16384.
 constexpr int kMaxFramebuffer = 4096;
+// Lamps lit per view besides the headlight: the nearest, as each costs every vertex (OpenGL
+// 1.x guarantees 8 in all).
+constexpr int kLampsPerView = 2;
 
 }  // namespace
 
@@ -55,6 +58,8 @@ struct ViewRenderer::Gl {
   mjvScene scene;
   mjrContext context;
   std::vector<mjvGeom> geoms;         // the static scene, all geoms
+  std::vector<mjvLight> lights;       // the model's lights, headlight excepted
+  int first_light = 0;                // 1 when scene.lights[0] is the headlight
   std::vector<Bounds3> bounds;        // per segmentation id
   std::vector<uint8_t> cullable;      // per segmentation id; planes are never culled
   std::vector<int32_t> label_of_segid;
@@ -134,6 +139,8 @@ ViewRenderer::ViewRenderer(GlContext& gl, const mjModel* model, const RenderOpti
   far_ = m->vis.map.zfar * m->stat.extent;
 
   mjv_defaultOption(&s.option);
+  // Every geom group: ceilings are in group 3, which MuJoCo's simulate hides by default.
+  for (int g = 0; g < mjNGROUP; ++g) s.option.geomgroup[g] = 1;
   mjv_defaultScene(&s.scene);
   mjv_makeScene(m, &s.scene, m->ngeom + 16);
   mjr_defaultContext(&s.context);
@@ -153,6 +160,9 @@ ViewRenderer::ViewRenderer(GlContext& gl, const mjModel* model, const RenderOpti
   s.scene.flags[mjRND_REFLECTION] = options_.reflections;
   s.scene.flags[mjRND_SKYBOX] = 0;
   s.geoms.assign(s.scene.geoms, s.scene.geoms + s.scene.ngeom);
+  s.first_light = m->vis.headlight.active ? 1 : 0;
+  s.lights.assign(s.scene.lights + std::min(s.first_light, s.scene.nlight),
+                  s.scene.lights + s.scene.nlight);
   for (int k = 0; k < int(s.geoms.size()); ++k) {
     mjvGeom& g = s.geoms[k];
     g.segid = k;
@@ -217,6 +227,18 @@ void ViewRenderer::SetCamera(const CameraPose& pose, const std::vector<uint8_t>*
       s.scene.lights[0].pos[i] = float(pose.position[i]);
       s.scene.lights[0].dir[i] = float(forward[i]);
     }
+  }
+
+  // Realistic houses have a lamp per room: light each view with the nearest ones.
+  if (int(s.lights.size()) > kLampsPerView) {
+    auto distance = [&](const mjvLight& l) {
+      return (Eigen::Vector3d(l.pos[0], l.pos[1], l.pos[2]) - pose.position).squaredNorm();
+    };
+    std::vector<mjvLight> nearest = s.lights;
+    std::partial_sort(nearest.begin(), nearest.begin() + kLampsPerView, nearest.end(),
+                      [&](const mjvLight& a, const mjvLight& b) { return distance(a) < distance(b); });
+    std::copy_n(nearest.begin(), kLampsPerView, s.scene.lights + s.first_light);
+    s.scene.nlight = s.first_light + kLampsPerView;
   }
 
   // Culling: keep a geom unless its bounding sphere lies wholly outside one of the four side

@@ -16,11 +16,14 @@ add_library(mjnav_scenes
   nav_grid.cpp
   obstacle_field.cpp
   primitive_catalog.cpp
+  realistic_structure.cpp
   ray_probe.cpp
   scene_folder.cpp
   scene_map.cpp
   scene_mesh_export.cpp
   scene_spec.cpp
+  surface_textures.cpp
+  texture_decode.cpp
   sweethome_catalog.cpp
   zip_archive.cpp
 )

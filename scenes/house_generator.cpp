@@ -5,6 +5,7 @@
 #include <deque>
 #include <map>
 #include <optional>
+#include <type_traits>
 
 #include "core/error.h"
 #include "scenes/category.h"
@@ -86,6 +87,12 @@ std::vector<Edge> EdgesOf(const Rect& r) {
 }
 
 bool Near(double a, double b) { return std::fabs(a - b) < 1e-6; }
+
+// Whether the edge lies on the house's outline.
+bool OnOutside(const Edge& e, const Rect& footprint) {
+  return e.along_x ? (Near(e.fixed, footprint.y0) || Near(e.fixed, footprint.y1))
+                   : (Near(e.fixed, footprint.x0) || Near(e.fixed, footprint.x1));
+}
 
 std::optional<Edge> SharedEdge(const Rect& a, const Rect& b) {
   for (const Edge& e : EdgesOf(a))
@@ -300,9 +307,7 @@ bool PlaceExteriorDoor(SceneSpec& spec, const Rect& footprint, const Catalog& ca
     for (const Room& r : spec.rooms) {
       if (r.type != type) continue;
       for (const Edge& e : EdgesOf(r.rect)) {
-        bool outside = e.along_x ? (Near(e.fixed, footprint.y0) || Near(e.fixed, footprint.y1))
-                                 : (Near(e.fixed, footprint.x0) || Near(e.fixed, footprint.x1));
-        if (outside && !DoorCenters(e, opening).empty()) options.push_back({r.id, e});
+        if (OnOutside(e, footprint) && !DoorCenters(e, opening).empty()) options.push_back({r.id, e});
       }
     }
     if (options.empty()) continue;
@@ -330,50 +335,112 @@ bool PlaceExteriorDoor(SceneSpec& spec, const Rect& footprint, const Catalog& ca
   return false;
 }
 
+// [lo, hi] with the openings on the edge's line cut out.
+using Pieces = std::vector<std::pair<double, double>>;
+template <typename Opening>
+Pieces CutOpenings(const Edge& e, Pieces pieces, const std::vector<Opening>& openings,
+                   double margin) {
+  for (const Opening& d : openings) {
+    if (d.along_x != e.along_x) continue;
+    double fixed = d.along_x ? d.center.y() : d.center.x();
+    double along = d.along_x ? d.center.x() : d.center.y();
+    if (!Near(fixed, e.fixed)) continue;
+    Pieces next;
+    for (auto [lo, hi] : pieces) {
+      double cut_lo = along - d.width / 2 - margin, cut_hi = along + d.width / 2 + margin;
+      if (cut_hi <= lo || cut_lo >= hi) {
+        next.push_back({lo, hi});
+        continue;
+      }
+      if (cut_lo > lo + 1e-6) next.push_back({lo, cut_lo});
+      if (cut_hi < hi - 1e-6) next.push_back({cut_hi, hi});
+    }
+    pieces = next;
+  }
+  return pieces;
+}
+
+// ---------------------------------------------------------------------------------------
+// Stage 2b (realistic style): windows, one in every stretch of exterior wall long enough,
+// clear of corners and doors. Placed from the layout alone (no random draws), so a house has
+// the same rooms, doors and furniture in both styles.
+
+void PlaceWindows(SceneSpec& spec, const Rect& footprint) {
+  constexpr double kCornerMargin = 0.45, kDoorMargin = 0.35, kMinWidth = 0.7;
+  for (const Room& r : spec.rooms)
+    for (const Edge& e : EdgesOf(r.rect)) {
+      if (!OnOutside(e, footprint)) continue;
+      Pieces free = CutOpenings(e, {{e.lo + kCornerMargin, e.hi - kCornerMargin}}, spec.doors, kDoorMargin);
+      for (auto [lo, hi] : free) {
+        const bool small = r.type == "bathroom";
+        const double width = Snap5cm(std::min(small ? 0.6 : 1.4, hi - lo));
+        if (width < (small ? 0.5 : kMinWidth) - 1e-9) continue;
+        Window w;
+        const double c = Snap5cm((lo + hi) / 2);
+        w.along_x = e.along_x;
+        w.center = e.along_x ? Eigen::Vector2d(c, e.fixed) : Eigen::Vector2d(e.fixed, c);
+        w.width = width;
+        w.top = std::min(2.1, spec.wall_height - 0.3);
+        w.sill = std::min(small ? 1.4 : 0.9, w.top - 0.4);
+        w.room = r.id;
+        w.outward = -e.inward;
+        spec.windows.push_back(w);
+      }
+    }
+}
+
 // ---------------------------------------------------------------------------------------
 // Stage 3: walls. Each room gets half of every wall on its side, in its own colour; the
-// outside gets the outer half of the outer walls.
+// outside gets the outer half of the outer walls. A window leaves a sill below its opening
+// and a lintel above it.
 
 void BuildWalls(SceneSpec& spec, const Rect& footprint, double thickness) {
   const Rgba outside = {0.82f, 0.8f, 0.76f, 1.f};
   auto emit = [&](const Edge& e, double offset, int room, const Rgba& color) {
-    std::vector<std::pair<double, double>> pieces{{e.lo, e.hi}};
-    for (const Door& d : spec.doors) {
-      if (d.along_x != e.along_x) continue;
-      double fixed = d.along_x ? d.center.y() : d.center.x();
-      double along = d.along_x ? d.center.x() : d.center.y();
-      if (!Near(fixed, e.fixed)) continue;
-      std::vector<std::pair<double, double>> next;
-      for (auto [lo, hi] : pieces) {
-        double cut_lo = along - d.width / 2, cut_hi = along + d.width / 2;
-        if (cut_hi <= lo || cut_lo >= hi) {
-          next.push_back({lo, hi});
-          continue;
-        }
-        if (cut_lo > lo + 1e-6) next.push_back({lo, cut_lo});
-        if (cut_hi < hi - 1e-6) next.push_back({cut_hi, hi});
-      }
-      pieces = next;
-    }
-    for (auto [lo, hi] : pieces) {
+    auto add = [&](double lo, double hi, double base, double height) {
       Wall w;
       double c = e.fixed + offset;
       w.a = e.along_x ? Eigen::Vector2d(lo, c) : Eigen::Vector2d(c, lo);
       w.b = e.along_x ? Eigen::Vector2d(hi, c) : Eigen::Vector2d(c, hi);
       w.thickness = thickness / 2;
-      w.height = spec.wall_height;
+      w.base = base;
+      w.height = height;
       w.room = room;
       w.color = color;
       spec.walls.push_back(w);
+    };
+    Pieces full = CutOpenings(e, CutOpenings(e, {{e.lo, e.hi}}, spec.doors, 0), spec.windows, 0);
+    for (auto [lo, hi] : full) add(lo, hi, 0, spec.wall_height);
+    // Whether an opening lies on this edge (CutOpenings leaves the edge whole otherwise).
+    auto on_edge = [&](const auto& opening) {
+      using Opening = std::decay_t<decltype(opening)>;
+      Pieces rest = CutOpenings(e, {{e.lo, e.hi}}, std::vector<Opening>{opening}, 0);
+      return !(rest.size() == 1 && Near(rest[0].first, e.lo) && Near(rest[0].second, e.hi));
+    };
+    auto span = [](const auto& opening) {
+      const double along = opening.along_x ? opening.center.x() : opening.center.y();
+      return std::make_pair(along - opening.width / 2, along + opening.width / 2);
+    };
+    for (const Window& win : spec.windows) {
+      if (!on_edge(win)) continue;
+      auto [lo, hi] = span(win);
+      add(lo, hi, 0, win.sill);
+      add(lo, hi, win.top, spec.wall_height - win.top);
     }
+    // Realistic houses close the wall above each door; flat ones keep the full-height
+    // openings they always had.
+    if (spec.realistic())
+      for (const Door& d : spec.doors) {
+        if (!on_edge(d) || d.height >= spec.wall_height - 1e-6) continue;
+        auto [lo, hi] = span(d);
+        add(lo, hi, d.height, spec.wall_height - d.height);
+      }
   };
   for (const Room& r : spec.rooms)
     for (const Edge& e : EdgesOf(r.rect)) {
       double inward = e.along_x ? e.inward.y() : e.inward.x();
       emit(e, inward * thickness / 4, r.id, r.wall_color);
-      bool on_outside = e.along_x ? (Near(e.fixed, footprint.y0) || Near(e.fixed, footprint.y1))
-                                  : (Near(e.fixed, footprint.x0) || Near(e.fixed, footprint.x1));
-      if (on_outside) emit(e, -inward * thickness / 4, -1, outside);
+      if (OnOutside(e, footprint)) emit(e, -inward * thickness / 4, -1, outside);
     }
 }
 
@@ -606,6 +673,8 @@ void GeneratorParams::Validate() const {
               "rooms: " << min_rooms << ":" << max_rooms << " must satisfy 3 <= MIN <= MAX <= 8");
   MJNAV_CHECK(wall_height >= grid.agent_height + 0.3 && wall_height <= 5,
               "wall_height: " << wall_height << " must be in [agent_height + 0.3, 5] m");
+  MJNAV_CHECK(style == kStyleFlat || style == kStyleRealistic,
+              "style: '" << style << "' is not one of realistic, flat");
   MJNAV_CHECK(triangle_budget >= 12 && triangle_budget <= 1'000'000,
               "triangle_budget: " << triangle_budget << " must be in [12, 1000000]");
   grid.Validate();
@@ -628,9 +697,11 @@ bool GenerateLayout(const GeneratorParams& params, const Catalog& catalog, Rng& 
   spec.wall_height = params.wall_height;
   spec.triangle_budget = params.triangle_budget;
   spec.catalog = catalog.name();
+  spec.style = params.style;
   spec.rooms.clear();
   spec.walls.clear();
   spec.doors.clear();
+  spec.windows.clear();
   spec.objects.clear();
 
   Rect footprint;
@@ -660,6 +731,7 @@ bool GenerateLayout(const GeneratorParams& params, const Catalog& catalog, Rng& 
 
   if (!PlaceInteriorDoors(spec, InteriorDoorWidth(params.grid), rng)) return false;
   if (!PlaceExteriorDoor(spec, footprint, catalog, params.wall_thickness, rng)) return false;
+  if (spec.realistic()) PlaceWindows(spec, footprint);
   BuildWalls(spec, footprint, params.wall_thickness);
   for (const Room& room : spec.rooms)
     if (!FurnishRoom(spec, room, catalog, params, rng)) return false;

@@ -20,6 +20,7 @@ struct GeneratorParams {
   double wall_height = 2.5;
   double wall_thickness = 0.1;
   int triangle_budget = 1500;  ///< per model
+  std::string style = kStyleRealistic;  ///< kStyleRealistic (windows) or kStyleFlat
 
   void Validate() const;
   /// Fewest navigable nodes a house must have: 150 at 0.5 m, scaled with the cell area;

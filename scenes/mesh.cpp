@@ -50,14 +50,17 @@ void Mesh::RemoveDegenerate() {
     if (indices.empty()) continue;
     std::vector<int64_t> remap(p.vertices.size(), -1);
     std::vector<Eigen::Vector3f> vertices;
+    std::vector<Eigen::Vector2f> uvs;
     for (uint32_t& i : indices) {
       if (remap[i] < 0) {
         remap[i] = static_cast<int64_t>(vertices.size());
         vertices.push_back(p.vertices[i]);
+        if (!p.uvs.empty()) uvs.push_back(p.uvs[i]);
       }
       i = static_cast<uint32_t>(remap[i]);
     }
     p.vertices = std::move(vertices);
+    p.uvs = std::move(uvs);
     p.indices = std::move(indices);
     kept.push_back(std::move(p));
   }
@@ -136,6 +139,11 @@ void Thicken(MeshPart& part) {
     Eigen::Vector3f n = (b - a).cross(c - a).normalized() * 0.001f;
     uint32_t base = static_cast<uint32_t>(part.vertices.size());
     part.vertices.insert(part.vertices.end(), {a - n, c - n, b - n});
+    if (!part.uvs.empty()) {
+      const Eigen::Vector2f ua = part.uvs[part.indices[3 * t]], ub = part.uvs[part.indices[3 * t + 1]],
+                            uc = part.uvs[part.indices[3 * t + 2]];
+      part.uvs.insert(part.uvs.end(), {ua, uc, ub});
+    }
     part.indices.insert(part.indices.end(), {base, base + 1, base + 2});
   }
 }
@@ -176,8 +184,19 @@ std::string PartToObj(const MeshPart& part) {
     std::snprintf(line, sizeof line, "v %.6g %.6g %.6g\n", v.x(), v.y(), v.z());
     out += line;
   }
+  const bool textured = !part.uvs.empty();
+  if (textured) {
+    for (uint32_t i : part.indices) {
+      std::snprintf(line, sizeof line, "vt %.6g %.6g\n", part.uvs[i].x(), part.uvs[i].y());
+      out += line;
+    }
+  }
   for (size_t t = 0; t + 2 < part.indices.size(); t += 3) {
-    std::snprintf(line, sizeof line, "f %zu %zu %zu\n", t + 1, t + 2, t + 3);
+    if (textured)
+      std::snprintf(line, sizeof line, "f %zu/%zu %zu/%zu %zu/%zu\n", t + 1, t + 1, t + 2, t + 2,
+                    t + 3, t + 3);
+    else
+      std::snprintf(line, sizeof line, "f %zu %zu %zu\n", t + 1, t + 2, t + 3);
     out += line;
   }
   return out;

@@ -2,6 +2,7 @@
 // Triangle meshes split per material, as MuJoCo 2.2 wants them (one material per geom).
 
 #include <array>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -11,6 +12,14 @@ namespace mjnav::scenes {
 
 using Rgba = std::array<float, 4>;
 
+/// A texture image, 8-bit RGB, rows top first.
+struct TextureImage {
+  int width = 0;
+  int height = 0;
+  std::vector<uint8_t> rgb;  ///< width * height * 3
+  bool empty() const { return rgb.empty(); }
+};
+
 /// One material's triangles.
 struct MeshPart {
   std::string material;                 ///< name from the source file
@@ -18,6 +27,10 @@ struct MeshPart {
   Rgba color = {0.7f, 0.7f, 0.7f, 1.f};  ///< diffuse colour (alpha = opacity)
   std::vector<Eigen::Vector3f> vertices;
   std::vector<uint32_t> indices;  ///< 3 per triangle
+  /// Texture coordinates, one per vertex, or none. MuJoCo maps a 2d texture with them as
+  /// they are (a material's texrepeat does not apply to meshes).
+  std::vector<Eigen::Vector2f> uvs;
+  TextureImage texture;  ///< the diffuse texture, or empty (then uvs may still be there)
 
   int num_triangles() const { return static_cast<int>(indices.size() / 3); }
 };
@@ -46,7 +59,7 @@ struct Mesh {
 Eigen::Matrix3f YUpToZUp();
 
 /// Writes one part as a single-shape OBJ (MuJoCo 2.2's reader keeps only the first shape),
-/// with deterministic number formatting.
+/// with deterministic number formatting, and its texture coordinates when it has them.
 std::string PartToObj(const MeshPart& part);
 
 }  // namespace mjnav::scenes

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <memory>
 #include <sstream>
@@ -16,8 +17,10 @@
 #include <assimp/scene.h>
 #include <meshoptimizer.h>
 
+#include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/limits.h"
+#include "scenes/texture_decode.h"
 #include "scenes/zip_archive.h"
 
 namespace mjnav::scenes {
@@ -99,6 +102,32 @@ Rgba MaterialColor(const aiScene* scene, unsigned index, std::string* name) {
   return color;
 }
 
+// Reads a texture file a material names (relative to the model's folder); "" when missing.
+using TextureReader = std::function<std::string(const std::string& path)>;
+
+// The material's diffuse texture: embedded in the file (glTF, FBX: "*0") or read beside it.
+TextureImage MaterialTexture(const aiScene* scene, unsigned index, const TextureReader& read) {
+  if (index >= scene->mNumMaterials) return {};
+  aiString path;
+  if (scene->mMaterials[index]->GetTexture(aiTextureType_DIFFUSE, 0, &path) != AI_SUCCESS) return {};
+  const std::string file = path.C_Str();
+  if (file.empty()) return {};
+  if (file[0] == '*') {
+    const unsigned k = unsigned(std::atoi(file.c_str() + 1));
+    if (k >= scene->mNumTextures) return {};
+    const aiTexture* t = scene->mTextures[k];
+    if (t->mHeight == 0)  // compressed (PNG, JPEG) of mWidth bytes
+      return DecodeTexture(std::string(reinterpret_cast<const char*>(t->pcData), t->mWidth));
+    TextureImage raw;
+    raw.width = int(t->mWidth);
+    raw.height = int(t->mHeight);
+    for (unsigned i = 0; i < t->mWidth * t->mHeight; ++i)
+      raw.rgb.insert(raw.rgb.end(), {t->pcData[i].r, t->pcData[i].g, t->pcData[i].b});
+    return raw.width <= kMaxTextureSide && raw.height <= kMaxTextureSide ? raw : TextureImage{};
+  }
+  return read ? DecodeTexture(read(file)) : TextureImage{};
+}
+
 long long CountTriangles(const aiScene* scene) {
   long long triangles = 0;
   for (unsigned m = 0; m < scene->mNumMeshes; ++m)
@@ -106,7 +135,8 @@ long long CountTriangles(const aiScene* scene) {
   return triangles;
 }
 
-Mesh ConvertScene(const aiScene* scene, const std::string& name, const MeshLimits& limits) {
+Mesh ConvertScene(const aiScene* scene, const std::string& name, const MeshLimits& limits,
+                  const TextureReader& read_texture) {
   // Group triangles by material, in material order.
   std::map<unsigned, MeshPart> by_material;
   const long long triangles = CountTriangles(scene);
@@ -116,15 +146,22 @@ Mesh ConvertScene(const aiScene* scene, const std::string& name, const MeshLimit
   for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
     const aiMesh* mesh = scene->mMeshes[m];
     MeshPart& part = by_material[mesh->mMaterialIndex];
-    if (part.vertices.empty() && part.indices.empty() && mesh->mMaterialIndex < scene->mNumMaterials)
+    if (part.vertices.empty() && part.indices.empty() && mesh->mMaterialIndex < scene->mNumMaterials) {
       part.color = MaterialColor(scene, mesh->mMaterialIndex, &part.material);
+      part.texture = MaterialTexture(scene, mesh->mMaterialIndex, read_texture);
+    }
     uint32_t base = static_cast<uint32_t>(part.vertices.size());
+    const aiVector3D* uv = mesh->HasTextureCoords(0) ? mesh->mTextureCoords[0] : nullptr;
     for (unsigned v = 0; v < mesh->mNumVertices; ++v)
     {
       const aiVector3D& p = mesh->mVertices[v];
       MJNAV_CHECK(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z),
                   name << ": vertex " << v << " is not finite");
       part.vertices.emplace_back(p.x, p.y, p.z);
+      if (!part.texture.empty()) {
+        const bool finite = uv && std::isfinite(uv[v].x) && std::isfinite(uv[v].y);
+        part.uvs.emplace_back(finite ? uv[v].x : 0.f, finite ? uv[v].y : 0.f);
+      }
     }
     for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
       const aiFace& face = mesh->mFaces[f];
@@ -237,8 +274,9 @@ const aiScene* ReadScene(Assimp::Importer& importer, const std::string& path, co
 }
 
 Mesh ReadWithAssimp(Assimp::Importer& importer, const std::string& path, const std::string& name,
-                    const MeshLimits& limits) {
-  return ConvertScene(ReadScene(importer, path, name, aiProcess_PreTransformVertices), name, limits);
+                    const MeshLimits& limits, const TextureReader& read_texture) {
+  return ConvertScene(ReadScene(importer, path, name, aiProcess_PreTransformVertices), name, limits,
+                      read_texture);
 }
 
 // assimp's PLY reader sizes its buffers from the header's element counts and then loops over
@@ -278,7 +316,22 @@ void CheckMeshFile(const std::filesystem::path& path, const MeshLimits& limits) 
 Mesh LoadMeshFile(const std::filesystem::path& path, const MeshLimits& limits) {
   CheckMeshFile(path, limits);
   Assimp::Importer importer;
-  return ReadWithAssimp(importer, path.string(), path.string(), limits);
+  const std::filesystem::path folder = path.parent_path();
+  auto read_texture = [&](const std::string& file) -> std::string {
+    std::string relative = file;
+    std::replace(relative.begin(), relative.end(), '\\', '/');
+    const std::filesystem::path texture = folder / relative;
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(texture, ec) ||
+        std::filesystem::file_size(texture, ec) > limits.max_file_bytes)
+      return "";
+    try {
+      return ReadFile(texture);
+    } catch (const Error&) {
+      return "";
+    }
+  };
+  return ReadWithAssimp(importer, path.string(), path.string(), limits, read_texture);
 }
 
 Mesh LoadMeshFileByNode(const std::filesystem::path& path, const MeshLimits& limits) {
@@ -297,7 +350,18 @@ Mesh LoadMeshFromArchive(const ZipArchive& zip, const std::string& entry,
               name << ": " << size << " bytes, over the limit of " << limits.max_file_bytes);
   Assimp::Importer importer;
   importer.SetIOHandler(new ArchiveIoSystem(zip, limits.max_file_bytes));  // importer owns it
-  return ReadWithAssimp(importer, entry, name, limits);
+  const std::string folder = entry.substr(0, entry.rfind('/') + 1);
+  auto read_texture = [&](std::string file) -> std::string {
+    std::replace(file.begin(), file.end(), '\\', '/');
+    while (file.rfind("./", 0) == 0) file.erase(0, 2);
+    try {
+      std::string inside = SafeArchivePath(folder + file, zip.path().string());
+      return zip.Has(inside) ? zip.Read(inside, limits.max_file_bytes) : "";
+    } catch (const Error&) {
+      return "";  // a texture that cannot be read leaves the part in its material colour
+    }
+  };
+  return ReadWithAssimp(importer, entry, name, limits, read_texture);
 }
 
 void SimplifyMesh(Mesh& mesh, int triangle_budget) {
@@ -307,14 +371,28 @@ void SimplifyMesh(Mesh& mesh, int triangle_budget) {
     const size_t target_triangles =
         std::max<size_t>(4, static_cast<size_t>(1.0 * triangle_budget * part.num_triangles() / total));
     if (static_cast<size_t>(part.num_triangles()) <= target_triangles) continue;
-    // Weld by position only, so UV and normal seams do not lock the simplifier.
+    // Weld by position only, so normal seams do not lock the simplifier; textured parts keep
+    // their UV seams (meshoptimizer simplifies along them without tearing the texture).
     std::vector<unsigned> remap(part.vertices.size());
-    size_t unique = meshopt_generateVertexRemap(remap.data(), part.indices.data(), part.indices.size(),
-                                                part.vertices.data(), part.vertices.size(),
-                                                sizeof(Eigen::Vector3f));
+    const bool textured = !part.uvs.empty();
+    size_t unique = 0;
+    if (textured) {
+      const meshopt_Stream streams[] = {{part.vertices.data(), sizeof(Eigen::Vector3f), sizeof(Eigen::Vector3f)},
+                                        {part.uvs.data(), sizeof(Eigen::Vector2f), sizeof(Eigen::Vector2f)}};
+      unique = meshopt_generateVertexRemapMulti(remap.data(), part.indices.data(), part.indices.size(),
+                                                part.vertices.size(), streams, 2);
+    } else {
+      unique = meshopt_generateVertexRemap(remap.data(), part.indices.data(), part.indices.size(),
+                                           part.vertices.data(), part.vertices.size(),
+                                           sizeof(Eigen::Vector3f));
+    }
     std::vector<Eigen::Vector3f> vertices(unique);
     meshopt_remapVertexBuffer(vertices.data(), part.vertices.data(), part.vertices.size(),
                               sizeof(Eigen::Vector3f), remap.data());
+    std::vector<Eigen::Vector2f> uvs(textured ? unique : 0);
+    if (textured)
+      meshopt_remapVertexBuffer(uvs.data(), part.uvs.data(), part.uvs.size(), sizeof(Eigen::Vector2f),
+                                remap.data());
     std::vector<uint32_t> indices(part.indices.size());
     meshopt_remapIndexBuffer(indices.data(), part.indices.data(), part.indices.size(), remap.data());
 
@@ -331,6 +409,7 @@ void SimplifyMesh(Mesh& mesh, int triangle_budget) {
     if (count == 0) continue;  // keep the original rather than lose the part
     simplified.resize(count);
     part.vertices = std::move(vertices);
+    part.uvs = std::move(uvs);
     part.indices = std::move(simplified);
   }
   mesh.RemoveDegenerate();

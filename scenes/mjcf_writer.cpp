@@ -8,26 +8,14 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "scenes/geom_names.h"
+#include "scenes/mjcf_text.h"
+#include "scenes/realistic_structure.h"
+#include "scenes/texture_decode.h"
 
 namespace fs = std::filesystem;
 
 namespace mjnav::scenes {
 namespace {
-
-std::string Num(double v) {
-  if (std::fabs(v) < 1e-12) v = 0;  // no "-0"
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
-
-std::string Vec(std::initializer_list<double> values) {
-  std::string out;
-  for (double v : values) out += (out.empty() ? "" : " ") + Num(v);
-  return out;
-}
-
-std::string ColorAttr(const Rgba& c) { return Vec({c[0], c[1], c[2], c[3]}); }
 
 std::string Slug(const std::string& id) {
   std::string s;
@@ -55,7 +43,9 @@ std::string EscapeXml(const std::string& s) {
 }  // namespace
 
 std::map<std::string, PreparedModel> PrepareModels(const SceneSpec& spec, const Catalog& catalog,
-                                                   const ModelOptions& options) {
+                                                   const ModelOptions& model_options) {
+  ModelOptions options = model_options;
+  options.textured = spec.realistic();
   std::map<std::string, PreparedModel> models;
   std::set<std::string> slugs;
   for (const SceneObject& o : spec.objects) {
@@ -85,12 +75,28 @@ std::vector<std::string> WriteMjcf(const SceneSpec& spec,
     WriteFileAtomic(dir / "meshes" / file, PartToObj(part));
     written.push_back("meshes/" + file);
   };
-  // Catalog models: one mesh file and material per part, shared by every object using it.
+  const bool realistic = spec.realistic() && structure.parts.empty();
+  RealisticStructure parts;
+  if (realistic) {
+    parts = BuildRealisticStructure(spec);
+    for (const auto& [name, part] : parts.meshes) write_part(name + ".obj", part);
+    for (const std::string& file : WriteSurfaceTextures(dir)) written.push_back(file);
+  }
+  // Catalog models: one mesh file and material per part, shared by every object using it;
+  // textured parts (realistic style) with their image in textures/.
   for (const auto& [id, model] : models) {
     for (size_t k = 0; k < model.mesh.parts.size(); ++k) {
+      const MeshPart& part = model.mesh.parts[k];
       const std::string name = model.slug + "_p" + std::to_string(k);
-      write_part(name + ".obj", model.mesh.parts[k]);
-      assets += "    <material name=\"" + name + "\" rgba=\"" + ColorAttr(model.mesh.parts[k].color) + "\"/>\n";
+      write_part(name + ".obj", part);
+      std::string texture;
+      if (!part.texture.empty() && !part.uvs.empty()) {
+        WriteTexturePng(part.texture, dir / "textures" / (name + ".png"));
+        written.push_back("textures/" + name + ".png");
+        assets += "    <texture name=\"" + name + "\" type=\"2d\" file=\"" + name + ".png\"/>\n";
+        texture = " texture=\"" + name + "\"";
+      }
+      assets += "    <material name=\"" + name + "\"" + texture + " rgba=\"" + ColorAttr(part.color) + "\"/>\n";
       assets += "    <mesh name=\"" + name + "\" file=\"" + name + ".obj\"/>\n";
     }
   }
@@ -137,28 +143,37 @@ std::vector<std::string> WriteMjcf(const SceneSpec& spec,
   std::string xml;
   xml += "<!-- Written by mjnav " MJNAV_VERSION ". Open with MuJoCo's simulate. -->\n";
   xml += "<mujoco model=\"" + EscapeXml(spec.name) + "\">\n";
-  xml += "  <compiler angle=\"degree\" meshdir=\"meshes\" convexhull=\"false\"/>\n";
+  xml += std::string("  <compiler angle=\"degree\" meshdir=\"meshes\"") +
+         (realistic ? " texturedir=\"textures\"" : "") + " convexhull=\"false\"/>\n";
   xml += "  <statistic extent=\"" + Num(extent) + "\" center=\"" +
          Vec({(b.x0 + b.x1) / 2, (b.y0 + b.y1) / 2, 1.0}) + "\"/>\n";
+  // Realistic houses are lit by their ceiling lamps; the headlight only fills in.
   xml += "  <visual>\n    <map znear=\"" + Num(0.02 / extent) + "\" zfar=\"" + Num(50.0 / extent) +
-         "\"/>\n    <headlight ambient=\"0.35 0.35 0.35\" diffuse=\"0.4 0.4 0.4\"/>\n  </visual>\n";
-  xml += "  <asset>\n" + assets + "  </asset>\n";
+         "\"/>\n    <headlight " +
+         (realistic ? "ambient=\"0.3 0.3 0.3\" diffuse=\"0.25 0.25 0.25\""
+                    : "ambient=\"0.35 0.35 0.35\" diffuse=\"0.4 0.4 0.4\"") +
+         "/>\n  </visual>\n";
+  xml += "  <asset>\n" + parts.assets + assets + "  </asset>\n";
   xml += "  <worldbody>\n";
-  xml += "    <light name=\"sun\" directional=\"true\" pos=\"" + Vec({(b.x0 + b.x1) / 2, (b.y0 + b.y1) / 2, 6}) +
-         "\" dir=\"0.3 0.2 -1\" diffuse=\"0.5 0.5 0.5\" castshadow=\"false\"/>\n";
-  for (const Room& r : spec.rooms) {
-    xml += "    <geom name=\"" + FloorGeomName(r.id) + "\" type=\"box\" pos=\"" +
-           Vec({(r.rect.x0 + r.rect.x1) / 2, (r.rect.y0 + r.rect.y1) / 2, -0.01}) + "\" size=\"" +
-           Vec({r.rect.width() / 2, r.rect.depth() / 2, 0.01}) + "\" rgba=\"" +
-           ColorAttr(r.floor_color) + "\"/>\n";
-  }
-  for (size_t k = 0; k < spec.walls.size(); ++k) {
-    const Wall& w = spec.walls[k];
-    Eigen::Vector2d mid = (w.a + w.b) / 2, d = w.b - w.a;
-    double len = d.norm(), yaw = std::atan2(d.y(), d.x()) * 180.0 / M_PI;
-    xml += "    <geom name=\"" + WallGeomName(static_cast<int>(k)) + "\" type=\"box\" pos=\"" +
-           Vec({mid.x(), mid.y(), w.height / 2}) + "\" euler=\"0 0 " + Num(yaw) + "\" size=\"" +
-           Vec({len / 2, w.thickness / 2, w.height / 2}) + "\" rgba=\"" + ColorAttr(w.color) + "\"/>\n";
+  if (realistic) {
+    xml += parts.lights + parts.geoms;
+  } else {
+    xml += "    <light name=\"sun\" directional=\"true\" pos=\"" + Vec({(b.x0 + b.x1) / 2, (b.y0 + b.y1) / 2, 6}) +
+           "\" dir=\"0.3 0.2 -1\" diffuse=\"0.5 0.5 0.5\" castshadow=\"false\"/>\n";
+    for (const Room& r : spec.rooms) {
+      xml += "    <geom name=\"" + FloorGeomName(r.id) + "\" type=\"box\" pos=\"" +
+             Vec({(r.rect.x0 + r.rect.x1) / 2, (r.rect.y0 + r.rect.y1) / 2, -0.01}) + "\" size=\"" +
+             Vec({r.rect.width() / 2, r.rect.depth() / 2, 0.01}) + "\" rgba=\"" +
+             ColorAttr(r.floor_color) + "\"/>\n";
+    }
+    for (size_t k = 0; k < spec.walls.size(); ++k) {
+      const Wall& w = spec.walls[k];
+      Eigen::Vector2d mid = (w.a + w.b) / 2, d = w.b - w.a;
+      double len = d.norm(), yaw = std::atan2(d.y(), d.x()) * 180.0 / M_PI;
+      xml += "    <geom name=\"" + WallGeomName(static_cast<int>(k)) + "\" type=\"box\" pos=\"" +
+             Vec({mid.x(), mid.y(), w.base + w.height / 2}) + "\" euler=\"0 0 " + Num(yaw) + "\" size=\"" +
+             Vec({len / 2, w.thickness / 2, w.height / 2}) + "\" rgba=\"" + ColorAttr(w.color) + "\"/>\n";
+    }
   }
   xml += structure_geoms + bodies;
   xml += "  </worldbody>\n</mujoco>\n";

@@ -11,8 +11,8 @@ namespace fs = std::filesystem;
 namespace mjnav::scenes {
 namespace {
 
-constexpr char kMagic[8] = {'M', 'J', 'N', 'M', 'E', 'S', 'H', '1'};
-constexpr int kProcessingVersion = 2;  // bump when LoadModel's output changes
+constexpr char kMagic[8] = {'M', 'J', 'N', 'M', 'E', 'S', 'H', '2'};
+constexpr int kProcessingVersion = 3;  // bump when LoadModel's output changes
 
 uint64_t Fnv1a(const std::string& s) {
   uint64_t h = 1469598103934665603ull;
@@ -21,13 +21,14 @@ uint64_t Fnv1a(const std::string& s) {
 }
 
 std::string CacheKey(const Catalog& catalog, const CatalogEntry& entry, const std::string& what,
-                     int budget) {
+                     int budget, bool textured = false) {
   std::string key = what + "|" + std::to_string(kProcessingVersion) + "|" +
                     catalog.Fingerprint(entry) + "|" + entry.id + "|" + entry.model + "|" +
                     std::to_string(budget);
   for (int k = 0; k < 3; ++k) key += "|" + std::to_string(entry.size[k]);
   for (int k = 0; k < 9; ++k) key += "|" + std::to_string(entry.model_rotation(k / 3, k % 3));
   key += entry.y_up ? "|y" : "|z";
+  if (textured) key += "|textured";
   char hex[17];
   std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(Fnv1a(key)));
   return hex;
@@ -49,6 +50,11 @@ std::string Serialize(const Mesh& mesh) {
     out.append(reinterpret_cast<const char*>(p.vertices.data()), p.vertices.size() * 12);
     Put(out, static_cast<uint32_t>(p.indices.size()));
     out.append(reinterpret_cast<const char*>(p.indices.data()), p.indices.size() * 4);
+    Put(out, static_cast<uint32_t>(p.uvs.size()));
+    out.append(reinterpret_cast<const char*>(p.uvs.data()), p.uvs.size() * 8);
+    Put(out, static_cast<uint32_t>(p.texture.width));
+    Put(out, static_cast<uint32_t>(p.texture.height));
+    out.append(reinterpret_cast<const char*>(p.texture.rgb.data()), p.texture.rgb.size());
   }
   return out;
 }
@@ -80,6 +86,15 @@ bool Deserialize(const std::string& bytes, Mesh& mesh) {
     if (!take(p.indices.data(), size_t(n) * 4)) return false;
     for (uint32_t i : p.indices)
       if (i >= p.vertices.size()) return false;
+    if (!take(&n, 4) || (n != 0 && n != p.vertices.size())) return false;
+    p.uvs.resize(n);
+    if (!take(p.uvs.data(), size_t(n) * 8)) return false;
+    uint32_t w = 0, h = 0;
+    if (!take(&w, 4) || !take(&h, 4) || w > 4096 || h > 4096) return false;
+    p.texture.width = int(w);
+    p.texture.height = int(h);
+    p.texture.rgb.resize(size_t(w) * h * 3);
+    if (!take(p.texture.rgb.data(), p.texture.rgb.size())) return false;
   }
   return pos == bytes.size();
 }
@@ -129,10 +144,16 @@ void FitToBox(Mesh& mesh, const CatalogEntry& entry, const Eigen::Vector3d& size
 }
 
 Mesh LoadModel(const Catalog& catalog, const CatalogEntry& entry, const ModelOptions& options) {
-  const fs::path file = CacheFile(options, CacheKey(catalog, entry, "model", options.triangle_budget));
+  const fs::path file = CacheFile(
+      options, CacheKey(catalog, entry, "model", options.triangle_budget, options.textured));
   Mesh mesh;
   if (ReadCache(file, mesh)) return mesh;
   mesh = catalog.LoadRaw(entry);
+  for (MeshPart& part : mesh.parts) {
+    if (options.textured && !part.texture.empty()) continue;
+    part.uvs.clear();
+    part.texture = {};
+  }
   SimplifyMesh(mesh, options.triangle_budget);
   FitToBox(mesh, entry, entry.size);
   mesh.RemoveDegenerate();

@@ -13,6 +13,9 @@ namespace mjnav::scenes {
 struct ModelOptions {
   int triangle_budget = 1500;      ///< per model, for fast 64x64 rendering
   std::filesystem::path cache_dir;  ///< empty: no cache
+  /// Keep the models' textures and texture coordinates (style "realistic"); without them a
+  /// model is processed exactly as before textures were read, so flat scenes keep their bytes.
+  bool textured = false;
 };
 
 /// $MJNAV_CACHE_DIR, else $XDG_CACHE_HOME/mjnav, else ~/.cache/mjnav.

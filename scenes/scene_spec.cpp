@@ -98,6 +98,8 @@ Json SceneSpec::ToJson() const {
   j["kind"] = kind;
   j["seed"] = seed;
   j["catalog"] = catalog;
+  // Written only when not flat, so scenes generated before styles existed keep their bytes.
+  if (style != kStyleFlat) j["style"] = style;
   j["triangle_budget"] = triangle_budget;
   j["grid"] = grid.ToJson();
   j["wall_height"] = wall_height;
@@ -109,13 +111,16 @@ Json SceneSpec::ToJson() const {
                           {"floor_color", ColorJson(r.floor_color)},
                           {"wall_color", ColorJson(r.wall_color)}});
   j["walls"] = Json::array();
-  for (const Wall& w : walls)
-    j["walls"].push_back({{"a", {w.a.x(), w.a.y()}},
-                          {"b", {w.b.x(), w.b.y()}},
-                          {"thickness", w.thickness},
-                          {"height", w.height},
-                          {"room", w.room},
-                          {"color", ColorJson(w.color)}});
+  for (const Wall& w : walls) {
+    Json wall = {{"a", {w.a.x(), w.a.y()}},
+                 {"b", {w.b.x(), w.b.y()}},
+                 {"thickness", w.thickness},
+                 {"height", w.height},
+                 {"room", w.room},
+                 {"color", ColorJson(w.color)}};
+    if (w.base != 0) wall["base"] = w.base;
+    j["walls"].push_back(wall);
+  }
   j["doors"] = Json::array();
   for (const Door& d : doors)
     j["doors"].push_back({{"center", {d.center.x(), d.center.y()}},
@@ -124,6 +129,17 @@ Json SceneSpec::ToJson() const {
                           {"height", d.height},
                           {"rooms", {d.rooms[0], d.rooms[1]}},
                           {"exterior", d.exterior}});
+  if (!windows.empty()) {
+    j["windows"] = Json::array();
+    for (const Window& w : windows)
+      j["windows"].push_back({{"center", {w.center.x(), w.center.y()}},
+                              {"along_x", w.along_x},
+                              {"width", w.width},
+                              {"sill", w.sill},
+                              {"top", w.top},
+                              {"room", w.room},
+                              {"outward", {w.outward.x(), w.outward.y()}}});
+  }
   j["objects"] = Json::array();
   for (const SceneObject& o : objects)
     j["objects"].push_back({{"id", o.id},
@@ -150,8 +166,9 @@ Json SceneSpec::ToJson() const {
 
 SceneSpec SceneSpec::FromJson(const Json& doc, const std::string& file) {
   JsonField root(doc, file);
-  root.AllowOnly({"format", "version", "name", "kind", "seed", "catalog", "triangle_budget",
-                  "grid", "wall_height", "rooms", "walls", "doors", "objects", "import"});
+  root.AllowOnly({"format", "version", "name", "kind", "seed", "catalog", "style",
+                  "triangle_budget", "grid", "wall_height", "rooms", "walls", "doors", "windows",
+                  "objects", "import"});
   if (root["format"].String() != "mjnav-scene") root["format"].Fail("must be \"mjnav-scene\"");
   if (root["version"].Int() != 1) root["version"].Fail("unsupported version (this mjnav reads 1)");
   SceneSpec s;
@@ -162,6 +179,11 @@ SceneSpec SceneSpec::FromJson(const Json& doc, const std::string& file) {
     root["kind"].Fail("unknown kind '" + s.kind + "'");
   s.seed = root["seed"].UInt64();
   s.catalog = root["catalog"].String();
+  if (root.Has("style")) {
+    s.style = root["style"].String();
+    if (s.style != kStyleFlat && s.style != kStyleRealistic)
+      root["style"].Fail("must be \"flat\" or \"realistic\"");
+  }
   s.triangle_budget = root["triangle_budget"].Int(12, 1000000);
   s.grid = GridParams::FromJson(root["grid"]);
   s.wall_height = root["wall_height"].PositiveNumber();
@@ -191,7 +213,7 @@ SceneSpec SceneSpec::FromJson(const Json& doc, const std::string& file) {
   JsonField walls = root["walls"];
   for (size_t k = 0; k < walls.Size(); ++k) {
     JsonField f = walls[k];
-    f.AllowOnly({"a", "b", "thickness", "height", "room", "color"});
+    f.AllowOnly({"a", "b", "thickness", "height", "room", "color", "base"});
     Wall w;
     w.a = ReadVec2(f["a"]);
     w.b = ReadVec2(f["b"]);
@@ -200,6 +222,7 @@ SceneSpec SceneSpec::FromJson(const Json& doc, const std::string& file) {
     w.height = f["height"].NumberIn(1e-3, kMaxModelSize);
     w.room = check_room(f["room"], true);
     w.color = ReadColor(f["color"]);
+    if (f.Has("base")) w.base = f["base"].NumberIn(0, kMaxModelSize);
     s.walls.push_back(w);
   }
   JsonField doors = root["doors"];
@@ -216,6 +239,24 @@ SceneSpec SceneSpec::FromJson(const Json& doc, const std::string& file) {
     d.rooms[1] = check_room(f["rooms"][1], true);
     d.exterior = f["exterior"].Bool();
     s.doors.push_back(d);
+  }
+  if (root.Has("windows")) {
+    JsonField windows = root["windows"];
+    for (size_t k = 0; k < windows.Size(); ++k) {
+      JsonField f = windows[k];
+      f.AllowOnly({"center", "along_x", "width", "sill", "top", "room", "outward"});
+      Window w;
+      w.center = ReadVec2(f["center"]);
+      w.along_x = f["along_x"].Bool();
+      w.width = f["width"].NumberIn(1e-3, kMaxModelSize);
+      w.sill = f["sill"].NumberIn(0, kMaxModelSize);
+      w.top = f["top"].NumberIn(0, kMaxModelSize);
+      if (w.top <= w.sill) f["top"].Fail("must be above the sill");
+      w.room = check_room(f["room"], false);
+      w.outward = ReadVec2(f["outward"]);
+      if (std::fabs(w.outward.norm() - 1) > 1e-6) f["outward"].Fail("must be a unit vector");
+      s.windows.push_back(w);
+    }
   }
   JsonField objects = root["objects"];
   for (size_t k = 0; k < objects.Size(); ++k) {

@@ -50,6 +50,7 @@ struct Wall {
   Eigen::Vector2d b = Eigen::Vector2d::Zero();  ///< centreline end
   double thickness = 0.05;
   double height = 2.5;
+  double base = 0;  ///< bottom above the floor, m (the lintel over a window; 0 for most walls)
   int room = -1;  ///< room it faces, -1 for the outside
   Rgba color = {0.9f, 0.9f, 0.9f, 1.f};
 };
@@ -63,6 +64,24 @@ struct Door {
   int rooms[2] = {-1, -1};
   bool exterior = false;
 };
+
+/// A window opening in an exterior wall, from `sill` to `top` above the floor; what is
+/// seen through it is a bright "outside" backdrop (scenes with style "realistic").
+struct Window {
+  Eigen::Vector2d center = Eigen::Vector2d::Zero();  ///< on the wall line
+  bool along_x = true;  ///< the wall runs along x (the opening spans x)
+  double width = 1.2;
+  double sill = 0.9;
+  double top = 2.1;
+  int room = -1;                                       ///< room it lights
+  Eigen::Vector2d outward = Eigen::Vector2d::Zero();  ///< unit normal towards the outside
+};
+
+/// How a generated scene looks. "flat": material colours, a headlight and a sun, no ceilings
+/// (the look before styles existed, kept so older datasets stay reproducible). "realistic": ceilings,
+/// windows, tileable floor and wall textures, the models' own textures and a light per room.
+inline constexpr const char* kStyleFlat = "flat";
+inline constexpr const char* kStyleRealistic = "realistic";
 
 struct SceneObject {
   int id = 0;
@@ -99,18 +118,21 @@ struct SceneSpec {
   std::string kind = "house";  ///< house, kitchen, living_room, bedroom, bathroom, imported
   uint64_t seed = 0;
   std::string catalog = "sweethome3d";
+  std::string style = kStyleFlat;  ///< kStyleFlat or kStyleRealistic
   int triangle_budget = 1500;
   GridParams grid;
   double wall_height = 2.5;
   std::vector<Room> rooms;
   std::vector<Wall> walls;
   std::vector<Door> doors;
+  std::vector<Window> windows;
   std::vector<SceneObject> objects;
   bool has_import = false;
   ImportedMesh import;
 
   /// Bounds of all rooms, walls and objects in the floor plane.
   Rect Bounds() const;
+  bool realistic() const { return style == kStyleRealistic; }
   Json ToJson() const;
   /// Reads and validates scene.json; every problem names `file` and the field.
   static SceneSpec FromJson(const Json& j, const std::string& file);

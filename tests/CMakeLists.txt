@@ -28,6 +28,7 @@ mjnav_add_test_executable(scenes_tests
   scenes/mesh_import_test.cpp
   scenes/mesh_scene_import_test.cpp
   scenes/nav_grid_test.cpp
+  scenes/realistic_style_test.cpp
   scenes/scene_spec_test.cpp
   scenes/zip_security_test.cpp
 )

@@ -11,6 +11,7 @@ mjnav_cli_failure(cell_out_of_range "--cell" scenes generate --out ${OUT}/cell -
 mjnav_cli_failure(views_not_allowed "--views" scenes generate --out ${OUT}/views --views 5)
 mjnav_cli_failure(count_zero "--count" scenes generate --out ${OUT}/count --count 0)
 mjnav_cli_failure(rooms_out_of_range "--rooms 2:9" scenes generate --out ${OUT}/rooms --rooms 2:9)
+mjnav_cli_failure(generate_bad_style "--style: brutalist not in {realistic,flat}" scenes generate --out ${OUT}/style --style brutalist)
 mjnav_cli_failure(unwritable_out "--out ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt/x: cannot create directory"
                   scenes generate --out ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt/x --catalog primitives)
 mjnav_cli_failure(unknown_catalog "--catalog /nonexistent" catalog list --catalog /nonexistent)

@@ -2,6 +2,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <list>
 #include <string>
@@ -159,6 +160,39 @@ TEST_CASE("culling by frustum, room portals and segmentation drops nothing a pix
   CHECK(semantic == 0);
   CHECK(depth == 0);
   CHECK(rgb == 0);
+}
+
+/// The share of depth pixels with no return over every state of a scene, 32 x 32.
+double NoReturnShare(const fs::path& scene_dir) {
+  scenes::LoadedScene scene = scenes::LoadSceneFolder(scene_dir);
+  scenes::ModelPtr model = scenes::LoadMjcf(scene_dir / scenes::kSceneXml);
+  const RoomPortals portals(scene.spec);
+  std::vector<CameraPose> poses;
+  for (int s = 0; s < scene.graph.num_states(); ++s) {
+    Eigen::Vector2d p = scene.graph.NodePosition(scene.graph.NodeOf(s));
+    poses.push_back({{p.x(), p.y(), scene.spec.grid.camera_height},
+                     scene.graph.HeadingDeg(scene.graph.HeadingOf(s))});
+  }
+  RenderOptions options;
+  options.width = options.height = 32;
+  GlContext gl;
+  ViewRenderer renderer(gl, model.get(), options, &portals);
+  dataset::Views views(int(poses.size()), 32, 32, options.modalities);
+  renderer.Render(poses, views);
+  return double(std::count(views.depth.begin(), views.depth.end(), 0.f)) / views.depth.size();
+}
+
+TEST_CASE("ceilings, windows and backdrops give depth a return everywhere in a house", "[gl]") {
+  const double realistic = NoReturnShare(House());
+  fs::path out = ProcessDir("flat_house");
+  fs::create_directories(out);
+  scenes::GeneratorParams flat;
+  flat.style = scenes::kStyleFlat;
+  scenes::GenerateSceneFolder(flat, *scenes::OpenCatalog("primitives"), {}, 11, "house", out);
+  const double flat_share = NoReturnShare(out / "house");
+  INFO("no return: realistic " << realistic << ", flat " << flat_share);
+  CHECK(realistic < 0.001);
+  CHECK(flat_share > 0.05);  // the open sky above the walls
 }
 
 TEST_CASE("bad scene folders fail with the file named", "[gl]") {

@@ -4,8 +4,11 @@
 
 #include <cmath>
 
+#include "core/atomic_file.h"
+#include "core/canvas.h"
 #include "dataset/visibility.h"
 #include "renderer/view_renderer.h"
+#include "scenes/mesh.h"
 #include "tests/renderer/box_room.h"
 
 namespace mjnav::renderer {
@@ -152,5 +155,69 @@ TEST_CASE("render options out of range are refused naming the field", "[gl]") {
                     Catch::Contains("--modalities: unknown modality 'normals'"));
 }
 
+// Standard deviation of the red channel over the middle half of view 0.
+double CentreSpread(const Views& v) {
+  double sum = 0, sum2 = 0;
+  int n = 0;
+  for (int y = v.height / 4; y < 3 * v.height / 4; ++y)
+    for (int x = v.width / 4; x < 3 * v.width / 4; ++x) {
+      const double r = v.rgb[3 * (size_t(y) * v.width + x)];
+      sum += r;
+      sum2 += r * r;
+      ++n;
+    }
+  return std::sqrt(std::max(0.0, sum2 / n - (sum / n) * (sum / n)));
+}
+
+// A 2 x 2 m wall mesh 1 m in front of the camera, with or without a checker texture on it.
+Views RenderTexturedWall(bool textured) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("mjnav_texture_test_" + std::to_string(textured));
+  fs::create_directories(dir);
+  Canvas checker(64, 64);
+  for (int y = 0; y < 64; ++y)
+    for (int x = 0; x < 64; ++x)
+      checker.SetPixel(x, y, ((x / 8 + y / 8) % 2) ? Rgb{240, 240, 240} : Rgb{30, 30, 30});
+  checker.WritePng(dir / "checker.png");
+  scenes::MeshPart wall;
+  wall.vertices = {{1, -1, 0}, {1, 1, 0}, {1, 1, 2}, {1, -1, 2}, {1.1f, -1, 0}, {1.1f, 1, 0}, {1.1f, 1, 2}, {1.1f, -1, 2}};
+  wall.uvs = {{0, 0}, {1, 0}, {1, 1}, {0, 1}, {0, 0}, {1, 0}, {1, 1}, {0, 1}};
+  wall.indices = {0, 2, 1, 0, 3, 2, 4, 5, 6, 4, 6, 7, 0, 1, 5, 0, 5, 4, 3, 7, 6, 3, 6, 2, 0, 4, 7, 0, 7, 3, 1, 2, 6, 1, 6, 5};
+  WriteFileAtomic(dir / "wall.obj", scenes::PartToObj(wall));
+  const std::string material = textured ? "texture=\"checker\" " : "";
+  WriteFileAtomic(dir / "scene.xml", R"(<mujoco>
+  <compiler meshdir="." texturedir="." convexhull="false"/>
+  <visual><map znear="0.01" zfar="10"/></visual>
+  <asset>
+    <texture name="checker" type="2d" file="checker.png"/>
+    <material name="m" )" + material + R"(rgba="1 1 1 1"/>
+    <mesh name="wall" file="wall.obj"/>
+  </asset>
+  <worldbody>
+    <light directional="true" dir="1 0 0"/>
+    <geom name="wall0" type="mesh" mesh="wall" material="m"/>
+  </worldbody>
+</mujoco>
+)");
+  auto model = scenes::LoadMjcf(dir / "scene.xml");
+  RenderOptions options;
+  options.width = options.height = 32;
+  GlContext gl;
+  ViewRenderer renderer(gl, model.get(), options);
+  Views views(1, 32, 32, options.modalities);
+  renderer.Render({{{0, 0, 1}, 0}}, views);
+  fs::remove_all(dir);
+  return views;
+}
+
 }  // namespace
+
+TEST_CASE("a textured face's pixels vary where its flat colour's do not", "[gl]") {
+  const double textured = CentreSpread(RenderTexturedWall(true));
+  const double flat = CentreSpread(RenderTexturedWall(false));
+  INFO("spread of the red channel: textured " << textured << ", flat " << flat);
+  CHECK(textured > 40);
+  CHECK(flat < 2);
+}
+
 }  // namespace mjnav::renderer

@@ -1,0 +1,130 @@
+// The realistic style of generated houses, checked on what MuJoCo compiled: ceilings in the
+// group simulate hides, a lamp per room, windows onto a backdrop, textures kept; and the flat
+// style giving the bytes of houses generated before styles existed.
+
+#include <catch2/catch.hpp>
+
+#include <string>
+
+#include "core/atomic_file.h"
+#include "core/canvas.h"
+#include "core/json_io.h"
+#include "scenes/catalog.h"
+#include "scenes/mesh_import.h"
+#include "scenes/mujoco_model.h"
+#include "scenes/scene_folder.h"
+#include "scenes/texture_decode.h"
+#include "test_util.h"
+
+namespace fs = std::filesystem;
+using namespace mjnav;
+using namespace mjnav::scenes;
+
+namespace {
+
+GeneratedScene GenerateStyled(const std::string& style, uint64_t seed, const fs::path& out,
+                              const std::string& name) {
+  GeneratorParams params;
+  params.style = style;
+  return GenerateSceneFolder(params, *OpenCatalog("primitives"), {}, seed, name, out);
+}
+
+// Name of the geom a horizontal ray from `from` along `dir` hits first, or "".
+std::string FirstHit(const mjModel* m, const mjData* d, const Eigen::Vector3d& from,
+                     const Eigen::Vector2d& dir) {
+  const mjtNum p[3] = {from.x(), from.y(), from.z()}, v[3] = {dir.x(), dir.y(), 0};
+  int geom = -1;
+  mj_ray(m, d, p, v, nullptr, 1, -1, &geom);
+  const char* name = geom >= 0 ? mj_id2name(m, mjOBJ_GEOM, geom) : nullptr;
+  return name ? name : "";
+}
+
+}  // namespace
+
+TEST_CASE("a realistic house has ceilings simulate hides, a lamp per room and windows", "[scenes]") {
+  auto out = testing::FreshDir("realistic");
+  GeneratedScene scene = GenerateStyled(kStyleRealistic, 11, out, "house");
+  const SceneSpec spec = ReadSceneSpec(out / "house" / kSceneJson);
+  CHECK(spec.style == kStyleRealistic);
+  ModelPtr model = LoadMjcf(out / "house" / kSceneXml);
+  DataPtr data = MakeData(model.get());
+  const mjModel* m = model.get();
+  CHECK(m->nlight == int(spec.rooms.size()));
+  for (const Room& r : spec.rooms) {
+    const std::string ceiling = "ceiling" + std::to_string(r.id);
+    const int g = mj_name2id(m, mjOBJ_GEOM, ceiling.c_str());
+    INFO(ceiling);
+    REQUIRE(g >= 0);
+    CHECK(m->geom_group[g] == 3);  // simulate shows groups 0-2 by default
+    // From the room's middle at camera height, straight up meets the ceiling at wall height.
+    const Eigen::Vector2d c((r.rect.x0 + r.rect.x1) / 2, (r.rect.y0 + r.rect.y1) / 2);
+    const mjtNum p[3] = {c.x() + 0.5, c.y() + 0.5, spec.grid.camera_height}, up[3] = {0, 0, 1};
+    int hit = -1;
+    const double dist = mj_ray(m, data.get(), p, up, nullptr, 1, -1, &hit);
+    CHECK(hit == g);
+    CHECK(dist == Approx(spec.wall_height - spec.grid.camera_height).margin(1e-6));
+  }
+  // Every exterior stretch long enough has a window; through it the backdrop, below it the sill.
+  REQUIRE(spec.windows.size() >= 3);
+  for (const Window& w : spec.windows) {
+    // Between the inner face (5 cm from the centreline) and furniture (2 cm further in).
+    const Eigen::Vector2d inside = w.center - 0.06 * w.outward;
+    INFO("window at " << w.center.transpose());
+    CHECK(FirstHit(m, data.get(), {inside.x(), inside.y(), (w.sill + w.top) / 2}, w.outward)
+              .find("_outside") != std::string::npos);
+    CHECK(FirstHit(m, data.get(), {inside.x(), inside.y(), w.sill / 2}, w.outward)
+              .rfind("room", 0) == 0);
+  }
+  // The grid sees the same floor plan in both styles.
+  GeneratedScene flat = GenerateStyled(kStyleFlat, 11, out, "flat");
+  CHECK(flat.graph.num_nodes() == scene.graph.num_nodes());
+  CHECK(flat.spec.objects.size() == scene.spec.objects.size());
+  fs::remove_all(out);
+}
+
+TEST_CASE("--style flat gives the bytes of houses generated before styles existed", "[scenes]") {
+  auto out = testing::FreshDir("flat");
+  GenerateStyled(kStyleFlat, 5, out, "house");
+  // Recorded from the generator as it was before styles (the 8 demo houses of seed 0 were
+  // also compared file by file): only the version in scene.xml's header may change this.
+  CHECK(SceneFolderHash(out / "house") == "7915c506067e42de");
+  const Json spec = ReadJsonFile(out / "house" / kSceneJson);
+  CHECK_FALSE(spec.contains("style"));
+  CHECK_FALSE(spec.contains("windows"));
+  CHECK_FALSE(fs::exists(out / "house" / "textures"));
+  CHECK(ReadFile(out / "house" / kSceneXml).find("ceiling") == std::string::npos);
+  fs::remove_all(out);
+}
+
+TEST_CASE("a model's texture and texture coordinates are kept, the image shrunk to 128 px", "[scenes]") {
+  auto dir = testing::FreshDir("textured_model");
+  Canvas image(300, 200);
+  for (int y = 0; y < 200; ++y)
+    for (int x = 0; x < 300; ++x)
+      image.SetPixel(x, y, ((x / 30 + y / 30) % 2) ? Rgb{250, 250, 250} : Rgb{20, 20, 20});
+  image.WritePng(dir / "checker.png");
+  WriteFileAtomic(dir / "box.mtl", "newmtl painted\nKd 1 1 1\nmap_Kd checker.png\nnewmtl plain\nKd 0.5 0.2 0.2\n");
+  WriteFileAtomic(dir / "box.obj",
+                  "mtllib box.mtl\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\n"
+                  "vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\n"
+                  "usemtl painted\nf 1/1 2/2 3/3\nf 1/1 3/3 4/4\nusemtl plain\nf 1 2 6\nf 1 6 5\n");
+  Mesh mesh = LoadMeshFile(dir / "box.obj");
+  REQUIRE(mesh.parts.size() == 2);
+  const MeshPart& painted = mesh.parts[0].texture.empty() ? mesh.parts[1] : mesh.parts[0];
+  const MeshPart& plain = mesh.parts[0].texture.empty() ? mesh.parts[0] : mesh.parts[1];
+  CHECK(painted.texture.width == 128);
+  CHECK(painted.texture.height == 85);
+  CHECK(painted.uvs.size() == painted.vertices.size());
+  CHECK(plain.texture.empty());
+  CHECK(plain.uvs.empty());
+  // The texture coordinates reach the OBJ MuJoCo reads.
+  const std::string obj = PartToObj(painted);
+  CHECK(obj.find("vt 1 1") != std::string::npos);
+  CHECK(obj.find("f 1/1 2/2 3/3") != std::string::npos);
+  // A texture file that is missing or not an image leaves the part in its colour.
+  WriteFileAtomic(dir / "checker.png", "not a png");
+  Mesh broken = LoadMeshFile(dir / "box.obj");
+  for (const MeshPart& p : broken.parts) CHECK(p.texture.empty());
+  CHECK(DecodeTexture("").empty());
+  fs::remove_all(dir);
+}
