@@ -12,6 +12,7 @@ PACKAGES=(
   python3-h5py python3-scipy python3-numpy python3-pil python3-torch
   libtorch-dev libopenblas0-pthread
   sweethome3d-furniture assimp-testmodels
+  chromium
 )
 # Only for ./run.sh fuzz: clang and its libFuzzer runtime.
 FUZZ_PACKAGES=(clang libclang-rt-14-dev)
@@ -152,8 +153,10 @@ demo() {
       --agent "neonav-semantic:$out/runs/neonav_semantic_cpu_seed0" "${tasks[@]}" --stop "$stop" --seed 0 \
       --out "$out/bench/semantic_stop_$stop"
   done
+  $mjnav report "$out"/bench/*/ --out "$out/report.html"
   $mjnav report "$out"/bench/*/ --out "$out/report.md"
-  say "Done. Open $out/report.md for the tables, curves and trajectory maps; $out/scenes/*/map.png"
+  say "Done. Open $out/report.html in a browser: the tables, curves, trajectory maps, training"
+  echo "    curves and datasets on one page (report.md: the same in Markdown); $out/scenes/*/map.png"
   echo "    for the houses, $out/contact_sheet.png for the views at one node, $out/data/*.h5 with h5py,"
   echo "    any scene.xml with MuJoCo's simulate, $out/runs/*/log.csv for every loss term and the"
   echo "    baselines' training SR and SPL (and their training_curves.svg); every episode is in"

@@ -2,11 +2,14 @@
 // tables in the paper's layout, the success curves and trajectory maps.
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <memory>
 #include <sstream>
+#include <thread>
 
 #include "agent/baseline_config.h"
 #include "agent/baseline_policy.h"
@@ -21,6 +24,7 @@
 #include "cli/validators.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/hash.h"
 #include "core/json_io.h"
 #include "core/progress.h"
 #include "results/bench_outputs.h"
@@ -33,6 +37,8 @@ namespace fs = std::filesystem;
 
 struct BenchFlags {
   std::string data, split, suite = "cross-scene", stop = "on", out, tasks_file;
+  std::string command;  // as given, for run_info.json
+  bool suite_given = false;
   std::vector<std::string> agents;
   benchmark::SamplerParams sampler;
   benchmark::EpisodeSettings episodes;
@@ -140,14 +146,49 @@ Json EpisodeJson(const benchmark::EpisodeResult& e, const benchmark::SplitScenes
   return j;
 }
 
+/// How the run was made, for the report: software, command, seeds, split and dataset hashes,
+/// machine, wall time. Kept out of results.json, which stays the same bytes on any machine.
+Json RunInfo(const BenchFlags& f, const benchmark::SplitScenes& scenes, double wall_s) {
+  Json info = {{"software_version", MJNAV_VERSION}, {"command", f.command}, {"seed", f.sampler.seed},
+               {"suite", f.suite}, {"stop", f.stop}, {"wall_time_s", wall_s}};
+  ContentHash split_hash;
+  split_hash.Add(ReadFile(f.split));
+  info["split"] = {{"file", fs::absolute(f.split).string()}, {"hash", split_hash.Hex()}};
+  info["scenes"] = Json::array();
+  for (size_t k = 0; k < scenes.data.size(); ++k) {
+    const dataset::Dataset& d = scenes.data[k];
+    Json objects = Json::object();
+    for (const auto& o : d.objects) objects[o.category] = objects.value(o.category, 0) + 1;
+    info["scenes"].push_back({{"name", scenes.names[k]}, {"file", fs::absolute(scenes.files[k]).string()},
+                              {"scene_hash", d.scene_hash}, {"nodes", int(d.node_position.size())},
+                              {"states", d.num_states()}, {"objects", objects}});
+  }
+  std::string cpu = "unknown CPU";
+  std::ifstream cpuinfo("/proc/cpuinfo");
+  for (std::string line; std::getline(cpuinfo, line);)
+    if (line.rfind("model name", 0) == 0 && line.find(':') != std::string::npos) {
+      cpu = line.substr(line.find(':') + 2);
+      break;
+    }
+  info["machine"] = {{"cpu", cpu}, {"cpus", std::max(1u, std::thread::hardware_concurrency())}};
+  return info;
+}
+
 void RunBench(BenchFlags f) {
+  const auto started = std::chrono::steady_clock::now();
   std::vector<AgentSpec> specs = ParseAgents(f.agents);
   f.episodes.stop = f.stop == "on";
   f.episodes.seed = f.sampler.seed;
   f.episodes.semantic_steps = f.sampler.semantic_steps;
   f.sampler.success_distance = f.episodes.success_distance;
   f.sampler.success_angle_deg = f.episodes.success_angle_deg;
-  if (!f.tasks_file.empty()) f.suite = benchmark::TasksFileSuite(f.tasks_file);
+  if (!f.tasks_file.empty()) {
+    const std::string suite = benchmark::TasksFileSuite(f.tasks_file);
+    MJNAV_CHECK(!f.suite_given || f.suite == suite,
+                "--suite " << f.suite << ": " << f.tasks_file << " holds " << suite
+                           << " tasks (--tasks runs the suite it was written for; drop --suite)");
+    f.suite = suite;
+  }
   const benchmark::Split split = benchmark::ReadSplit(f.split);
   const benchmark::SplitScenes scenes =
       benchmark::LoadSplitScenes(split, f.split, f.data, benchmark::ScenesOfSuite(f.suite));
@@ -228,16 +269,20 @@ void RunBench(BenchFlags f) {
                         (f.tasks_file.empty() ? std::to_string(f.sampler.tasks_per_group) + " tasks per group"
                                               : std::to_string(tasks.size()) + " tasks from " + f.tasks_file) +
                         ", at most " + std::to_string(f.episodes.max_steps) + " steps";
-  std::string md = results::MarkdownTable(table, groups, caption);
+  const std::vector<results::TextTable> tables = results::PaperTables(table, groups, caption, semantic);
+  const std::string md = results::MarkdownTables(tables);
   WriteFileAtomic(fs::path(f.out) / "table.md", md);
+  WriteFileAtomic(fs::path(f.out) / "table.html", results::HtmlTables(tables));
+  WriteFileAtomic(fs::path(f.out) / "table.tex", results::LatexTables(tables));
   WriteFileAtomic(fs::path(f.out) / "table.csv", results::CsvTable(table, groups));
   results::WriteCurves(f.out, scenes.pointers(), agents,
                        {f.episodes.max_steps, f.threshold_steps, f.episodes.success_angle_deg,
                         SuiteTitle(f.suite, false) + ", stop " + f.stop});
   results::WriteMaps(f.out, scenes.pointers(), scenes.names, tasks, agents, f.maps, f.episodes.success_distance);
+  WriteJsonFile(fs::path(f.out) / "run_info.json", RunInfo(f, scenes, SecondsSince(started)));
   out.Keep();
   std::printf("%s", md.c_str());
-  std::printf("wrote %s/: results.json, tasks.json, table.md, table.csv, curve_steps.svg/.csv%s, maps/\n", f.out.c_str(),
+  std::printf("wrote %s/: results.json, tasks.json, table.md/.html/.tex/.csv, curve_steps.svg/.csv%s, maps/\n", f.out.c_str(),
               semantic ? "" : ", curve_threshold.svg/.csv");
 }
 
@@ -294,7 +339,11 @@ void SetupBenchCommand(CLI::App& app) {
                   "run the tasks of a tasks.json written by an earlier bench (its suite; checked against the "
                   "data's hashes)");
   cmd->add_option("--out", f->out, "results folder")->required();
-  cmd->callback([f] { RunBench(*f); });
+  cmd->callback([f, cmd] {
+    f->command = CommandLineOf(*cmd);
+    f->suite_given = cmd->count("--suite") > 0;
+    RunBench(*f);
+  });
 }
 
 }  // namespace mjnav::cli

@@ -110,11 +110,13 @@ void RunShow(const ShowFlags& f) {
               "--state " << f.state << ": out of range (" << f.file << " has " << d.num_states()
                          << " states)");
   MJNAV_CHECK(d.width > 0, f.file << ": holds no views (graph only); nothing to show");
-  // The views at the state's node, starting from the state's heading.
+  // The views at the state's node in heading order (0, 90, 180, 270 degrees for K = 4),
+  // whichever of them was asked for, so sheets of different nodes line up.
   std::vector<int> states;
   for (int s = 0; s < d.num_states(); ++s)
     if (d.node[s] == d.node[f.state]) states.push_back(s);
-  std::rotate(states.begin(), std::find(states.begin(), states.end(), f.state), states.end());
+  std::stable_sort(states.begin(), states.end(),
+                   [&](int a, int b) { return d.heading_deg[a] < d.heading_deg[b]; });
   dataset::Views views(int(states.size()), d.width, d.height, d.modalities);
   for (size_t c = 0; c < states.size(); ++c) {
     MJNAV_CHECK(d.has_view[states[c]], f.file << ": state " << states[c] << " has no view");
@@ -148,7 +150,8 @@ void SetupDatasetCommand(CLI::App& app) {
   CLI::App* s = dataset->add_subcommand(
       "show", "Contact sheet of the K views at one node: RGB, depth as a colour map, segmentation");
   s->add_option("FILE", show->file, "a dataset file (.h5)")->required();
-  s->add_option("--state", show->state, "a state at the node to show (its heading comes first)")
+  s->add_option("--state", show->state, "a state at the node to show; the sheet has the node's views in heading order (0, 90, 180, 270 "
+                  "degrees for K = 4)")
       ->capture_default_str();
   s->add_option("--out", show->out, "PNG file to write")->required();
   s->callback([show] { RunShow(*show); });

@@ -102,10 +102,12 @@ void RunRender(const RenderFlags& f) {
   renderer::RenderPool pool(f.jobs);
   ProgressBar bar("rendering", total, "views");
   int64_t before = 0;
+  std::vector<std::string> skipped;
   for (size_t k = 0; k < mine.size(); ++k) {
     fs::path file = fs::path(f.out) / (mine[k].filename().string() + ".h5");
     if (f.resume && fs::exists(file)) {
       CheckResumable(file, mine[k], f, modalities);
+      skipped.push_back(file.filename().string());
       before += states[k];
       bar.Update(before);
       continue;
@@ -116,7 +118,13 @@ void RunRender(const RenderFlags& f) {
   }
   bar.Finish();
   out.Keep();
-  std::printf("wrote %zu datasets into %s\n", mine.size(), f.out.c_str());
+  if (!skipped.empty()) {
+    std::string names;
+    for (const auto& n : skipped) names += (names.empty() ? "" : ", ") + n;
+    std::printf("--resume: %zu datasets were already complete and are kept as they are: %s\n",
+                skipped.size(), names.c_str());
+  }
+  std::printf("wrote %zu datasets into %s\n", mine.size() - skipped.size(), f.out.c_str());
 }
 
 }  // namespace
@@ -142,7 +150,7 @@ void SetupRenderCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--shard", f->shard,
                   "I/N: render only the scenes whose position in the list is I modulo N, so N "
-                  "machines can split a set")
+                  "machines can split a set; I is 0-based (0 <= I < N: 0/4 ... 3/4)")
       ->capture_default_str();
   cmd->add_flag("--resume", f->resume,
                 "skip scenes whose dataset is already complete (checked against --size, "

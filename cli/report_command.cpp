@@ -5,6 +5,7 @@
 
 #include "cli/commands.h"
 #include "core/atomic_file.h"
+#include "results/html_report.h"
 #include "results/report.h"
 
 namespace mjnav::cli {
@@ -12,26 +13,32 @@ namespace {
 
 struct ReportFlags {
   std::vector<std::string> dirs;
-  std::string out = "report.md";
+  std::string out = "report.html";
 };
 
 void RunReport(const ReportFlags& f) {
   std::vector<std::filesystem::path> dirs(f.dirs.begin(), f.dirs.end());
   const std::filesystem::path parent = std::filesystem::path(f.out).parent_path();
-  const std::string page = results::BuildReport(dirs, f.out);
+  const bool html = std::filesystem::path(f.out).extension() != ".md";
+  const std::string page = html ? results::BuildHtmlReport(dirs) : results::BuildReport(dirs, f.out);
   OutputDir out(parent.empty() ? std::filesystem::path(".") : parent, "--out");
   WriteFileAtomic(f.out, page);
   out.Keep();
-  std::printf("wrote %s (%zu results folders)\n", f.out.c_str(), dirs.size());
+  std::printf("wrote %s (%zu results folders%s)\n", f.out.c_str(), dirs.size(),
+              html ? ", one self-contained page" : "");
 }
 
 }  // namespace
 
 void SetupReportCommand(CLI::App& app) {
   auto f = std::make_shared<ReportFlags>();
-  CLI::App* cmd = app.add_subcommand("report", "Gather the tables, curves and trajectory maps of mjnav bench folders into one Markdown page");
+  CLI::App* cmd = app.add_subcommand(
+      "report",
+      "Gather mjnav bench folders into one page in the paper's order: how each was run, its tables,\n"
+      "curves and trajectory maps, the datasets and the training curves. HTML: one self-contained\n"
+      "file (pictures inside, no network); Markdown (--out X.md): pictures linked relative to it");
   cmd->add_option("RESULTS_DIR", f->dirs, "folders written by mjnav bench")->required();
-  cmd->add_option("--out", f->out, "the page to write; pictures are linked relative to it")->capture_default_str();
+  cmd->add_option("--out", f->out, "the page to write: .html (self-contained) or .md")->capture_default_str();
   cmd->callback([f] { RunReport(*f); });
 }
 

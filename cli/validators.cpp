@@ -67,4 +67,28 @@ CLI::Validator SeedNumber() {
       "UINT64");
 }
 
+std::string CommandLineOf(const CLI::App& cmd) {
+  std::vector<std::string> words;
+  for (const CLI::App* app = &cmd; app != nullptr; app = app->get_parent())
+    words.insert(words.begin(), app->get_parent() ? app->get_name() : std::string("mjnav"));
+  auto quoted = [](const std::string& w) {
+    return w.find_first_of(" \t'\"") == std::string::npos && !w.empty() ? w : "'" + w + "'";
+  };
+  for (const bool positional : {true, false})
+    for (const CLI::Option* opt : cmd.get_options()) {
+      if (opt->count() == 0 || opt->get_positional() != positional || opt->get_name() == "--help") continue;
+      if (opt->get_type_size() == 0) {  // a flag
+        words.push_back(opt->get_name());
+        continue;
+      }
+      for (const std::string& value : opt->results()) {
+        if (!positional) words.push_back(opt->get_name());
+        words.push_back(quoted(value));
+      }
+    }
+  std::string line;
+  for (const std::string& w : words) line += (line.empty() ? "" : " ") + w;
+  return line;
+}
+
 }  // namespace mjnav::cli

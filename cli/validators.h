@@ -13,4 +13,8 @@ CLI::Validator FinitePositive();
 /// A seed: a decimal integer in [0, 2^64 - 1], no sign.
 CLI::Validator SeedNumber();
 
+/// The command line that gives what `cmd` was given: "mjnav bench --data d --agent random ...",
+/// each option as parsed (positionals first), for the records a run keeps of itself.
+std::string CommandLineOf(const CLI::App& cmd);
+
 }  // namespace mjnav::cli

@@ -105,14 +105,16 @@ int Canvas::TextWidth(const std::string& text, int scale) {
   return stb_easy_font_width(const_cast<char*>(text.c_str())) * scale;
 }
 
-void Canvas::WritePng(const std::filesystem::path& path) const {
+std::string Canvas::EncodePng() const {
   std::string png;
   auto append = [](void* context, void* data, int size) {
     static_cast<std::string*>(context)->append(static_cast<const char*>(data), size);
   };
   int ok = stbi_write_png_to_func(append, &png, width_, height_, 3, pixels_.data(), width_ * 3);
-  MJNAV_CHECK(ok != 0, path.string() << ": PNG encoding failed");
-  WriteFileAtomic(path, png);
+  MJNAV_CHECK(ok != 0, "PNG encoding of a " << width_ << "x" << height_ << " image failed");
+  return png;
 }
+
+void Canvas::WritePng(const std::filesystem::path& path) const { WriteFileAtomic(path, EncodePng()); }
 
 }  // namespace mjnav

@@ -34,6 +34,8 @@ class Canvas {
   /// Width in pixels that Text would use.
   static int TextWidth(const std::string& text, int scale = 1);
 
+  /// The image as PNG bytes.
+  std::string EncodePng() const;
   /// Encodes as PNG and writes atomically.
   void WritePng(const std::filesystem::path& path) const;
 

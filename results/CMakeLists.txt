@@ -3,6 +3,7 @@
 add_library(mjnav_results
   bench_outputs.cpp
   curves.cpp
+  html_report.cpp
   report.cpp
   svg_plot.cpp
   tables.cpp

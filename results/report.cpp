@@ -5,6 +5,8 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/json_io.h"
+#include "results/html_report.h"
 
 namespace mjnav::results {
 
@@ -35,10 +37,24 @@ std::string FolderName(const fs::path& dir) {
 
 }  // namespace
 
-std::string BuildReport(const std::vector<fs::path>& dirs, const fs::path& page) {
-  MJNAV_CHECK(!dirs.empty(), "report: give at least one results folder");
+std::string BuildReport(const std::vector<fs::path>& given, const fs::path& page) {
+  MJNAV_CHECK(!given.empty(), "report: give at least one results folder");
+  // The paper's order: cross-target, cross-scene (stop on, then off), reversed, semantic.
+  std::vector<std::pair<int, fs::path>> ordered;
+  for (const auto& dir : given) {
+    int order = 1000;
+    if (fs::exists(dir / "results.json")) {
+      const Json r = ReadJsonFile(dir / "results.json");
+      order = PaperOrder(r.value("suite", ""), r.value("stop", true));
+    }
+    ordered.push_back({order, dir});
+  }
+  std::stable_sort(ordered.begin(), ordered.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<fs::path> dirs;
+  for (const auto& [order, dir] : ordered) dirs.push_back(dir);
   std::string md = "# mjnav benchmark report\n\n";
-  md += "Each section is one `mjnav bench` run: its table (success rate % / SPL), the success curves and a few "
+  md += "Each section is one `mjnav bench` run, in the paper's order: its table (success rate / SPL, both in %), the success curves and a few "
         "trajectory maps. Every episode is in the folder's results.json; the tasks are in its tasks.json "
         "(`mjnav bench --tasks` runs them again).\n\n";
   for (const auto& dir : dirs) {

@@ -9,8 +9,8 @@
 
 namespace mjnav::results {
 
-/// The page for `bench_dirs`, to be written at `page`. Fails naming a folder that has no
-/// table.md (not written by mjnav bench).
+/// The page for `bench_dirs` (in the paper's order, PaperOrder), to be written at `page`.
+/// Fails naming a folder that has no table.md (not written by mjnav bench).
 std::string BuildReport(const std::vector<std::filesystem::path>& bench_dirs, const std::filesystem::path& page);
 
 }  // namespace mjnav::results

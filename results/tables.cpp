@@ -1,5 +1,6 @@
 #include "results/tables.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -53,29 +54,123 @@ std::map<std::string, benchmark::Scores> ScoreByGroup(const std::vector<benchmar
   return out;
 }
 
-std::string MarkdownTable(const std::vector<AgentScores>& agents, const std::vector<std::string>& groups,
-                          const std::string& caption) {
-  std::string s = caption.empty() ? "" : caption + "\n\n";
-  s += "| agent |";
-  for (const auto& c : Columns(groups)) s += " " + c + " |";
-  s += "\n|---|";
-  for (size_t i = 0; i < groups.size() + 1; ++i) s += "---|";
-  s += "\n";
-  for (const auto& a : agents) {
-    s += "| " + a.agent + (a.runs.size() > 1 ? " (" + std::to_string(a.runs.size()) + " seeds)" : "") + " |";
-    for (const auto& c : Columns(groups)) {
-      MeanStd sr = Metric(a, c, SuccessPercent), spl = Metric(a, c, Spl);
-      char cell[96];
+std::string DisplayName(const std::string& agent) {
+  if (agent == "random") return "Random Walk";
+  if (agent == "oracle") return "Oracle (shortest path)";
+  return agent;
+}
+
+std::vector<TextTable> PaperTables(const std::vector<AgentScores>& agents,
+                                   const std::vector<std::string>& groups, const std::string& caption,
+                                   bool semantic) {
+  const bool seeds = std::any_of(agents.begin(), agents.end(), [](const AgentScores& a) { return a.runs.size() > 1; });
+  auto cell = [&](const AgentScores& a, const std::string& group, bool sr, bool spl) {
+    auto one = [&](MeanStd m) {
+      char text[48];
       if (a.runs.size() > 1)
-        std::snprintf(cell, sizeof cell, " %.1f+-%.1f / %.3f+-%.3f |", sr.mean, sr.std, spl.mean, spl.std);
+        std::snprintf(text, sizeof text, "%.1f \u00b1 %.1f", m.mean, m.std);
       else
-        std::snprintf(cell, sizeof cell, " %.1f / %.3f |", sr.mean, spl.mean);
-      s += cell;
+        std::snprintf(text, sizeof text, "%.1f", m.mean);
+      return std::string(text);
+    };
+    MeanStd success = Metric(a, group, SuccessPercent), s = Metric(a, group, Spl);
+    s.mean *= 100;
+    s.std *= 100;
+    if (sr && spl) return one(success) + " / " + one(s);
+    return sr ? one(success) : one(s);
+  };
+  auto table = [&](const std::string& title, bool sr, bool spl, const std::string& what) {
+    TextTable t;
+    t.caption = title;
+    t.header.push_back("");
+    for (const auto& g : groups) t.header.push_back(g);
+    t.header.push_back("Avg.");
+    for (const auto& a : agents) {
+      std::vector<std::string> row{DisplayName(a.agent) +
+                                   (a.runs.size() > 1 ? " (" + std::to_string(a.runs.size()) + " seeds)" : "")};
+      for (const auto& c : Columns(groups)) row.push_back(cell(a, c, sr, spl));
+      t.rows.push_back(row);
     }
+    t.note = "Cells: " + what + (seeds ? ", mean \u00b1 standard deviation over training seeds." : ".");
+    return t;
+  };
+  if (semantic)
+    return {table(caption + ": success rate", true, false, "success rate (%)"),
+            table(caption + ": SPL", false, true, "SPL (%, metric lengths)")};
+  return {table(caption, true, true, "success rate (%) / SPL (%, metric lengths)")};
+}
+
+std::string MarkdownTables(const std::vector<TextTable>& tables) {
+  std::string s;
+  for (const TextTable& t : tables) {
+    if (!s.empty()) s += "\n";
+    if (!t.caption.empty()) s += t.caption + "\n\n";
+    s += "|";
+    for (const auto& h : t.header) s += " " + (h.empty() ? std::string("agent") : h) + " |";
+    s += "\n|";
+    for (size_t i = 0; i < t.header.size(); ++i) s += "---|";
     s += "\n";
+    for (const auto& row : t.rows) {
+      s += "|";
+      for (const auto& c : row) s += " " + c + " |";
+      s += "\n";
+    }
+    s += "\n" + t.note + "\n";
   }
-  s += "\nCells: success rate (%) / SPL (metric lengths)";
-  s += agents.empty() || agents.front().runs.size() <= 1 ? ".\n" : ", mean +- std over training seeds.\n";
+  return s;
+}
+
+std::string HtmlTables(const std::vector<TextTable>& tables) {
+  auto escape = [](const std::string& text) {
+    std::string out;
+    for (char c : text) out += c == '<' ? "&lt;" : c == '>' ? "&gt;" : c == '&' ? "&amp;" : std::string(1, c);
+    return out;
+  };
+  std::string s;
+  for (const TextTable& t : tables) {
+    s += "<table>\n<caption>" + escape(t.caption) + "</caption>\n<thead><tr>";
+    for (const auto& h : t.header) s += "<th>" + escape(h) + "</th>";
+    s += "</tr></thead>\n<tbody>\n";
+    for (const auto& row : t.rows) {
+      s += "<tr>";
+      for (size_t k = 0; k < row.size(); ++k) s += (k == 0 ? "<th>" : "<td>") + escape(row[k]) + (k == 0 ? "</th>" : "</td>");
+      s += "</tr>\n";
+    }
+    s += "</tbody>\n</table>\n<p class=\"note\">" + escape(t.note) + "</p>\n";
+  }
+  return s;
+}
+
+std::string LatexTables(const std::vector<TextTable>& tables) {
+  auto latex = [](const std::string& text) {
+    std::string out;
+    for (size_t i = 0; i < text.size(); ++i) {
+      const char c = text[i];
+      if (text.compare(i, 2, "\u00b1") == 0) {
+        out += "$\\pm$";
+        ++i;
+      } else if (c == '%' || c == '&' || c == '_' || c == '#' || c == '$' || c == '{' || c == '}') {
+        out += std::string("\\") + c;
+      } else if (c == '[' && i == 0) {
+        out += "{[}";  // a cell starting with [ would be read as an optional argument
+      } else {
+        out += c;
+      }
+    }
+    return out;
+  };
+  std::string s = "% Written by mjnav; needs \\usepackage{booktabs}.\n";
+  for (const TextTable& t : tables) {
+    s += "\\begin{table}[t]\n\\centering\n\\caption{" + latex(t.caption) + "}\n\\begin{tabular}{l" +
+         std::string(t.header.size() - 1, 'c') + "}\n\\toprule\n";
+    for (size_t k = 0; k < t.header.size(); ++k) s += (k ? " & " : "") + latex(t.header[k]);
+    s += " \\\\\n\\midrule\n";
+    for (const auto& row : t.rows) {
+      for (size_t k = 0; k < row.size(); ++k) s += (k ? " & " : "") + latex(row[k]);
+      s += " \\\\\n";
+    }
+    s += "\\bottomrule\n\\end{tabular}\n\\\\[2pt] {\\footnotesize " + latex(t.note) + "}\n\\end{table}\n";
+  }
   return s;
 }
 

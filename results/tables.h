@@ -1,7 +1,9 @@
 #pragma once
-// Benchmark tables in the paper's layout: rows are agents, columns the groups (categories or
-// distance bins) and the average, cells "SR / SPL" (success in %, SPL in [0, 1]); with several
-// training seeds per agent, mean +- standard deviation. Markdown and CSV.
+// Benchmark tables in the paper's layout: rows are agents ("Random Walk", "NeoNav (cpu)"),
+// columns the groups (categories or distance bins) and "Avg.", cells "SR / SPL" both in
+// percent ("19.9 / 5.9"); with several training seeds per agent, mean ± standard deviation.
+// The semantic suite is tabled as the paper does: success rate only, SPL in a second table.
+// Written as Markdown, HTML (the report), LaTeX (table.tex, for papers) and CSV (for scripts).
 
 #include <map>
 #include <string>
@@ -20,8 +22,29 @@ struct AgentScores {
 /// Scores per group of a set of episodes, plus "Average" over all of them.
 std::map<std::string, benchmark::Scores> ScoreByGroup(const std::vector<benchmark::EpisodeResult>& episodes);
 
-std::string MarkdownTable(const std::vector<AgentScores>& agents, const std::vector<std::string>& groups,
-                          const std::string& caption);
+/// A table as text cells, before it is written in one format or another.
+struct TextTable {
+  std::string caption;
+  std::vector<std::string> header;             ///< "" over the agents' column, then groups, "Avg."
+  std::vector<std::vector<std::string>> rows;  ///< agent, then one cell per column
+  std::string note;                            ///< what the cells are
+};
+
+/// The tables of one bench run: one ("SR / SPL"), or for the semantic suite two (SR, SPL).
+std::vector<TextTable> PaperTables(const std::vector<AgentScores>& agents,
+                                   const std::vector<std::string>& groups, const std::string& caption,
+                                   bool semantic);
+
+/// The row name a table shows for an agent ("random" -> "Random Walk").
+std::string DisplayName(const std::string& agent);
+
+std::string MarkdownTables(const std::vector<TextTable>& tables);
+/// <table> elements with captions; text escaped.
+std::string HtmlTables(const std::vector<TextTable>& tables);
+/// A LaTeX fragment (booktabs: \toprule, \midrule, \bottomrule) of `table` environments.
+std::string LatexTables(const std::vector<TextTable>& tables);
+/// One line per agent and column, every metric, means and standard deviations; SR in %,
+/// SPL in [0, 1].
 std::string CsvTable(const std::vector<AgentScores>& agents, const std::vector<std::string>& groups);
 
 }  // namespace mjnav::results

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <deque>
 #include <map>
 #include <optional>
@@ -603,8 +604,35 @@ bool IsCounter(const CatalogEntry& e) {
   return e.size.z() >= 0.4 && e.size.z() <= 1.1 && e.elevation < 0.05;
 }
 
+std::string SizeText(const Eigen::Vector3d& size) {
+  char text[48];
+  std::snprintf(text, sizeof text, "%.2f x %.2f m", size.x(), size.y());
+  return text;
+}
+
+// A catalog whose every model of `category` is too large for every counter of `support` can
+// never place it: say which, instead of failing layout after layout.
+void CheckSomeModelFitsOn(const Catalog& catalog, const std::string& category, const std::string& support) {
+  const CatalogEntry* smallest = nullptr;
+  for (const CatalogEntry* e : catalog.OfCategory(category))
+    if (!smallest || e->size.x() * e->size.y() < smallest->size.x() * smallest->size.y()) smallest = e;
+  if (smallest == nullptr) return;  // a missing category is reported where it is picked
+  const CatalogEntry* widest = nullptr;
+  for (const CatalogEntry* e : catalog.OfCategory(support)) {
+    if (!IsCounter(*e)) continue;
+    for (const CatalogEntry* m : catalog.OfCategory(category))
+      if (e->size.x() >= m->size.x() + 0.02 && e->size.y() >= m->size.y() + 0.02) return;
+    if (!widest || e->size.x() > widest->size.x()) widest = e;
+  }
+  MJNAV_FAIL("catalog " << catalog.name() << ": no " << category << " model fits on a " << support
+                        << " counter (0.4-1.1 m high): the smallest " << category << ", '" << smallest->id
+                        << "', is " << SizeText(smallest->size) << ", the widest counter"
+                        << (widest ? ", '" + widest->id + "', is " + SizeText(widest->size) : std::string(" does not exist"))
+                        << " (2 cm to spare each way needed)");
+}
+
 bool FurnishRoom(SceneSpec& spec, const Room& room, const Catalog& catalog,
-                 const GeneratorParams& params, Rng& rng) {
+                 const GeneratorParams& params, Rng& rng, std::string& problem) {
   RoomPlacer placer(spec, room, params.wall_thickness, params.grid.agent_radius);
   const Rect& in = placer.interior();
   auto fits_room = [&](const CatalogEntry& e) {
@@ -628,6 +656,7 @@ bool FurnishRoom(SceneSpec& spec, const Room& room, const Catalog& catalog,
       }
       bool placed = false;
       if (rule.where == Placement::kOnTop) {
+        if (required) CheckSomeModelFitsOn(catalog, rule.category, rule.support);
         // Stand it on a free support of the room, or on a new counter placed for it.
         const SceneObject* support = nullptr;
         for (const SceneObject& o : spec.objects) {
@@ -657,7 +686,12 @@ bool FurnishRoom(SceneSpec& spec, const Room& room, const Catalog& catalog,
       } else {
         placed = PlaceOnFloor(spec, placer, MakeObject(spec, *model, room.id), rule.where, rng);
       }
-      if (!placed && required) return false;
+      if (!placed && required) {
+        problem = std::string("no place for ") + rule.category + " '" + model->id + "' (" + SizeText(model->size) +
+                  ") in " + room.type + " " + std::to_string(room.id) + " of " +
+                  SizeText({room.rect.width(), room.rect.depth(), 0});
+        return false;
+      }
     }
   }
   return true;
@@ -690,8 +724,9 @@ double InteriorDoorWidth(const GridParams& grid) {
 }
 
 bool GenerateLayout(const GeneratorParams& params, const Catalog& catalog, Rng& rng,
-                    SceneSpec& spec) {
+                    SceneSpec& spec, std::string* problem) {
   params.Validate();
+  std::string problem_text;
   spec.kind = params.kind;
   spec.grid = params.grid;
   spec.wall_height = params.wall_height;
@@ -734,7 +769,10 @@ bool GenerateLayout(const GeneratorParams& params, const Catalog& catalog, Rng& 
   if (spec.realistic()) PlaceWindows(spec, footprint);
   BuildWalls(spec, footprint, params.wall_thickness);
   for (const Room& room : spec.rooms)
-    if (!FurnishRoom(spec, room, catalog, params, rng)) return false;
+    if (!FurnishRoom(spec, room, catalog, params, rng, problem_text)) {
+      if (problem) *problem = problem_text;
+      return false;
+    }
   return true;
 }
 

@@ -31,9 +31,11 @@ struct GeneratorParams {
 /// Door opening width that always leaves a lattice point with the agent's clearance inside it.
 double InteriorDoorWidth(const GridParams& grid);
 
-/// One layout attempt. Throws mjnav::Error when the catalog lacks a required category;
-/// returns false (and leaves `out` unspecified) when this attempt's random draws did not fit.
+/// One layout attempt. Throws mjnav::Error when the catalog lacks a required category or a
+/// required model can never fit (a TV wider than every counter); returns false (and leaves
+/// `out` unspecified) when this attempt's random draws did not fit, saying why in `problem`
+/// when it knows.
 bool GenerateLayout(const GeneratorParams& params, const Catalog& catalog, Rng& rng,
-                    SceneSpec& out);
+                    SceneSpec& out, std::string* problem = nullptr);
 
 }  // namespace mjnav::scenes

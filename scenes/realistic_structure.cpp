@@ -157,7 +157,9 @@ RealisticStructure BuildRealisticStructure(const SceneSpec& spec) {
     const Eigen::Vector2d c = at + outward * (thickness / 2 + kBackdropGap);
     const Eigen::Vector2d wall_dir = along_x ? Eigen::Vector2d(1, 0) : Eigen::Vector2d(0, 1);
     const double half_width = width / 2 * (1 + 2 * reach / thickness) + 0.05;
-    const double bottom = z0 - reach * kMaxTanHalfFovY - 0.05;
+    // Not below the floor: the scene's mesh export (and habitat-sim) keep the house's floor
+    // its lowest surface.
+    const double bottom = std::max(z0 - reach * kMaxTanHalfFovY - 0.05, -0.02);
     const double top = std::min(z1 + reach * kMaxTanHalfFovY + 0.05, spec.wall_height);
     out.geoms += "    <geom name=\"" + name + "\" type=\"box\" pos=\"" +
                  Vec({c.x(), c.y(), (bottom + top) / 2}) + "\" xyaxes=\"" +

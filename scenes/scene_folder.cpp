@@ -59,7 +59,7 @@ GeneratedScene GenerateSceneFolder(const GeneratorParams& params, const Catalog&
     GeneratedScene out;
     out.spec.name = name;
     out.spec.seed = seed;
-    if (!GenerateLayout(params, catalog, rng, out.spec)) continue;
+    if (!GenerateLayout(params, catalog, rng, out.spec, &last_problem)) continue;
     StagingDir staging(out_dir / name);
     auto prepared = PrepareModels(out.spec, catalog, models);
     try {
@@ -82,6 +82,9 @@ GeneratedScene GenerateSceneFolder(const GeneratorParams& params, const Catalog&
 
 LoadedScene LoadSceneFolder(const fs::path& dir) {
   MJNAV_CHECK(fs::is_directory(dir), dir.string() << ": not a scene folder");
+  MJNAV_CHECK(fs::exists(dir / kSceneJson),
+              dir.string() << ": not a scene folder (no " << kSceneJson
+                           << "; mjnav scenes generate or scenes import make one)");
   LoadedScene s;
   s.spec = ReadSceneSpec(dir / kSceneJson);
   const fs::path graph_file = dir / kNavGraphJson;

@@ -74,6 +74,7 @@ target_link_libraries(benchmark_tests PRIVATE mjnav::benchmark mjnav::dataset mj
 mjnav_add_test_executable(results_tests
   test_main.cpp
   results/curves_test.cpp
+  results/tables_test.cpp
   results/training_curves_test.cpp
 )
 target_link_libraries(results_tests PRIVATE mjnav::results mjnav::benchmark mjnav::dataset mjnav::core)

@@ -16,6 +16,7 @@ mjnav_cli_failure(unwritable_out "--out ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.t
                   scenes generate --out ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt/x --catalog primitives)
 mjnav_cli_failure(unknown_catalog "--catalog /nonexistent" catalog list --catalog /nonexistent)
 mjnav_cli_failure(missing_scene "/nonexistent: not a scene folder" scenes info /nonexistent)
+mjnav_cli_failure(info_not_a_scene "fixtures/no_scene_xml: not a scene folder (no scene.json" scenes info ${OUT}/fixtures/no_scene_xml)
 mjnav_cli_failure(unknown_category "--category Spaceship" catalog list --category Spaceship)
 
 add_test(NAME cli.generate_resume_same_bytes
@@ -64,3 +65,5 @@ add_test(NAME cli.mesh_import
 add_test(NAME cli.full_disk
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/full_disk.py $<TARGET_FILE:mjnav> ${OUT}/full_disk)
 set_tests_properties(cli.full_disk PROPERTIES TIMEOUT 1800 SKIP_RETURN_CODE 77)
+add_test(NAME cli.html_report
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/html_report.py $<TARGET_FILE:mjnav> ${OUT}/html_report)

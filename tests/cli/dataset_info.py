@@ -2,7 +2,8 @@
 """usage: dataset_info.py MJNAV WORKDIR
 
 `mjnav dataset info` on a rendered house, checked against the file read with h5py: its states,
-images and the share of depth pixels with no return (what a house without ceilings shows)."""
+images and the share of depth pixels with no return: a good share in a flat house (no ceilings),
+next to none in a realistic one (ceilings, and backdrops behind the windows)."""
 import json
 import os
 import shutil
@@ -25,15 +26,31 @@ def run(*args):
     return p.stdout
 
 
-run("scenes", "generate", "--out", "scenes", "--count", "1", "--seed", "2", "--catalog", "primitives", "--rooms", "3:3")
-run("render", "scenes/house_0000", "--out", "data", "--size", "32")
-info = json.loads(run("dataset", "info", "data/house_0000.h5", "--json"))
-with h5py.File("data/house_0000.h5", "r") as f:
-    depth = f["views/depth"][...]
-    assert info["states"] == depth.shape[0] and info["width"] == depth.shape[2], (info["states"], depth.shape)
-    expected = float(np.mean(depth == 0))
-assert 0 < expected < 1, expected
-assert abs(info["depth_no_return_fraction"] - expected) < 1e-9, (info["depth_no_return_fraction"], expected)
-text = run("dataset", "info", "data/house_0000.h5")
-assert "no return in %.1f%% of the pixels" % (100 * expected) in text, text
-print("ok: %d states, %.1f%% of the depth pixels without a return" % (info["states"], 100 * expected))
+def no_return(style):
+    run("scenes", "generate", "--out", style, "--count", "1", "--seed", "2", "--catalog", "primitives",
+        "--rooms", "3:3", "--style", style)
+    data = os.path.join(style, "data")
+    run("render", os.path.join(style, "house_0000"), "--out", data, "--size", "32")
+    file = os.path.join(data, "house_0000.h5")
+    info = json.loads(run("dataset", "info", file, "--json"))
+    with h5py.File(file, "r") as f:
+        depth = f["views/depth"][...]
+        assert info["states"] == depth.shape[0] and info["width"] == depth.shape[2], (info["states"], depth.shape)
+        expected = float(np.mean(depth == 0))
+    assert abs(info["depth_no_return_fraction"] - expected) < 1e-9, (info["depth_no_return_fraction"], expected)
+    text = run("dataset", "info", file)
+    assert "no return in %.1f%% of the pixels" % (100 * expected) in text, text
+    print("ok: %s: %d states, %.2f%% of the depth pixels without a return" % (style, info["states"], 100 * expected))
+    return expected
+
+
+assert 0.05 < no_return("flat") < 1
+assert no_return("realistic") < 0.001
+
+# Contact sheets show a node's views in heading order whichever state is asked for.
+sheets = []
+for state in (0, 2, 3):
+    run("dataset", "show", "realistic/data/house_0000.h5", "--state", str(state), "--out", "sheet_%d.png" % state)
+    sheets.append(open("sheet_%d.png" % state, "rb").read())
+assert sheets[0] == sheets[1] == sheets[2], "sheets of one node differ with the state asked for"
+print("ok: the contact sheet of a node is the same for each of its states (headings in order)")

@@ -15,6 +15,9 @@ rm "$work/part/kitchen_0001.h5"
 touch "$work/part/kitchen_0001.h5.partial.tmp-99999"
 out=$("$mjnav" render "${scenes[@]}" --out "$work/part" --size 32 --resume 2>&1)
 diff -r "$work/full" "$work/part"
+grep -q -- "--resume: 1 datasets were already complete and are kept as they are: kitchen_0000.h5" <<<"$out" \
+  || { echo "render --resume did not say what it skipped: $out"; exit 1; }
+grep -q "wrote 1 datasets into" <<<"$out" || { echo "render --resume miscounted: $out"; exit 1; }
 # A render running beside a resumed one keeps its staging file (only dead runs' files go).
 sleep 60 & other=$!
 touch "$work/part/kitchen_0001.h5.partial.tmp-$other"
@@ -107,7 +110,7 @@ for run in a b; do
     --tasks "$work/tasks.json" --seed 4 --out "$work/bench_$run" >/dev/null 2>&1
 done
 cmp "$work/bench_a/results.json" "$work/bench_b/results.json"
-grep -q "| oracle | 100.0 / 1.000 |" "$work/bench_a/table.md"
+grep -q "| Oracle (shortest path) | 100.0 / 100.0 |" "$work/bench_a/table.md"
 if "$mjnav" bench --data "$work/full" --split "$work/split.json" --agent oracle --tasks "$work/tasks_other.json" --out "$work/b" 2>"$work/err" >/dev/null; then exit 1; fi
 grep -q "tasks_other.json: scene_hash.kitchen_000[01]: is 0123" "$work/err"
 if "$mjnav" bench --data "$work/full" --split "$work/split.json" --agent oracle --tasks "$work/tasks_range.json" --out "$work/b" 2>"$work/err" >/dev/null; then exit 1; fi
@@ -116,6 +119,9 @@ grep -q "tasks_range.json: tasks\[2\].target: .* is out of range" "$work/err"
   "$work/tasks.json" "$work/tasks_suite.json"
 if "$mjnav" bench --data "$work/full" --split "$work/split.json" --agent oracle --tasks "$work/tasks_suite.json" --out "$work/b" 2>"$work/err" >/dev/null; then exit 1; fi
 grep -q "tasks_suite.json: suite: 'sideways' is not a suite" "$work/err"
+# --tasks runs its own suite: another --suite beside it is refused, naming both.
+if "$mjnav" bench --data "$work/full" --split "$work/split.json" --agent oracle --tasks "$work/tasks.json" --suite semantic --out "$work/b" 2>"$work/err" >/dev/null; then exit 1; fi
+grep -q -- "--suite semantic: .*tasks.json holds cross-scene tasks" "$work/err"
 /usr/bin/python3 -c "import json,sys; t=json.load(open(sys.argv[1])); t['tasks'][1]['goal']='Spaceship'; json.dump(t, open(sys.argv[2], 'w'))" \
   "$work/tasks.json" "$work/tasks_goal.json"
 if "$mjnav" bench --data "$work/full" --split "$work/split.json" --agent oracle --tasks "$work/tasks_goal.json" --out "$work/b" 2>"$work/err" >/dev/null; then exit 1; fi
@@ -141,7 +147,7 @@ json.dump({"suite": "cross-target", "scene_hash": {scene: f.attrs["scene_hash"]}
 PY
 "$mjnav" bench --data "$work/full" --split "$work/split.json" --agent oracle --tasks "$work/tasks_train.json" \
   --out "$work/bench_train" >/dev/null 2>&1
-grep -q "Cross-target .*| oracle | 100.0 / 1.000 |" <(tr '\n' ' ' < "$work/bench_train/table.md")
+grep -q "Cross-target .*| Oracle (shortest path) | 100.0 / 100.0 |" <(tr '\n' ' ' < "$work/bench_train/table.md")
 # Imported AVD scans through bench: random and oracle need only their graphs and positions.
 "$mjnav" scenes import-avd "$work/avd/Home_002_1" --out "$work/back" --size 32 >/dev/null 2>&1
 /usr/bin/python3 - "$work/back" "$work" <<'PY'
@@ -157,7 +163,7 @@ json.dump({"scene_hash": {"kitchen_0000": hashes["kitchen_0000"]},
 PY
 "$mjnav" bench --data "$work/back" --split "$work/split_avd.json" --agent random --agent oracle \
   --tasks "$work/tasks_avd.json" --out "$work/bench_avd" >/dev/null
-grep -q "| oracle | 100.0 / 1.000 |" "$work/bench_avd/table.md"
+grep -q "| Oracle (shortest path) | 100.0 / 100.0 |" "$work/bench_avd/table.md"
 # The report of two bench folders: every picture it links exists and is SVG; curves are monotone.
 "$mjnav" report "$work/bench_a/" "$work/bench_avd" --out "$work/report/report.md" >/dev/null
 if "$mjnav" report "$work/scenes" --out "$work/r.md" 2>"$work/err" >/dev/null; then exit 1; fi
@@ -170,7 +176,7 @@ links = re.findall(r"!\[[^\]]*\]\(([^)]+)\)", text)
 assert any(l.endswith("curve_steps.svg") for l in links) and any("maps/" in l for l in links), links
 for l in links:
     ET.parse(os.path.join(os.path.dirname(page), l))  # every picture exists and is well-formed SVG
-assert text.count("| oracle |") == 2 and "## bench_a\n" in text and "## bench_avd\n" in text
+assert text.count("| Oracle (shortest path) |") == 2 and "## bench_a\n" in text and "## bench_avd\n" in text
 rows = list(csv.DictReader(open(f"{bench}/curve_threshold.csv")))
 oracle = [float(r["sr_mean"]) for r in rows if r["agent"] == "oracle"]
 assert oracle == sorted(oracle) and len(oracle) == 12, oracle  # success grows with the threshold

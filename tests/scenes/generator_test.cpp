@@ -202,3 +202,27 @@ TEST_CASE("generator parameters are validated with the field named", "[scenes]")
   p.grid.cell = 0.6;
   REQUIRE_THROWS_WITH(p.Validate(), Catch::Contains("cell: 0.6 is outside [0.25, 0.5]"));
 }
+
+TEST_CASE("a catalog whose TVs are wider than every counter says so, naming both", "[scenes]") {
+  auto dir = testing::FreshDir("tv_too_wide");
+  WriteFileAtomic(dir / "box.obj",
+                  "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n"
+                  "f 1 3 2\nf 1 4 3\nf 5 6 7\nf 5 7 8\nf 1 2 6\nf 1 6 5\nf 2 3 7\nf 2 7 6\n"
+                  "f 3 4 8\nf 3 8 7\nf 4 1 5\nf 4 5 8\n");
+  auto model = [](const std::string& id, const std::string& category, const std::string& size) {
+    return R"({"id": ")" + id + R"(", "file": "box.obj", "category": ")" + category + R"(", "size": )" + size +
+           R"(, "up": "z"})";
+  };
+  WriteFileAtomic(dir / "manifest.json",
+                  "{\"models\": [" + model("door", "Exit", "[0.9, 0.05, 2.0]") + ", " +
+                      model("sofa", "Couch", "[1.8, 0.8, 0.8]") + ", " + model("table", "Table", "[1.0, 0.8, 0.75]") +
+                      ", " + model("wall_tv", "TV", "[2.4, 0.3, 0.9]") + ", " +
+                      model("sideboard", "Cabinet", "[1.2, 0.5, 0.8]") + "]}");
+  auto catalog = OpenCatalog(dir.string());
+  GeneratorParams params;
+  params.kind = "living_room";
+  REQUIRE_THROWS_WITH(GenerateSceneFolder(params, *catalog, {}, 1, "room", dir / "out"),
+                      Catch::Contains("no TV model fits on a Cabinet counter (0.4-1.1 m high): the smallest TV, "
+                                      "'wall_tv', is 2.40 x 0.30 m, the widest counter, 'sideboard', is 1.20 x 0.50 m"));
+  std::filesystem::remove_all(dir);
+}

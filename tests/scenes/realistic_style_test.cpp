@@ -82,7 +82,7 @@ TEST_CASE("a realistic house has ceilings simulate hides, a lamp per room and wi
   fs::remove_all(out);
 }
 
-TEST_CASE("--style flat gives the bytes of houses generated before styles existed", "[scenes]") {
+TEST_CASE("the flat style gives the bytes of houses generated before styles existed", "[scenes]") {
   auto out = testing::FreshDir("flat");
   GenerateStyled(kStyleFlat, 5, out, "house");
   // Recorded from the generator as it was before styles (the 8 demo houses of seed 0 were

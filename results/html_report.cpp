@@ -1,0 +1,246 @@
+#include "results/html_report.h"
+
+#include <algorithm>
+#include <map>
+#include <set>
+
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "core/json_io.h"
+#include "dataset/contact_sheet.h"
+#include "dataset/native_format.h"
+#include "results/svg_plot.h"
+
+namespace mjnav::results {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr int kMapsPerSection = 3;
+
+const char* kStyle = R"(body{font-family:sans-serif;max-width:1100px;margin:2em auto;padding:0 1em;color:#222}
+h1{font-size:1.6em}h2{border-bottom:1px solid #ccc;padding-bottom:.2em;margin-top:2em}
+table{border-collapse:collapse;margin:.8em 0}caption{text-align:left;font-weight:bold;padding:.3em 0}
+th,td{border:1px solid #ccc;padding:.25em .6em;text-align:right}th:first-child{text-align:left}
+thead th{background:#f3f3f3}.note{color:#555;font-size:.9em;margin-top:0}
+.meta td,.meta th{text-align:left;font-size:.9em}.meta td{font-family:monospace;word-break:break-all}
+figure{margin:1em 0}figure svg,figure img{max-width:100%;height:auto;border:1px solid #eee}
+.maps{display:flex;flex-wrap:wrap;gap:1em}.maps figure{flex:1 1 320px}
+nav li{margin:.15em 0}figcaption{color:#555;font-size:.9em})";
+
+// Each image and SVG must show: the page marks itself, so a browser test (or a reader's
+// console) can tell a broken picture at once.
+const char* kRenderCheck = R"(<script>
+window.addEventListener("load", function () {
+  var broken = [];
+  document.querySelectorAll("img, svg").forEach(function (e, i) {
+    var r = e.getBoundingClientRect();
+    if (!(r.width > 0 && r.height > 0) || (e.tagName === "IMG" && !(e.naturalWidth > 0))) broken.push(i);
+  });
+  document.body.setAttribute("data-pictures", String(document.querySelectorAll("img, svg").length));
+  document.body.setAttribute("data-broken", broken.join(","));
+});
+</script>
+)";
+
+std::string Escape(const std::string& text) { return XmlEscape(text); }
+
+std::string Base64(const std::string& bytes) {
+  static const char* kDigits = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  out.reserve((bytes.size() + 2) / 3 * 4);
+  for (size_t i = 0; i < bytes.size(); i += 3) {
+    uint32_t n = uint32_t(uint8_t(bytes[i])) << 16;
+    if (i + 1 < bytes.size()) n |= uint32_t(uint8_t(bytes[i + 1])) << 8;
+    if (i + 2 < bytes.size()) n |= uint32_t(uint8_t(bytes[i + 2]));
+    out += kDigits[(n >> 18) & 63];
+    out += kDigits[(n >> 12) & 63];
+    out += i + 1 < bytes.size() ? kDigits[(n >> 6) & 63] : '=';
+    out += i + 2 < bytes.size() ? kDigits[n & 63] : '=';
+  }
+  return out;
+}
+
+// An SVG file as an inline element (its XML declaration, if any, dropped).
+std::string InlineSvg(const fs::path& file) {
+  std::string svg = ReadFile(file);
+  const size_t start = svg.find("<svg");
+  MJNAV_CHECK(start != std::string::npos, file.string() << ": not an SVG document");
+  return svg.substr(start);
+}
+
+std::string Figure(const std::string& picture, const std::string& caption) {
+  return "<figure>" + picture + "<figcaption>" + Escape(caption) + "</figcaption></figure>\n";
+}
+
+struct BenchFolder {
+  fs::path dir;
+  Json results;   // suite, stop, agents (with their runs)
+  Json run_info;  // null for folders of older mjnav versions
+  std::string title;
+};
+
+std::string Anchor(size_t k) { return "run" + std::to_string(k); }
+
+std::string MetaRow(const std::string& key, const std::string& value) {
+  return "<tr><th>" + Escape(key) + "</th><td>" + Escape(value) + "</td></tr>";
+}
+
+std::string RunMetadata(const BenchFolder& b) {
+  std::string s = "<table class=\"meta\">";
+  s += MetaRow("folder", b.dir.string());
+  const Json& r = b.run_info;
+  if (r.is_null()) return s + MetaRow("run_info.json", "missing (written by mjnav bench since 0.1)") + "</table>\n";
+  s += MetaRow("software", "mjnav " + r.value("software_version", std::string("?")));
+  s += MetaRow("command", r.value("command", std::string("?")));
+  s += MetaRow("task seed", std::to_string(r.value("seed", 0ull)));
+  if (r.contains("split")) s += MetaRow("split", r["split"].value("file", "") + "  (sha " + r["split"].value("hash", "") + ")");
+  if (r.contains("scenes")) {
+    std::string hashes;
+    for (const Json& sc : r["scenes"]) hashes += sc.value("name", "") + " " + sc.value("scene_hash", "") + "  ";
+    s += MetaRow("datasets (scene hash)", hashes);
+  }
+  if (r.contains("machine"))
+    s += MetaRow("machine", r["machine"].value("cpu", "") + ", " + std::to_string(r["machine"].value("cpus", 0)) + " cpus");
+  char wall[64];
+  std::snprintf(wall, sizeof wall, "%.1f s", r.value("wall_time_s", 0.0));
+  s += MetaRow("wall time", wall);
+  return s + "</table>\n";
+}
+
+// Houses, states and objects of every scene the runs used, and a contact sheet of the first.
+std::string DatasetSection(const std::vector<BenchFolder>& folders) {
+  std::map<std::string, Json> scenes;  // by name: the run_info record
+  fs::path first_file;
+  for (const BenchFolder& b : folders) {
+    if (b.run_info.is_null() || !b.run_info.contains("scenes")) continue;
+    for (const Json& sc : b.run_info["scenes"]) {
+      const std::string name = sc.value("name", "");
+      scenes.emplace(name, sc);
+      if (first_file.empty() && sc.contains("file")) first_file = sc["file"].get<std::string>();
+    }
+  }
+  std::string s = "<section id=\"datasets\"><h2>Datasets</h2>\n";
+  if (scenes.empty()) return s + "<p>No run_info.json in the folders: nothing recorded about the datasets.</p></section>\n";
+  std::set<std::string> categories;
+  for (const auto& [name, sc] : scenes)
+    for (const auto& [category, count] : sc["objects"].items()) categories.insert(category);
+  s += "<table><caption>" + std::to_string(scenes.size()) + " scenes</caption><thead><tr><th>scene</th><th>nodes</th><th>states</th>";
+  for (const auto& c : categories) s += "<th>" + Escape(c) + "</th>";
+  s += "</tr></thead><tbody>\n";
+  for (const auto& [name, sc] : scenes) {
+    s += "<tr><th>" + Escape(name) + "</th><td>" + std::to_string(sc.value("nodes", 0)) + "</td><td>" +
+         std::to_string(sc.value("states", 0)) + "</td>";
+    for (const auto& c : categories) s += "<td>" + std::to_string(sc["objects"].value(c, 0)) + "</td>";
+    s += "</tr>\n";
+  }
+  s += "</tbody></table>\n<p class=\"note\">Objects: instances per category in each scene.</p>\n";
+  std::error_code ec;
+  if (!first_file.empty() && fs::exists(first_file, ec)) {
+    const dataset::Dataset data = dataset::ReadDataset(first_file);
+    if (data.width > 0) {
+      std::vector<int> states;
+      for (int st = 0; st < data.num_states(); ++st)
+        if (data.node[st] == 0) states.push_back(st);
+      std::sort(states.begin(), states.end(),
+                [&](int a, int b) { return data.heading_deg[a] < data.heading_deg[b]; });
+      const Canvas sheet = dataset::DrawContactSheet(data, data.views, states);
+      s += Figure("<img alt=\"contact sheet\" src=\"data:image/png;base64," + Base64(sheet.EncodePng()) + "\">",
+                  data.scene + ", node 0: the views in heading order (RGB, depth, segmentation)");
+    }
+  }
+  return s + "</section>\n";
+}
+
+std::string BenchSection(const BenchFolder& b, size_t k) {
+  std::string s = "<section id=\"" + Anchor(k) + "\"><h2>" + Escape(b.title) + "</h2>\n";
+  s += "<details><summary>How this was run</summary>\n" + RunMetadata(b) + "</details>\n";
+  s += ReadFile(b.dir / "table.html");
+  for (const auto& [file, what] : {std::pair{"curve_steps.svg", "Success over the step budget"},
+                                   std::pair{"curve_threshold.svg", "Success over the distance threshold"}})
+    if (fs::exists(b.dir / file)) s += Figure(InlineSvg(b.dir / file), what);
+  std::vector<fs::path> maps;
+  if (fs::is_directory(b.dir / "maps"))
+    for (const auto& e : fs::directory_iterator(b.dir / "maps"))
+      if (e.path().extension() == ".svg") maps.push_back(e.path());
+  std::sort(maps.begin(), maps.end());
+  if (!maps.empty()) {
+    s += "<h3>Trajectory maps</h3><p class=\"note\">Start green, target orange, one colour per agent; the "
+         "folder's maps/ holds " + std::to_string(maps.size()) + ".</p><div class=\"maps\">\n";
+    for (size_t m = 0; m < maps.size() && int(m) < kMapsPerSection; ++m)
+      s += Figure(InlineSvg(maps[m]), maps[m].stem().string());
+    s += "</div>\n";
+  }
+  return s + "</section>\n";
+}
+
+// The training curves (training_curves.svg) of every run the folders scored, once each.
+std::string TrainingSection(const std::vector<BenchFolder>& folders) {
+  std::vector<std::pair<std::string, fs::path>> runs;
+  std::set<std::string> seen;
+  for (const BenchFolder& b : folders)
+    for (const Json& a : b.results["agents"]) {
+      const std::string run = a.value("run", "");
+      if (run.empty() || !seen.insert(run).second) continue;
+      runs.push_back({a.value("agent", ""), run});
+    }
+  std::string s = "<section id=\"training\"><h2>Training</h2>\n";
+  int shown = 0;
+  for (const auto& [agent, run] : runs) {
+    const fs::path svg = fs::path(run) / "training_curves.svg";
+    std::error_code ec;
+    if (!fs::exists(svg, ec)) continue;
+    s += Figure(InlineSvg(svg), agent + ": " + run.string());
+    ++shown;
+  }
+  if (shown == 0) s += "<p>No run of these folders wrote training curves (the actor-critic baselines do).</p>\n";
+  return s + "</section>\n";
+}
+
+}  // namespace
+
+int PaperOrder(const std::string& suite, bool stop) {
+  static const std::vector<std::string> kSuites = {"cross-target", "cross-scene", "reversed", "semantic"};
+  const auto it = std::find(kSuites.begin(), kSuites.end(), suite);
+  return int(it - kSuites.begin()) * 2 + (stop ? 0 : 1);
+}
+
+std::string BuildHtmlReport(const std::vector<fs::path>& dirs) {
+  MJNAV_CHECK(!dirs.empty(), "report: give at least one results folder");
+  std::vector<BenchFolder> folders;
+  for (const fs::path& dir : dirs) {
+    MJNAV_CHECK(fs::exists(dir / "results.json") && fs::exists(dir / "table.html"),
+                dir.string() << ": no results.json and table.html (not a folder written by mjnav bench)");
+    BenchFolder b;
+    b.dir = dir;
+    b.results = ReadJsonFile(dir / "results.json");
+    if (fs::exists(dir / "run_info.json")) b.run_info = ReadJsonFile(dir / "run_info.json");
+    const std::string table = ReadFile(dir / "table.html");
+    const size_t a = table.find("<caption>"), e = table.find("</caption>");
+    b.title = a != std::string::npos && e != std::string::npos ? table.substr(a + 9, e - a - 9) : dir.string();
+    b.title = b.title.substr(0, b.title.find(": success rate"));  // the semantic suite's first table
+    folders.push_back(std::move(b));
+  }
+  std::stable_sort(folders.begin(), folders.end(), [](const BenchFolder& x, const BenchFolder& y) {
+    return PaperOrder(x.results.value("suite", ""), x.results.value("stop", true)) <
+           PaperOrder(y.results.value("suite", ""), y.results.value("stop", true));
+  });
+  std::string html = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
+                     "<title>mjnav benchmark report</title>\n<style>" + std::string(kStyle) +
+                     "</style>\n</head>\n<body>\n<h1>mjnav benchmark report</h1>\n";
+  html += "<p>Written by mjnav " MJNAV_VERSION " from " + std::to_string(folders.size()) +
+          " bench folders. Cells are success rate / SPL, both in percent, as the NeoNav paper prints them; "
+          "every episode is in each folder's results.json, its tasks in tasks.json (<code>mjnav bench --tasks</code> "
+          "runs them again).</p>\n<nav><ul><li><a href=\"#datasets\">Datasets</a></li>\n";
+  for (size_t k = 0; k < folders.size(); ++k)
+    html += "<li><a href=\"#" + Anchor(k) + "\">" + Escape(folders[k].title) + "</a></li>\n";
+  html += "<li><a href=\"#training\">Training</a></li></ul></nav>\n";
+  html += DatasetSection(folders);
+  for (size_t k = 0; k < folders.size(); ++k) html += BenchSection(folders[k], k);
+  html += TrainingSection(folders);
+  html += kRenderCheck;
+  return html + "</body>\n</html>\n";
+}
+
+}  // namespace mjnav::results

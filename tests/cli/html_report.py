@@ -1,0 +1,87 @@
+#!/usr/bin/env python3
+"""usage: html_report.py MJNAV WORKDIR
+
+`mjnav report --out report.html` opened in headless Chromium (Debian's chromium), as a reader
+would: it loads without console errors, every image and SVG has a size on the page, nothing is
+fetched from the network, the sections come in the paper's order (stop on before stop off), and a
+screenshot shows the page. The tables are checked against results.json's episodes."""
+import json
+import os
+import re
+import shutil
+import subprocess
+import sys
+
+from PIL import Image
+
+mjnav, work = (os.path.abspath(a) for a in sys.argv[1:3])
+shutil.rmtree(work, ignore_errors=True)
+os.makedirs(work)
+os.chdir(work)
+CHROMIUM = shutil.which("chromium") or sys.exit("chromium is not installed (./run.sh installs it)")
+
+
+def run(*args):
+    p = subprocess.run([mjnav, *args], capture_output=True, text=True)
+    if p.returncode != 0:
+        sys.exit("mjnav %s failed:\n%s" % (" ".join(args), p.stderr))
+    return p.stdout
+
+
+run("scenes", "generate", "--out", "scenes", "--count", "3", "--seed", "4", "--catalog", "primitives", "--rooms", "3:3")
+run("render", "scenes/house_0000", "scenes/house_0001", "scenes/house_0002", "--out", "data", "--size", "32")
+run("split", "make", "data", "--train", "1", "--test", "2", "--targets-per-scene", "4", "--out", "split.json")
+for stop in ("off", "on"):  # written in the wrong order on purpose
+    run("bench", "--data", "data", "--split", "split.json", "--agent", "random", "--agent", "oracle",
+        "--stop", stop, "--tasks-per-group", "10", "--maps", "2", "--out", "bench_" + stop)
+run("bench", "--data", "data", "--split", "split.json", "--agent", "random", "--suite", "semantic",
+    "--tasks-per-group", "5", "--out", "bench_semantic")
+run("report", "bench_semantic", "bench_off", "bench_on", "--out", "report.html")
+page = open("report.html", encoding="utf-8").read()
+
+# Self-contained: no URL but the SVG namespace, no file reference.
+refs = re.findall(r'(?:src|href)="([^"#][^"]*)"', page)
+assert all(r.startswith("data:image/png;base64,") for r in refs), [r[:40] for r in refs if not r.startswith("data:")]
+assert not re.search(r"https?://(?!www\.w3\.org/2000/svg)", page), "the page names a URL"
+# The paper's order: cross-scene stop on, stop off, then the semantic goals.
+order = [page.index(t) for t in ("<h2>Cross-scene, stop on", "<h2>Cross-scene, stop off", "<h2>Semantic goals")]
+assert order == sorted(order), order
+# Tables as the paper prints them, from the episodes.
+results = json.load(open("bench_on/results.json"))
+random = [a for a in results["agents"] if a["agent"] == "random"][0]["episodes"]
+sr = 100.0 * sum(e["success"] for e in random) / len(random)
+assert re.search(r"<th>Random Walk</th>(<td>[^<]*</td>)*<td>%.1f / [0-9.]+</td></tr>" % sr, page), sr
+assert "<th>Oracle (shortest path)</th><td>100.0 / 100.0</td>" in page
+assert "Semantic goals" in page and "<th>Avg.</th>" in page
+info = json.load(open("bench_on/run_info.json"))
+assert info["command"].startswith("mjnav bench --data data --split split.json --agent random --agent oracle"), info["command"]
+assert info["scenes"] and all(s["scene_hash"] in page for s in info["scenes"])
+
+# Chromium: the DOM after load carries the page's own picture check.
+url = "file://" + os.path.join(work, "report.html")
+flags = ["--headless", "--no-sandbox", "--disable-gpu", "--no-first-run", "--disable-extensions",
+         "--user-data-dir=" + os.path.join(work, "chromium-profile"), "--enable-logging=stderr", "--v=0",
+         "--virtual-time-budget=10000"]
+p = subprocess.run([CHROMIUM, *flags, "--dump-dom", url], capture_output=True, text=True, timeout=300)
+assert p.returncode == 0, p.stderr[-2000:]
+body = re.search(r"<body[^>]*>", p.stdout)
+assert body, p.stdout[:500]
+pictures = re.search(r'data-pictures="(\d+)"', body.group(0))
+broken = re.search(r'data-broken="([^"]*)"', body.group(0))
+assert pictures and broken, "the page's load handler did not run: " + body.group(0)
+expected = page.count("<svg") + page.count("<img")
+assert int(pictures.group(1)) == expected >= 8, (pictures.group(1), expected)
+assert broken.group(1) == "", "pictures with no size on the page: " + broken.group(1)
+console = [l for l in p.stderr.splitlines() if "CONSOLE" in l]
+errors = [l for l in console if "Uncaught" in l or "rror" in l]
+assert not errors, errors
+
+shot = os.path.join(work, "report.png")
+p = subprocess.run([CHROMIUM, *flags, "--window-size=1200,2400", "--screenshot=" + shot, url],
+                   capture_output=True, text=True, timeout=300)
+assert p.returncode == 0 and os.path.exists(shot), p.stderr[-2000:]
+image = Image.open(shot).convert("L")
+lo, hi = image.getextrema()
+assert image.size == (1200, 2400) and hi - lo > 100, (image.size, lo, hi)
+print("ok: report.html (%d kB) loads in %s with %d pictures, none broken, no console errors; screenshot %s"
+      % (len(page) // 1024, os.path.basename(CHROMIUM), expected, shot))

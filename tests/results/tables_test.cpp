@@ -1,0 +1,56 @@
+// Tables in the paper's layout, in every format the bench writes.
+
+#include <catch2/catch.hpp>
+
+#include "results/tables.h"
+
+namespace mjnav::results {
+namespace {
+
+std::map<std::string, benchmark::Scores> Run(double sr, double spl) {
+  benchmark::Scores s;
+  s.episodes = 10;
+  s.success_rate = sr;
+  s.spl = spl;
+  return {{"Table", s}, {"[2,3]", s}, {"Average", s}};
+}
+
+}  // namespace
+
+TEST_CASE("a run's table reads as the paper prints it: SR / SPL in percent, Random Walk, Avg.", "[results]") {
+  std::vector<AgentScores> agents = {{"random", {Run(0.199, 0.059)}}, {"NeoNav (cpu)", {Run(0.5, 0.2), Run(0.3, 0.1)}}};
+  auto tables = PaperTables(agents, {"Table", "[2,3]"}, "Cross-scene, stop on", false);
+  REQUIRE(tables.size() == 1);
+  CHECK(tables[0].header == std::vector<std::string>{"", "Table", "[2,3]", "Avg."});
+  CHECK(tables[0].rows[0] == std::vector<std::string>{"Random Walk", "19.9 / 5.9", "19.9 / 5.9", "19.9 / 5.9"});
+  // Two seeds: mean and standard deviation, with a real plus-minus sign.
+  CHECK(tables[0].rows[1][0] == "NeoNav (cpu) (2 seeds)");
+  CHECK(tables[0].rows[1][3] == "40.0 \u00b1 14.1 / 15.0 \u00b1 7.1");
+  const std::string md = MarkdownTables(tables);
+  CHECK(md.find("| agent | Table | [2,3] | Avg. |") != std::string::npos);
+  CHECK(md.find("| Random Walk | 19.9 / 5.9 |") != std::string::npos);
+  CHECK(md.find("mean \u00b1 standard deviation over training seeds") != std::string::npos);
+
+  const std::string tex = LatexTables(tables);
+  CHECK(tex.find("\\toprule") != std::string::npos);
+  CHECK(tex.find("40.0 $\\pm$ 14.1 / 15.0 $\\pm$ 7.1") != std::string::npos);
+  CHECK(tex.find(" & {[}2,3] & Avg. \\\\") != std::string::npos);
+  CHECK(tex.find("(\\%, metric lengths)") != std::string::npos);
+  CHECK(tex.find("\\begin{tabular}{lccc}") != std::string::npos);
+
+  agents[0].agent = "a <b> & c";
+  const std::string html = HtmlTables(PaperTables(agents, {"Table"}, "x", false));
+  CHECK(html.find("<th>a &lt;b&gt; &amp; c</th>") != std::string::npos);
+  CHECK(html.find("<caption>x</caption>") != std::string::npos);
+}
+
+TEST_CASE("the semantic suite is tabled as the paper does: success rate, then SPL apart", "[results]") {
+  auto tables = PaperTables({{"random", {Run(0.25, 0.125)}}}, {"Table"}, "Semantic, stop on", true);
+  REQUIRE(tables.size() == 2);
+  CHECK(tables[0].caption == "Semantic, stop on: success rate");
+  CHECK(tables[0].rows[0] == std::vector<std::string>{"Random Walk", "25.0", "25.0"});
+  CHECK(tables[1].caption == "Semantic, stop on: SPL");
+  CHECK(tables[1].rows[0] == std::vector<std::string>{"Random Walk", "12.5", "12.5"});
+}
+
+}  // namespace mjnav::results
