@@ -139,18 +139,18 @@ demo() {
   for stop in on off; do
     say "Demo: random, oracle, NeoNav and the baselines on the cross-scene suite, stop $stop"
     $mjnav bench --data "$out/data" --split "$out/split.json" --suite cross-scene "${agents[@]}" \
-      "${tasks[@]}" --stop "$stop" --seed 0 --out "$out/bench/cross_scene_stop_$stop"
+      "${tasks[@]}" --stop "$stop" --seed 0 --scene-dir "$out/scenes" --out "$out/bench/cross_scene_stop_$stop"
   done
   for stop in on off; do
     say "Demo: the cross-target suite (novel targets in the training houses), stop $stop"
     $mjnav bench --data "$out/data" --split "$out/split.json" --suite cross-target "${agents[@]}" \
-      "${tasks[@]}" --stop "$stop" --seed 0 --out "$out/bench/cross_target_stop_$stop"
+      "${tasks[@]}" --stop "$stop" --seed 0 --scene-dir "$out/scenes" --out "$out/bench/cross_target_stop_$stop"
   done
   for stop in on off; do
     say "Demo: semantic goals (random, oracle, TD-Semantic and NeoNav-Semantic), stop $stop"
     $mjnav bench --data "$out/data" --split "$out/split.json" --suite semantic --agent random --agent oracle \
       --agent "td-semantic:$out/runs/td-semantic_cpu_seed0" \
-      --agent "neonav-semantic:$out/runs/neonav_semantic_cpu_seed0" "${tasks[@]}" --stop "$stop" --seed 0 \
+      --agent "neonav-semantic:$out/runs/neonav_semantic_cpu_seed0" "${tasks[@]}" --stop "$stop" --seed 0 --scene-dir "$out/scenes" \
       --out "$out/bench/semantic_stop_$stop"
   done
   $mjnav report "$out"/bench/*/ --out "$out/report.html"

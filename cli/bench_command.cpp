@@ -29,6 +29,7 @@
 #include "core/progress.h"
 #include "results/bench_outputs.h"
 #include "results/tables.h"
+#include "scenes/scene_folder.h"
 
 namespace mjnav::cli {
 namespace {
@@ -36,7 +37,7 @@ namespace {
 namespace fs = std::filesystem;
 
 struct BenchFlags {
-  std::string data, split, suite = "cross-scene", stop = "on", out, tasks_file;
+  std::string data, split, suite = "cross-scene", stop = "on", out, tasks_file, scene_dir;
   std::string command;  // as given, for run_info.json
   bool suite_given = false;
   std::vector<std::string> agents;
@@ -144,6 +145,27 @@ Json EpisodeJson(const benchmark::EpisodeResult& e, const benchmark::SplitScenes
             {"path_m", e.path_m}, {"geodesic_m", e.geodesic_m}, {"shortest_actions", e.shortest_actions}};
   if (e.task.goal_label >= 0) j["goal"] = benchmark::SemanticCategories()[size_t(e.task.goal_label)];
   return j;
+}
+
+/// The walls of each scene whose folder is in `scene_dir` with the dataset's scene hash (so
+/// the map shows the house that was rendered); none for the others (scans, other folders).
+std::vector<results::WallPolygons> SceneWalls(const std::string& scene_dir, const benchmark::SplitScenes& scenes) {
+  std::vector<results::WallPolygons> walls(scenes.names.size());
+  if (scene_dir.empty()) return walls;
+  for (size_t k = 0; k < scenes.names.size(); ++k) {
+    const fs::path dir = fs::path(scene_dir) / scenes.names[k];
+    if (!fs::exists(dir / scenes::kSceneJson)) continue;
+    if (scenes::SceneFolderHash(dir) != scenes.data[k].scene_hash) {
+      std::fprintf(stderr, "warning: %s is not the scene %s was rendered from (another scene hash): "
+                   "its map shows the lattice instead\n", dir.c_str(), scenes.names[k].c_str());
+      continue;
+    }
+    for (const scenes::Wall& w : scenes::ReadSceneSpec(dir / scenes::kSceneJson).walls) {
+      const Eigen::Vector2d d = (w.b - w.a).normalized(), n(-d.y() * w.thickness / 2, d.x() * w.thickness / 2);
+      walls[k].push_back({w.a + n, w.b + n, w.b - n, w.a - n});
+    }
+  }
+  return walls;
 }
 
 /// How the run was made, for the report: software, command, seeds, split and dataset hashes,
@@ -278,7 +300,9 @@ void RunBench(BenchFlags f) {
   results::WriteCurves(f.out, scenes.pointers(), agents,
                        {f.episodes.max_steps, f.threshold_steps, f.episodes.success_angle_deg,
                         SuiteTitle(f.suite, false) + ", stop " + f.stop});
-  results::WriteMaps(f.out, scenes.pointers(), scenes.names, tasks, agents, f.maps, f.episodes.success_distance);
+  const std::vector<results::WallPolygons> walls = SceneWalls(f.scene_dir, scenes);
+  results::WriteMaps(f.out, scenes.pointers(), scenes.names, tasks, agents, f.maps, f.episodes.success_distance,
+                     &walls);
   WriteJsonFile(fs::path(f.out) / "run_info.json", RunInfo(f, scenes, SecondsSince(started)));
   out.Keep();
   std::printf("%s", md.c_str());
@@ -334,6 +358,9 @@ void SetupBenchCommand(CLI::App& app) {
   cmd->add_option("--maps", f->maps, "trajectory maps to draw (the first task of each group)")
       ->check(CLI::Range(0, 1000))
       ->capture_default_str();
+  cmd->add_option("--scene-dir", f->scene_dir,
+                  "folder of the scene folders the datasets were rendered from: trajectory maps draw their "
+                  "real walls (scenes whose hash differs, and scans, show the lattice's blocked moves)");
   cmd->add_option("--seed", f->sampler.seed, "seed of the tasks and of stochastic agents")->check(SeedNumber())->capture_default_str();
   cmd->add_option("--tasks", f->tasks_file,
                   "run the tasks of a tasks.json written by an earlier bench (its suite; checked against the "

@@ -1,5 +1,7 @@
 // mjnav catalog list: the models of a catalog with category, size, triangles and licence.
 
+#include <algorithm>
+#include <array>
 #include <cstdio>
 #include <memory>
 
@@ -40,16 +42,25 @@ void RunCatalogList(const CatalogListOptions& opt) {
     }
     bar.Finish();
   }
-  std::printf("%-26s %-13s %-32s %-20s %9s  %s\n", "id", "category", "name", "size w x d x h (m)",
-              "triangles", "licence");
-  for (size_t k = 0; k < shown.size(); ++k) {
-    const auto& e = *shown[k];
+  // Columns as wide as their widest cell (in characters: names may be UTF-8).
+  auto width = [](const std::string& text) {
+    return static_cast<int>(std::count_if(text.begin(), text.end(), [](char c) { return (c & 0xC0) != 0x80; }));
+  };
+  auto pad = [&](const std::string& text, int w) { return text + std::string(std::max(0, w - width(text)), ' '); };
+  std::vector<std::array<std::string, 4>> cells;
+  std::array<int, 4> widths = {width("id"), width("category"), width("name"), width("size w x d x h (m)")};
+  for (const auto* e : shown) {
     char size[64];
-    std::snprintf(size, sizeof size, "%.2f x %.2f x %.2f", e.size.x(), e.size.y(), e.size.z());
-    std::printf("%-26s %-13s %-32s %-20s %9d  %s\n", e.id.c_str(),
-                e.category.empty() ? "-" : e.category.c_str(), e.name.c_str(), size, triangles[k],
-                e.license.c_str());
+    std::snprintf(size, sizeof size, "%.2f x %.2f x %.2f", e->size.x(), e->size.y(), e->size.z());
+    cells.push_back({e->id, e->category.empty() ? "-" : e->category, e->name, size});
+    for (int c = 0; c < 4; ++c) widths[c] = std::max(widths[c], width(cells.back()[c]));
   }
+  std::printf("%s  %s  %s  %s  %9s  %s\n", pad("id", widths[0]).c_str(), pad("category", widths[1]).c_str(),
+              pad("name", widths[2]).c_str(), pad("size w x d x h (m)", widths[3]).c_str(), "triangles", "licence");
+  for (size_t k = 0; k < shown.size(); ++k)
+    std::printf("%s  %s  %s  %s  %9d  %s\n", pad(cells[k][0], widths[0]).c_str(), pad(cells[k][1], widths[1]).c_str(),
+                pad(cells[k][2], widths[2]).c_str(), pad(cells[k][3], widths[3]).c_str(), triangles[k],
+                shown[k]->license.c_str());
   std::printf("%zu models\n", shown.size());
 }
 

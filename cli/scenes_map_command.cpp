@@ -14,15 +14,17 @@ namespace {
 
 struct MapOptions {
   std::string scene;
-  std::string out = "map.png";
+  std::string out;  // "": the scene folder's map.png
   double ppm = 48;
 };
 
 void RunMap(const MapOptions& opt) {
   scenes::LoadedScene s = scenes::LoadSceneFolder(opt.scene);
   scenes::ModelPtr model = scenes::LoadMjcf(std::filesystem::path(opt.scene) / scenes::kSceneXml);
-  scenes::DrawSceneMap(s.spec, s.graph, model.get(), opt.ppm).WritePng(opt.out);
-  std::printf("%s\n", opt.out.c_str());
+  const std::filesystem::path out =
+      opt.out.empty() ? std::filesystem::path(opt.scene) / scenes::kMapPng : std::filesystem::path(opt.out);
+  scenes::DrawSceneMap(s.spec, s.graph, model.get(), opt.ppm).WritePng(out);
+  std::printf("%s\n", out.string().c_str());
 }
 
 }  // namespace
@@ -30,9 +32,10 @@ void RunMap(const MapOptions& opt) {
 void SetupScenesMapCommand(CLI::App& scenes) {
   auto opt = std::make_shared<MapOptions>();
   CLI::App* cmd = scenes.add_subcommand(
-      "map", "Draw a top-down map: walls, furniture coloured by category with labels, navigable nodes, the exit");
+      "map", "Draw a top-down map: rooms with their names, walls, furniture coloured by category with labels\n"
+             "that do not overlap, navigable nodes, the exit");
   cmd->add_option("SCENE_DIR", opt->scene, "a scene folder")->required();
-  cmd->add_option("--out", opt->out, "PNG file to write")->capture_default_str();
+  cmd->add_option("--out", opt->out, "PNG file to write (default: map.png in the scene folder)");
   cmd->add_option("--pixels-per-metre", opt->ppm, "map scale")->check(FiniteRange(4.0, 400.0))->capture_default_str();
   cmd->callback([opt] { RunMap(*opt); });
 }

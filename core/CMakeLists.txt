@@ -3,6 +3,7 @@ add_library(mjnav_core
   canvas.cpp
   error.cpp
   json_io.cpp
+  label_layout.cpp
   nav_graph.cpp
   path_name.cpp
   progress.cpp

@@ -40,7 +40,8 @@ void WriteCurves(const fs::path& out, const std::vector<const dataset::Dataset*>
 
 void WriteMaps(const fs::path& out, const std::vector<const dataset::Dataset*>& scenes,
                const std::vector<std::string>& scene_names, const std::vector<benchmark::Task>& tasks,
-               const std::vector<AgentEpisodes>& agents, int count, double goal_radius) {
+               const std::vector<AgentEpisodes>& agents, int count, double goal_radius,
+               const std::vector<WallPolygons>* walls) {
   std::vector<size_t> picked;
   std::vector<std::string> groups;
   for (size_t i = 0; i < tasks.size() && int(picked.size()) < count; ++i)
@@ -69,7 +70,8 @@ void WriteMaps(const fs::path& out, const std::vector<const dataset::Dataset*>& 
     }
     char name[64];
     std::snprintf(name, sizeof name, "task_%05zu.svg", i);
-    WriteFileAtomic(dir / name, TrajectoryMapSvg(*scenes[size_t(t.scene)], t, paths, labels));
+    const WallPolygons* scene_walls = walls && size_t(t.scene) < walls->size() ? &(*walls)[size_t(t.scene)] : nullptr;
+    WriteFileAtomic(dir / name, TrajectoryMapSvg(*scenes[size_t(t.scene)], t, paths, labels, scene_walls));
   }
 }
 

@@ -8,6 +8,7 @@
 
 #include "benchmark/episodes.h"
 #include "dataset/dataset.h"
+#include "results/trajectory_map.h"
 
 namespace mjnav::results {
 
@@ -32,9 +33,11 @@ void WriteCurves(const std::filesystem::path& out, const std::vector<const datas
                  const std::vector<AgentEpisodes>& agents, const CurveSettings& settings);
 
 /// Maps of the first task of each group (at most `count`) with every agent's first run; maps
-/// of an earlier run into the same folder are removed first.
+/// of an earlier run into the same folder are removed first. `walls` (optional, per scene):
+/// the scenes' real walls, drawn instead of the lattice's blocked moves.
 void WriteMaps(const std::filesystem::path& out, const std::vector<const dataset::Dataset*>& scenes,
                const std::vector<std::string>& scene_names, const std::vector<benchmark::Task>& tasks,
-               const std::vector<AgentEpisodes>& agents, int count, double goal_radius);
+               const std::vector<AgentEpisodes>& agents, int count, double goal_radius,
+               const std::vector<WallPolygons>* walls = nullptr);
 
 }  // namespace mjnav::results

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/label_layout.h"
 #include "results/svg_plot.h"
 
 namespace mjnav::results {
@@ -35,7 +36,7 @@ std::string ViewMarker(const Frame& f, const Eigen::Vector2d& p, double heading_
 }  // namespace
 
 std::string TrajectoryMapSvg(const dataset::Dataset& d, const benchmark::Task& task, const std::vector<AgentPath>& paths,
-                             const MapLabels& labels) {
+                             const MapLabels& labels, const WallPolygons* wall_polygons) {
   // Bounds over the nodes and the objects, 0.6 m margin.
   Eigen::Vector2d lo(1e9, 1e9), hi(-1e9, -1e9);
   for (const auto& p : d.node_position) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
@@ -56,18 +57,25 @@ std::string TrajectoryMapSvg(const dataset::Dataset& d, const benchmark::Task& t
   std::string s = Format("<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%.0f\" height=\"%.0f\" viewBox=\"0 0 %.0f %.0f\" "
                          "font-family=\"sans-serif\" font-size=\"11\">\n", w, h, w, h);
   s += Format("<rect width=\"%.0f\" height=\"%.0f\" fill=\"white\"/>\n", w, h);
-  // Objects: footprints, rotated by their yaw, with their category.
+  // Objects: footprints, rotated by their yaw; their labels after the markers, below.
   for (const auto& o : d.objects) {
     const double cx = f.X(o.position.x()), cy = f.Y(o.position.y());
     const double ow = std::max(o.size.x(), 0.05) * f.ppm, od = std::max(o.size.y(), 0.05) * f.ppm;
     s += Format("<g transform=\"translate(%.1f %.1f) rotate(%.1f)\">", cx, cy, -o.yaw_deg);
     s += Format("<rect x=\"%.1f\" y=\"%.1f\" width=\"%.1f\" height=\"%.1f\" fill=\"#e8dcc8\" stroke=\"#a89070\"/></g>\n",
                 -ow / 2, -od / 2, ow, od);
-    s += Format("<text x=\"%.1f\" y=\"%.1f\" text-anchor=\"middle\" fill=\"#6b5a40\" font-size=\"9\">", cx, cy + 3) +
-         XmlEscape(o.category) + "</text>\n";
   }
-  // Walls and obstacles: a tick halfway along every blocked forward move of the lattice.
-  if (!d.node_lattice.empty()) {
+  if (wall_polygons != nullptr && !wall_polygons->empty()) {
+    // The scene's own walls.
+    std::string walls;
+    for (const auto& poly : *wall_polygons) {
+      for (size_t k = 0; k < poly.size(); ++k)
+        walls += Format(k == 0 ? "M%.1f %.1f" : "L%.1f %.1f", f.X(poly[k].x()), f.Y(poly[k].y()));
+      walls += "Z";
+    }
+    s += "<path d=\"" + walls + "\" fill=\"#444\" stroke=\"#444\" stroke-width=\"0.5\"/>\n";
+  } else if (!d.node_lattice.empty()) {
+    // Walls and obstacles: a tick halfway along every blocked forward move of the lattice.
     std::string walls;
     const double half = 0.5 * d.grid.cell;
     for (int st = 0; st < d.num_states(); ++st) {
@@ -88,7 +96,8 @@ std::string TrajectoryMapSvg(const dataset::Dataset& d, const benchmark::Task& t
     s += Format("<circle cx=\"%.1f\" cy=\"%.1f\" r=\"%.1f\" fill=\"#D55E00\" fill-opacity=\"0.12\" stroke=\"#D55E00\" "
                 "stroke-dasharray=\"4 3\"/>\n", f.X(target.x()), f.Y(target.y()), labels.goal_radius * f.ppm);
   for (size_t i = 0; i < paths.size(); ++i) {
-    const double off = (double(i) - 0.5 * double(paths.size() - 1)) * 0.06;  // side by side where paths share edges
+    // Side by side where paths share edges: about a stroke's width apart on the page.
+    const double off = (double(i) - 0.5 * double(paths.size() - 1)) * 3.0 / f.ppm;
     std::string pts;
     for (int st : paths[i].states) {
       const Eigen::Vector2d p = d.position[st].head<2>() + Eigen::Vector2d(off, off);
@@ -102,6 +111,17 @@ std::string TrajectoryMapSvg(const dataset::Dataset& d, const benchmark::Task& t
   }
   s += ViewMarker(f, start, d.heading_deg[task.start], "#009E73");
   s += ViewMarker(f, target, d.heading_deg[task.target], "#D55E00");
+  // Object labels where they overlap neither each other nor the start and target markers.
+  LabelLayout layout;
+  for (const Eigen::Vector2d& p : {start, target})
+    layout.Reserve({f.X(p.x()) - 9, f.Y(p.y()) - 9, f.X(p.x()) + 9, f.Y(p.y()) + 9});
+  for (const auto& o : d.objects) {
+    const double width = 5.2 * double(o.category.size()) + 4;  // sans-serif at 9 px
+    if (auto box = layout.Place({f.X(o.position.x()), f.Y(o.position.y())}, width, 11))
+      s += Format("<text x=\"%.1f\" y=\"%.1f\" text-anchor=\"middle\" fill=\"#6b5a40\" font-size=\"9\">",
+                  (box->x0 + box->x1) / 2, box->y1 - 2) +
+           XmlEscape(o.category) + "</text>\n";
+  }
   // Legend below the map.
   double y = map_h + 18;
   s += Format("<text x=\"8\" y=\"%.0f\" font-size=\"13\">", y) + XmlEscape(labels.title) + "</text>\n";

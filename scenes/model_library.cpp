@@ -5,6 +5,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "scenes/texture_decode.h"
 
 namespace fs = std::filesystem;
 
@@ -28,7 +29,7 @@ std::string CacheKey(const Catalog& catalog, const CatalogEntry& entry, const st
   for (int k = 0; k < 3; ++k) key += "|" + std::to_string(entry.size[k]);
   for (int k = 0; k < 9; ++k) key += "|" + std::to_string(entry.model_rotation(k / 3, k % 3));
   key += entry.y_up ? "|y" : "|z";
-  if (textured) key += "|textured";
+  if (textured) key += "|textured" + std::to_string(kMaxTextureSide);
   char hex[17];
   std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(Fnv1a(key)));
   return hex;

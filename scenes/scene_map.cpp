@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 
+#include "core/label_layout.h"
 #include "scenes/category.h"
 #include "scenes/geom_names.h"
 #include "scenes/mujoco_model.h"
@@ -42,9 +43,15 @@ Canvas DrawSceneMap(const SceneSpec& spec, const NavGraph& graph, const mjModel*
     return Rgb{static_cast<uint8_t>(std::lround(c[0] * 255)), static_cast<uint8_t>(std::lround(c[1] * 255)),
                static_cast<uint8_t>(std::lround(c[2] * 255))};
   };
+  // Floors pale (their colour 70% of the way to white), so furniture stands out on them.
+  auto pale = [&](const Rgba& c) {
+    Rgb rgb = to255(c);
+    for (auto& v : rgb) v = static_cast<uint8_t>(v + (255 - v) * 0.7);
+    return rgb;
+  };
   for (const Room& r : spec.rooms) {
     Eigen::Vector2d a = px(r.rect.x0, r.rect.y0), c = px(r.rect.x1, r.rect.y1);
-    canvas.FillRect(a.x(), c.y(), c.x(), a.y(), to255(r.floor_color));
+    canvas.FillRect(a.x(), c.y(), c.x(), a.y(), pale(r.floor_color));
   }
   // Everything the agent can bump into, coloured by what it belongs to.
   std::vector<int> object_of_geom(model->ngeom, -1);
@@ -76,15 +83,41 @@ Canvas DrawSceneMap(const SceneSpec& spec, const NavGraph& graph, const mjModel*
     Eigen::Vector2d p = graph.NodePosition(n);
     canvas.FillCircle(px(p.x(), p.y()), std::max(1.5, ppm * 0.04), {40, 90, 200});
   }
+  // Labels: the exit first (a marker and white text on red), then objects, then room names,
+  // each where it overlaps no earlier one; a label with no free place is left out.
+  LabelLayout layout;
+  const Rgb exit_red = CategoryColor("Exit");
   for (const SceneObject& o : spec.objects) {
+    if (o.category != "Exit") continue;
     Rect f = o.Footprint();
-    Eigen::Vector2d c = px((f.x0 + f.x1) / 2, (f.y0 + f.y1) / 2);
-    if (o.support >= 0) c.y() -= 12;  // keep the label of what it stands on readable
-    std::string label = o.category == "Exit" ? "EXIT" : o.category;
-    int tw = Canvas::TextWidth(label);
-    if (o.category == "Exit") canvas.FillCircle(c, ppm * 0.18, CategoryColor("Exit"));
-    canvas.FillRect(c.x() - tw / 2.0 - 2, c.y() - 5, c.x() + tw / 2.0 + 2, c.y() + 6, {255, 255, 255});
-    canvas.Text(c.x() - tw / 2.0, c.y() - 4, label, {0, 0, 0});
+    const Eigen::Vector2d c = px((f.x0 + f.x1) / 2, (f.y0 + f.y1) / 2);
+    const double r = std::max(6.0, ppm * 0.22);
+    canvas.FillCircle(c, r, exit_red);
+    layout.Reserve({c.x() - r, c.y() - r, c.x() + r, c.y() + r});
+    const int tw = Canvas::TextWidth("EXIT", 2);
+    if (auto box = layout.Place(c, tw + 6, 18)) {
+      canvas.FillRect(box->x0, box->y0, box->x1, box->y1, exit_red);
+      canvas.Text(box->x0 + 3, box->y0 + 2, "EXIT", {255, 255, 255}, 2);
+    }
+  }
+  for (const SceneObject& o : spec.objects) {
+    if (o.category == "Exit") continue;
+    Rect f = o.Footprint();
+    const Eigen::Vector2d c = px((f.x0 + f.x1) / 2, (f.y0 + f.y1) / 2);
+    const int tw = Canvas::TextWidth(o.category);
+    if (auto box = layout.Place(c, tw + 4, 11)) {
+      canvas.FillRect(box->x0, box->y0, box->x1, box->y1, {255, 255, 255});
+      canvas.Text(box->x0 + 2, box->y0 + 1, o.category, {0, 0, 0});
+    }
+  }
+  for (const Room& r : spec.rooms) {
+    std::string name = r.type;
+    std::replace(name.begin(), name.end(), '_', ' ');
+    name += " " + std::to_string(r.id);
+    const Eigen::Vector2d c = px((r.rect.x0 + r.rect.x1) / 2, (r.rect.y0 + r.rect.y1) / 2);
+    const int tw = Canvas::TextWidth(name, 2);
+    if (auto box = layout.Place(c + Eigen::Vector2d(0, ppm * 0.5), tw, 16))
+      canvas.Text(box->x0, box->y0 + 1, name, {90, 90, 100}, 2);
   }
   std::string title = spec.name + "  (" + spec.kind + ", " + std::to_string(spec.rooms.size()) +
                       " rooms, " + std::to_string(graph.num_nodes()) + " navigable nodes, cell " +

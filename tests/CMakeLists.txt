@@ -13,6 +13,7 @@ mjnav_add_test_executable(core_tests
   core/atomic_file_test.cpp
   core/canvas_test.cpp
   core/json_io_test.cpp
+  core/label_layout_test.cpp
   core/reliability_test.cpp
   core/nav_graph_test.cpp
   core/rng_test.cpp

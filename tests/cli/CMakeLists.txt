@@ -67,3 +67,5 @@ add_test(NAME cli.full_disk
 set_tests_properties(cli.full_disk PROPERTIES TIMEOUT 1800 SKIP_RETURN_CODE 77)
 add_test(NAME cli.html_report
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/html_report.py $<TARGET_FILE:mjnav> ${OUT}/html_report)
+add_test(NAME cli.readme_flags
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/readme_flags.py $<TARGET_FILE:mjnav> ${PROJECT_SOURCE_DIR}/README.md)

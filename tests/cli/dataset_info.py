@@ -54,3 +54,13 @@ for state in (0, 2, 3):
     sheets.append(open("sheet_%d.png" % state, "rb").read())
 assert sheets[0] == sheets[1] == sheets[2], "sheets of one node differ with the state asked for"
 print("ok: the contact sheet of a node is the same for each of its states (headings in order)")
+
+# catalog list: every column starts where its heading does.
+lines = [l for l in run("catalog", "list", "--catalog", "primitives").splitlines() if l and not l.endswith(" models")]
+header = lines[0]
+starts = [header.index(h) for h in ("category", "name", "size", "triangles", "licence")]
+for line in lines[1:]:
+    for s in starts[:3]:
+        assert line[s - 2:s] == "  " and line[s] != " ", (line, s)
+    assert line[starts[4]:].strip() == "CC0", line
+print("ok: catalog list aligns its %d rows under the headings" % (len(lines) - 1))

@@ -50,8 +50,10 @@ WRITERS = [
                "--epochs2", "2", "--optimizer", "adam", "--out", "out/run"], "--resume",
      ("run/log.csv", "run/checkpoint.pt", "run/run.json")),
     ("bench", ["bench", "--data", "{F}/data", "--split", "{F}/split.json", "--agent", "random", "--agent", "oracle",
-               "--tasks-per-group", "3", "--out", "out/bench"], None, ()),
+               "--tasks-per-group", "3", "--out", "out/bench"], None,
+     ("bench/run_info.json",)),  # records the run's wall time
     ("report", ["report", "{F}/bench", "--out", "out/report/report.md"], None, ()),
+    ("report_html", ["report", "{F}/bench", "--out", "out/report/report.html"], None, ()),
     ("dataset_show", ["dataset", "show", "{F}/data/house_0000.h5", "--out", "out/sheet.png"], None, ()),
     ("scenes_map", ["scenes", "map", "{F}/scenes/house_0000", "--out", "out/map.png"], None, ()),
     ("scenes_import", ["scenes", "import", "{F}/room.obj", "--out", "out/room"], None, ()),
@@ -148,10 +150,12 @@ def check_writer(mjnav, work, fix, env, name, args, resume, may_differ):
             rc, err = run(mjnav, again, case_dir, env)
             if rc != 0:
                 problems.append("%s: the rerun after freeing space failed: %s" % (what, err[-1] if err else rc))
-            elif listing(disk) != ref:
+            else:
                 got = listing(disk)
-                diff = sorted(k for k in set(ref) | set(got) if ref.get(k) != got.get(k))
-                problems.append("%s: the rerun's output differs from the reference: %s" % (what, diff[:5]))
+                diff = sorted(k for k in set(ref) | set(got)
+                              if ref.get(k) != got.get(k) and not (k in may_differ and k in ref and k in got))
+                if diff:
+                    problems.append("%s: the rerun's output differs from the reference: %s" % (what, diff[:5]))
         finally:
             umount(disk)
     return problems

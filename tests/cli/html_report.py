@@ -29,11 +29,19 @@ def run(*args):
 
 
 run("scenes", "generate", "--out", "scenes", "--count", "3", "--seed", "4", "--catalog", "primitives", "--rooms", "3:3")
+# scenes map without --out redraws the scene folder's own map.png.
+os.remove("scenes/house_0000/map.png")
+assert run("scenes", "map", "scenes/house_0000").strip() == "scenes/house_0000/map.png"
+assert Image.open("scenes/house_0000/map.png").size[0] > 200
 run("render", "scenes/house_0000", "scenes/house_0001", "scenes/house_0002", "--out", "data", "--size", "32")
 run("split", "make", "data", "--train", "1", "--test", "2", "--targets-per-scene", "4", "--out", "split.json")
-for stop in ("off", "on"):  # written in the wrong order on purpose
+for stop in ("off", "on"):  # written in the wrong order on purpose; stop on with the real walls
     run("bench", "--data", "data", "--split", "split.json", "--agent", "random", "--agent", "oracle",
-        "--stop", stop, "--tasks-per-group", "10", "--maps", "2", "--out", "bench_" + stop)
+        "--stop", stop, "--tasks-per-group", "10", "--maps", "2", "--out", "bench_" + stop,
+        *(["--scene-dir", "scenes"] if stop == "on" else []))
+maps = {stop: open(os.path.join("bench_" + stop, "maps", sorted(os.listdir("bench_" + stop + "/maps"))[0])).read()
+        for stop in ("on", "off")}
+assert 'fill="#444"' in maps["on"] and 'fill="#444"' not in maps["off"], "maps: real walls only with --scene-dir"
 run("bench", "--data", "data", "--split", "split.json", "--agent", "random", "--suite", "semantic",
     "--tasks-per-group", "5", "--out", "bench_semantic")
 run("report", "bench_semantic", "bench_off", "bench_on", "--out", "report.html")
