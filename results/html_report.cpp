@@ -79,6 +79,7 @@ struct BenchFolder {
   Json results;   // suite, stop, agents (with their runs)
   Json run_info;  // null for folders of older mjnav versions
   std::string title;
+  int order = 0;  // PaperOrderOf
 };
 
 std::string Anchor(size_t k) { return "run" + std::to_string(k); }
@@ -206,6 +207,16 @@ int PaperOrder(const std::string& suite, bool stop) {
   return int(it - kSuites.begin()) * 2 + (stop ? 0 : 1);
 }
 
+int PaperOrderOf(const fs::path& dir) {
+  for (const char* file : {"results.json", "run_info.json"}) {
+    if (!fs::exists(dir / file)) continue;
+    const Json j = ReadJsonFile(dir / file);
+    const Json stop = j.value("stop", Json(true));
+    return PaperOrder(j.value("suite", ""), stop.is_string() ? stop.get<std::string>() == "on" : stop.get<bool>());
+  }
+  return 1000;
+}
+
 std::string BuildHtmlReport(const std::vector<fs::path>& dirs) {
   MJNAV_CHECK(!dirs.empty(), "report: give at least one results folder");
   std::vector<BenchFolder> folders;
@@ -220,11 +231,11 @@ std::string BuildHtmlReport(const std::vector<fs::path>& dirs) {
     const size_t a = table.find("<caption>"), e = table.find("</caption>");
     b.title = a != std::string::npos && e != std::string::npos ? table.substr(a + 9, e - a - 9) : dir.string();
     b.title = b.title.substr(0, b.title.find(": success rate"));  // the semantic suite's first table
+    b.order = PaperOrderOf(dir);
     folders.push_back(std::move(b));
   }
   std::stable_sort(folders.begin(), folders.end(), [](const BenchFolder& x, const BenchFolder& y) {
-    return PaperOrder(x.results.value("suite", ""), x.results.value("stop", true)) <
-           PaperOrder(y.results.value("suite", ""), y.results.value("stop", true));
+    return x.order < y.order;
   });
   std::string html = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
                      "<title>mjnav benchmark report</title>\n<style>" + std::string(kStyle) +

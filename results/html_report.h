@@ -20,5 +20,8 @@ std::string BuildHtmlReport(const std::vector<std::filesystem::path>& bench_dirs
 /// The paper's order of a bench folder: by suite (cross-target, cross-scene, reversed,
 /// semantic), stop on before stop off; unknown suites last.
 int PaperOrder(const std::string& suite, bool stop);
+/// PaperOrder of a bench folder, from its results.json (or run_info.json when results.json
+/// was left out, as in results/reference); last when it has neither.
+int PaperOrderOf(const std::filesystem::path& bench_dir);
 
 }  // namespace mjnav::results

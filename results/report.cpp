@@ -5,7 +5,6 @@
 #include <sstream>
 
 #include "core/error.h"
-#include "core/json_io.h"
 #include "results/html_report.h"
 
 namespace mjnav::results {
@@ -41,14 +40,7 @@ std::string BuildReport(const std::vector<fs::path>& given, const fs::path& page
   MJNAV_CHECK(!given.empty(), "report: give at least one results folder");
   // The paper's order: cross-target, cross-scene (stop on, then off), reversed, semantic.
   std::vector<std::pair<int, fs::path>> ordered;
-  for (const auto& dir : given) {
-    int order = 1000;
-    if (fs::exists(dir / "results.json")) {
-      const Json r = ReadJsonFile(dir / "results.json");
-      order = PaperOrder(r.value("suite", ""), r.value("stop", true));
-    }
-    ordered.push_back({order, dir});
-  }
+  for (const auto& dir : given) ordered.push_back({PaperOrderOf(dir), dir});
   std::stable_sort(ordered.begin(), ordered.end(),
                    [](const auto& a, const auto& b) { return a.first < b.first; });
   std::vector<fs::path> dirs;
