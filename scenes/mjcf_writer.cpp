@@ -90,7 +90,7 @@ std::vector<std::string> WriteMjcf(const SceneSpec& spec,
       const std::string name = model.slug + "_p" + std::to_string(k);
       write_part(name + ".obj", part);
       std::string texture;
-      if (!part.texture.empty() && !part.uvs.empty()) {
+      if (realistic && !part.texture.empty() && !part.uvs.empty()) {
         WriteTexturePng(part.texture, dir / "textures" / (name + ".png"));
         written.push_back("textures/" + name + ".png");
         assets += "    <texture name=\"" + name + "\" type=\"2d\" file=\"" + name + ".png\"/>\n";
