@@ -42,10 +42,10 @@ uint8_t Byte(double v) { return static_cast<uint8_t>(std::clamp(std::lround(v * 
 Rgb Grey(double v) { return {Byte(v), Byte(v), Byte(v)}; }
 Rgb Mix(double r, double g, double b) { return {Byte(r), Byte(g), Byte(b)}; }
 
-// Planks 1/6 of the image wide along x, their ends staggered, grain stretched along them.
+// Planks 1/8 of the image wide along x, their ends staggered, grain stretched along them.
 Canvas Wood() {
   Canvas c(kSize, kSize);
-  const int planks = 6, plank = kSize / planks;
+  const int planks = 8, plank = kSize / planks;  // planks divides kSize: every row has a plank
   PeriodicNoise grain(32, 11), blotch(8, 12);
   Rng rng = ChildRng(13, 0);
   std::vector<double> shade(planks * 2), offset(planks);
