@@ -65,6 +65,7 @@ bool Deserialize(const std::string& bytes, Mesh& mesh) {
   size_t pos = 0;
   auto take = [&](void* dst, size_t n) {
     if (pos + n > bytes.size()) return false;
+    if (n == 0) return true;  // an empty vector's data() may be null, which memcpy must not get
     std::memcpy(dst, bytes.data() + pos, n);
     pos += n;
     return true;
