@@ -161,8 +161,8 @@ std::vector<results::WallPolygons> SceneWalls(const std::string& scene_dir, cons
       continue;
     }
     for (const scenes::Wall& w : scenes::ReadSceneSpec(dir / scenes::kSceneJson).walls) {
-      const Eigen::Vector2d d = (w.b - w.a).normalized(), n(-d.y() * w.thickness / 2, d.x() * w.thickness / 2);
-      walls[k].push_back({w.a + n, w.b + n, w.b - n, w.a - n});
+      const auto corners = w.Corners();
+      walls[k].emplace_back(corners.begin(), corners.end());
     }
   }
   return walls;

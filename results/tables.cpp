@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "results/svg_plot.h"
+
 namespace mjnav::results {
 
 namespace {
@@ -121,22 +123,17 @@ std::string MarkdownTables(const std::vector<TextTable>& tables) {
 }
 
 std::string HtmlTables(const std::vector<TextTable>& tables) {
-  auto escape = [](const std::string& text) {
-    std::string out;
-    for (char c : text) out += c == '<' ? "&lt;" : c == '>' ? "&gt;" : c == '&' ? "&amp;" : std::string(1, c);
-    return out;
-  };
   std::string s;
   for (const TextTable& t : tables) {
-    s += "<table>\n<caption>" + escape(t.caption) + "</caption>\n<thead><tr>";
-    for (const auto& h : t.header) s += "<th>" + escape(h) + "</th>";
+    s += "<table>\n<caption>" + XmlEscape(t.caption) + "</caption>\n<thead><tr>";
+    for (const auto& h : t.header) s += "<th>" + XmlEscape(h) + "</th>";
     s += "</tr></thead>\n<tbody>\n";
     for (const auto& row : t.rows) {
       s += "<tr>";
-      for (size_t k = 0; k < row.size(); ++k) s += (k == 0 ? "<th>" : "<td>") + escape(row[k]) + (k == 0 ? "</th>" : "</td>");
+      for (size_t k = 0; k < row.size(); ++k) s += (k == 0 ? "<th>" : "<td>") + XmlEscape(row[k]) + (k == 0 ? "</th>" : "</td>");
       s += "</tr>\n";
     }
-    s += "</tbody>\n</table>\n<p class=\"note\">" + escape(t.note) + "</p>\n";
+    s += "</tbody>\n</table>\n<p class=\"note\">" + XmlEscape(t.note) + "</p>\n";
   }
   return s;
 }

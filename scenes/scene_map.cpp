@@ -72,11 +72,8 @@ Canvas DrawSceneMap(const SceneSpec& spec, const NavGraph& graph, const mjModel*
     for (size_t k = 0; k < edges; ++k) canvas.Line(pts[k], pts[(k + 1) % pts.size()], 1.5, color);
   }
   for (const Wall& wall : spec.walls) {
-    Eigen::Vector2d d = (wall.b - wall.a).normalized();
-    Eigen::Vector2d n(-d.y() * wall.thickness / 2, d.x() * wall.thickness / 2);
     std::vector<Eigen::Vector2d> pts;
-    for (Eigen::Vector2d q : {Eigen::Vector2d(wall.a + n), Eigen::Vector2d(wall.b + n), Eigen::Vector2d(wall.b - n), Eigen::Vector2d(wall.a - n)})
-      pts.push_back(px(q.x(), q.y()));
+    for (const Eigen::Vector2d& q : wall.Corners()) pts.push_back(px(q.x(), q.y()));
     canvas.FillPolygon(pts, {70, 70, 75});
   }
   for (int n = 0; n < graph.num_nodes(); ++n) {

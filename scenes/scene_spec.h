@@ -3,6 +3,7 @@
 // and the navigation grid are all derived from it (plus the catalog it names).
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <string>
@@ -53,6 +54,12 @@ struct Wall {
   double base = 0;  ///< bottom above the floor, m (the lintel over a window; 0 for most walls)
   int room = -1;  ///< room it faces, -1 for the outside
   Rgba color = {0.9f, 0.9f, 0.9f, 1.f};
+
+  /// The wall's outline in the floor plane: a, b on one face, then back along the other.
+  std::array<Eigen::Vector2d, 4> Corners() const {
+    const Eigen::Vector2d d = (b - a).normalized(), n(-d.y() * thickness / 2, d.x() * thickness / 2);
+    return {a + n, b + n, b - n, a - n};
+  }
 };
 
 /// A door opening in a wall; `rooms[1]` is -1 for the exterior door.

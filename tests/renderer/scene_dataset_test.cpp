@@ -67,6 +67,17 @@ const fs::path& House() {
   return dir;
 }
 
+/// The camera of every state of a scene's grid.
+std::vector<CameraPose> StatePoses(const scenes::LoadedScene& scene) {
+  std::vector<CameraPose> poses;
+  for (int s = 0; s < scene.graph.num_states(); ++s) {
+    Eigen::Vector2d p = scene.graph.NodePosition(scene.graph.NodeOf(s));
+    poses.push_back({{p.x(), p.y(), scene.spec.grid.camera_height},
+                     scene.graph.HeadingDeg(scene.graph.HeadingOf(s))});
+  }
+  return poses;
+}
+
 fs::path FreshDir(const std::string& name) {
   auto dir = fs::temp_directory_path() / ("mjnav_renderer_test_" + name);
   fs::remove_all(dir);
@@ -131,12 +142,7 @@ TEST_CASE("culling by frustum, room portals and segmentation drops nothing a pix
   REQUIRE(scene.spec.rooms.size() >= 3);
   scenes::ModelPtr model = scenes::LoadMjcf(House() / scenes::kSceneXml);
   const RoomPortals portals(scene.spec);
-  std::vector<CameraPose> poses;
-  for (int s = 0; s < scene.graph.num_states(); ++s) {
-    Eigen::Vector2d p = scene.graph.NodePosition(scene.graph.NodeOf(s));
-    poses.push_back({{p.x(), p.y(), scene.spec.grid.camera_height},
-                     scene.graph.HeadingDeg(scene.graph.HeadingOf(s))});
-  }
+  const std::vector<CameraPose> poses = StatePoses(scene);
   RenderOptions all;
   all.width = all.height = 32;
   all.cull = false;
@@ -167,12 +173,7 @@ double NoReturnShare(const fs::path& scene_dir) {
   scenes::LoadedScene scene = scenes::LoadSceneFolder(scene_dir);
   scenes::ModelPtr model = scenes::LoadMjcf(scene_dir / scenes::kSceneXml);
   const RoomPortals portals(scene.spec);
-  std::vector<CameraPose> poses;
-  for (int s = 0; s < scene.graph.num_states(); ++s) {
-    Eigen::Vector2d p = scene.graph.NodePosition(scene.graph.NodeOf(s));
-    poses.push_back({{p.x(), p.y(), scene.spec.grid.camera_height},
-                     scene.graph.HeadingDeg(scene.graph.HeadingOf(s))});
-  }
+  const std::vector<CameraPose> poses = StatePoses(scene);
   RenderOptions options;
   options.width = options.height = 32;
   GlContext gl;
