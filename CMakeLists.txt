@@ -67,6 +67,7 @@ add_subdirectory(renderer)
 add_subdirectory(benchmark)
 add_subdirectory(agent)
 add_subdirectory(results)
+add_subdirectory(study)
 add_subdirectory(cli)
 
 option(MJNAV_BUILD_TESTS "Build the Catch2 test executables" ON)

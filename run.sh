@@ -163,14 +163,22 @@ demo() {
   echo "    $out/bench/*/results.json"
 }
 
+# ./run.sh study NAME: studies/NAME.json into results/studies/NAME/, resumable (run it again).
+study() {
+  build
+  local name="${1:?usage: ./run.sh study NAME (studies/NAME.json)}"
+  build/bin/mjnav study "studies/$name.json" --out "results/studies/$name" --resume
+}
+
 case "${1:-}" in
   build) build ;;
+  study) study "${2:-}" ;;
   test) run_tests ;;
   sanitize) sanitize ;;
   fuzz) fuzz "${2:-600}" ;;
   demo) demo ;;
   *)
-    echo "usage: ./run.sh build | test | sanitize | fuzz [SECONDS] | demo" >&2
+    echo "usage: ./run.sh build | test | sanitize | fuzz [SECONDS] | demo | study NAME" >&2
     echo "  build  install missing Debian packages (apt-get), configure and build (Release)" >&2
     echo "  test   build, then run every test through ctest" >&2
     echo "  sanitize  build with ASan + UBSan (build-asan/), run the corpus and the core, scenes and" >&2
@@ -179,5 +187,7 @@ case "${1:-}" in
     echo "         for SECONDS (default 600), seeded from the bad-input corpus" >&2
     echo "  demo   build, then run the default job (8 houses, maps, rendered datasets, a contact sheet," >&2
     echo "         a split, a trained cpu NeoNav, scores, curves, maps and a report into results/latest/)" >&2
+    echo "  study NAME  build, then run studies/NAME.json (tiny, paper-cpu, paper) into results/studies/NAME/;" >&2
+    echo "         interrupted, run it again: finished jobs are kept, a training continues" >&2
     exit 2 ;;
 esac

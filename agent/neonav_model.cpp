@@ -1,5 +1,7 @@
 #include "agent/neonav_model.h"
 
+#include "core/nav_graph.h"
+
 namespace mjnav::agent {
 
 namespace nn = torch::nn;
@@ -180,13 +182,20 @@ torch::Tensor MultiHotCrossEntropy(torch::Tensor logits, torch::Tensor optimal_m
   return -torch::logsumexp(masked, 1);
 }
 
+torch::Tensor StopWeightedMean(torch::Tensor rows, torch::Tensor optimal_mask, double stop_weight) {
+  if (stop_weight == 1.0) return rows.mean();
+  torch::Tensor w = 1 + (stop_weight - 1) * optimal_mask.select(1, kStop);
+  return (w * rows).sum() / w.sum();
+}
+
 LossTerms NeoNavLoss(const ModelConfig& c, const NeoNavHeadsImpl::Output& out,
-                     torch::Tensor next_feature, torch::Tensor optimal_mask, torch::Tensor next_image) {
+                     torch::Tensor next_feature, torch::Tensor optimal_mask, torch::Tensor next_image,
+                     double stop_weight) {
   LossTerms t;
   t.recon = (out.neo_feature - next_feature).pow(2).sum(1).mean();
   t.kl = c.generate ? GaussianKl(out.mu_q, out.logvar_q, out.mu_p, out.logvar_p).mean()
                     : torch::zeros({}, out.logits.options());
-  t.ce = MultiHotCrossEntropy(out.logits, optimal_mask).mean();
+  t.ce = StopWeightedMean(MultiHotCrossEntropy(out.logits, optimal_mask), optimal_mask, stop_weight);
   t.pixel = torch::zeros({}, out.logits.options());
   if (out.image.defined() && next_image.defined())
     t.pixel = (out.image - next_image).pow(2).sum({1, 2, 3}).mean();

@@ -71,13 +71,18 @@ torch::Tensor GaussianKl(torch::Tensor mu_q, torch::Tensor logvar_q, torch::Tens
 /// -log of the probability the classifier gives to the set of optimal actions, per row.
 torch::Tensor MultiHotCrossEntropy(torch::Tensor logits, torch::Tensor optimal_mask);
 
+/// The mean of per-row losses with the rows whose label is `stop` (in the goal region) weighted
+/// `stop_weight` and the others 1: stop is a rare class (a few % of the samples).
+torch::Tensor StopWeightedMean(torch::Tensor rows, torch::Tensor optimal_mask, double stop_weight);
+
 struct LossTerms {
   torch::Tensor total, recon, kl, ce, pixel;
 };
 /// J = alpha * recon + beta * KL + gamma * CE (+ alpha * pixel loss with the decoder), batch
-/// means. `next_feature` [B, F] is f of the true next front view; `next_image` may be undefined.
+/// means (CE: StopWeightedMean). `next_feature` [B, F] is f of the true next front view;
+/// `next_image` may be undefined.
 LossTerms NeoNavLoss(const ModelConfig& config, const NeoNavHeadsImpl::Output& out,
                      torch::Tensor next_feature, torch::Tensor optimal_mask,
-                     torch::Tensor next_image = {});
+                     torch::Tensor next_image = {}, double stop_weight = 1.0);
 
 }  // namespace mjnav::agent

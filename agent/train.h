@@ -40,6 +40,14 @@ struct TrainOptions {
   double validation_fraction = 0.1;
   bool joint = false;              ///< stage 2 end to end (encoder not frozen)
   std::string stop_label = "goal-region";  ///< goal-region or target (the paper's), SampleOptions
+  /// Weight of the samples labelled stop in the cross-entropy (the rest 1): stop is a few % of
+  /// the samples (docs/PROTOCOL.md, "Learning to stop").
+  double stop_weight = 1.0;
+  /// A NeoNav run whose stage 1 (encoder and action classifier) this run starts from, skipping
+  /// its own: the ablations and the runs of one modality share one pretrained encoder. "" = none.
+  std::string encoder_run;
+  /// Stage 1: samples per epoch, a fresh seeded draw each epoch (0 = every training sample).
+  int stage1_samples = 0;
   int semantic_steps = 5;          ///< label goals: stop within this many actions of a view (the suite's)
   uint64_t seed = 0;
   /// Torch's intra-op threads. Part of the run's config: the summation order of the parallel

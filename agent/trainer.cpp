@@ -1,5 +1,6 @@
 // The two training stages, checkpoints, the CSV log and resuming (agent/train.h).
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -33,6 +34,10 @@ Json TrainOptions::ToJson() const {
           {"validation_fraction", validation_fraction}, {"joint", joint}, {"stop_label", stop_label}, {"seed", seed},
           {"threads", threads}};
   if (model.goal == "label") j["semantic_steps"] = semantic_steps;  // runs from before label goals resume
+  // Runs from before these options resume: each is written only when set.
+  if (stop_weight != 1.0) j["stop_weight"] = stop_weight;
+  if (!encoder_run.empty()) j["encoder_run"] = encoder_run;
+  if (stage1_samples > 0) j["stage1_samples"] = stage1_samples;
   return j;
 }
 
@@ -51,8 +56,11 @@ void TrainOptions::Validate() const {
   MJNAV_CHECK(stage1_accuracy >= 0 && stage1_accuracy <= 1,
               "--stage1-accuracy: " << stage1_accuracy << " is not in [0, 1]");
   MJNAV_CHECK(threads >= 1 && threads <= 256, "--threads: " << threads << " is not in [1, 256]");
-  MJNAV_CHECK(stop_label == "goal-region" || stop_label == "target",
-              "--stop-label: '" << stop_label << "' (expected goal-region or target)");
+  MJNAV_CHECK(stop_label == "goal-region" || stop_label == "facing" || stop_label == "target",
+              "--stop-label: '" << stop_label << "' (expected goal-region, facing or target)");
+  MJNAV_CHECK(std::isfinite(stop_weight) && stop_weight > 0 && stop_weight <= 1000,
+              "--stop-weight: " << stop_weight << " is not in (0, 1000]");
+  MJNAV_CHECK(stage1_samples >= 0, "--stage1-samples: " << stage1_samples << " is negative");
   MJNAV_CHECK(semantic_steps >= 0 && semantic_steps <= 1000, "--semantic-steps: " << semantic_steps << " is out of range");
   MJNAV_CHECK(model.goal != "label" || model.labels == int(benchmark::SemanticCategories().size()),
               "model labels: " << model.labels << ", the semantic suite has " << benchmark::SemanticCategories().size());
@@ -109,6 +117,8 @@ class Trainer {
   double Stage1Validation();
   double Stage2Epoch(torch::optim::Optimizer& optimizer, const Progress& p, Rng& rng, double* loss);
   void CacheFeatures();
+  /// Stage 1 from another run (--encoder): its encoder, and the classifier stage 1 trained.
+  void StartFromRun(const fs::path& run, Progress& p);
 
   struct BatchIndex {
     torch::Tensor state;    // [B] global index of the current state
@@ -159,7 +169,10 @@ void Trainer::LoadData() {
     for (const auto& t : split.targets[scene]) targets.push_back(t.state);
     Rng rng = ChildRng(opt_.seed, 1000003 + k);
     SampleOptions sampling;
-    sampling.stop_in_goal_region = opt_.stop_label == "goal-region";
+    sampling.stop_in_goal_region = opt_.stop_label != "target";
+    // facing: within the region's radius with the target view's heading (less than half a
+    // rotation off); elsewhere in the region the label is the rotation towards it.
+    if (opt_.stop_label == "facing") sampling.stop_angle_deg = 180.0 / d.grid.views;
     const bool labels = opt_.model.goal == "label";
     const std::vector<TrainingSample> made =
         labels ? MakeLabelSamples(d, int(k), benchmark::SemanticCategories(), sampling, opt_.semantic_steps, rng)
@@ -242,6 +255,7 @@ torch::Tensor Accuracy(torch::Tensor logits, torch::Tensor optimal) {
 double Trainer::Stage1Epoch(torch::optim::Optimizer& optimizer, const Progress& p, Rng& rng) {
   std::vector<int> order = train_;
   Shuffle(order, rng);
+  if (opt_.stage1_samples > 0 && size_t(opt_.stage1_samples) < order.size()) order.resize(size_t(opt_.stage1_samples));
   encoder_->train();
   heads_->train();
   ProgressBar bar("stage 1 epoch " + std::to_string(p.epoch + 1), int64_t(order.size()), "samples");
@@ -255,7 +269,7 @@ double Trainer::Stage1Epoch(torch::optim::Optimizer& optimizer, const Progress& 
     torch::Tensor f = encoder_->forward(pair);
     torch::Tensor logits = heads_->ClassifyWithNext(f.narrow(0, 0, b), f.narrow(0, b, b), x.prev.to(device_));
     LossTerms t;
-    t.ce = MultiHotCrossEntropy(logits, x.optimal.to(device_)).mean();
+    t.ce = StopWeightedMean(MultiHotCrossEntropy(logits, x.optimal.to(device_)), x.optimal.to(device_), opt_.stop_weight);
     t.total = t.ce;
     t.recon = t.kl = t.pixel = torch::zeros({});
     if (!std::isfinite(t.total.item<double>())) FailNotFinite(p, step, t);
@@ -292,6 +306,41 @@ double Trainer::Stage1Validation() {
   return correct / validation_.size();
 }
 
+void Trainer::StartFromRun(const fs::path& run, Progress& p) {
+  LoadedRun from = LoadRun(run, device_);
+  const fs::path file = run / kCheckpoint;
+  Json meta = ReadCheckpointMeta(file);
+  JsonField m(meta, file.string());
+  MJNAV_CHECK(from.config.goal == "view", "--encoder " << run.string() << ": a label-goal run; give a NeoNav run of target views");
+  MJNAV_CHECK(m["stage"].Int() == 2, "--encoder " << run.string() << ": its stage 1 has not finished");
+  MJNAV_CHECK(from.modality == opt_.modality,
+              "--encoder " << run.string() << ": trained on " << from.modality << ", this run takes " << opt_.modality);
+  for (const char* field : {"encoder", "in_channels", "image_size", "feature", "action_fc", "preset"})
+    MJNAV_CHECK(from.config.ToJson()[field] == opt_.model.ToJson()[field],
+                "--encoder " << run.string() << ": model config field " << field << ": " << from.config.ToJson()[field].dump()
+                             << " there, " << opt_.model.ToJson()[field].dump() << " here");
+  MJNAV_CHECK(from.config.classifier_layers == opt_.model.classifier_layers,
+              "--encoder " << run.string() << ": model config field classifier_layers differs");
+  torch::NoGradGuard no_grad;
+  auto copy = [](torch::nn::Module& to, torch::nn::Module& source, const std::vector<std::string>& prefixes) {
+    auto params = source.named_parameters(), buffers = source.named_buffers();
+    auto wanted = [&](const std::string& name) {
+      return prefixes.empty() || std::any_of(prefixes.begin(), prefixes.end(), [&](const std::string& x) { return name.rfind(x, 0) == 0; });
+    };
+    for (auto& t : to.named_parameters())
+      if (wanted(t.key())) t.value().copy_(params[t.key()]);
+    for (auto& t : to.named_buffers())
+      if (wanted(t.key())) t.value().copy_(buffers[t.key()]);
+  };
+  copy(*encoder_, *from.encoder, {});
+  copy(*heads_, *from.heads, {"c_action", "classifier"});
+  p.stage = 2;
+  p.epoch = 0;
+  p.stage1_epochs = 0;
+  p.stage1_accuracy = m["stage1_accuracy"].Number();
+  std::printf("stage 1 from %s (validation accuracy %.3f there)\n", run.c_str(), p.stage1_accuracy);
+}
+
 void Trainer::CacheFeatures() {
   encoder_->eval();
   features_ = EncodeAll(encoder_, images_, device_);
@@ -321,7 +370,7 @@ double Trainer::Stage2Epoch(torch::optim::Optimizer& optimizer, const Progress& 
     auto out = heads_->forward(views, target, x.prev.to(device_), x.action.to(device_), true);
     torch::Tensor next_image;
     if (opt_.model.pixel_decoder) next_image = images_.index_select(0, x.next).to(device_);
-    LossTerms t = NeoNavLoss(opt_.model, out, next.detach(), x.optimal.to(device_), next_image);
+    LossTerms t = NeoNavLoss(opt_.model, out, next.detach(), x.optimal.to(device_), next_image, opt_.stop_weight);
     if (!std::isfinite(t.total.item<double>())) FailNotFinite(p, step, t);
     optimizer.zero_grad();
     t.total.backward();
@@ -448,6 +497,7 @@ TrainReport Trainer::Run() {
   std::fflush(stdout);
 
 
+  if (!opt_.encoder_run.empty() && p.stage == 1 && p.epoch == 0) StartFromRun(opt_.encoder_run, p);
   // Stage 1: encoder + classifier.
   if (p.stage == 1) {
     std::vector<torch::Tensor> params = encoder_->parameters();

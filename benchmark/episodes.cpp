@@ -97,6 +97,7 @@ std::vector<EpisodeResult> RunEpisodes(const std::vector<const dataset::Dataset*
     results[i].geodesic_m = dist->second.geodesic[d.node[t.start]];
     results[i].shortest_actions = dist->second.actions[t.start];
     state[i] = t.start;
+    results[i].reached = (*region_of[i])[size_t(t.start)];
     rngs.push_back(ChildRng(settings.seed, i));
     if (!settings.stop && (*region_of[i])[size_t(t.start)]) {
       results[i].success = true;
@@ -132,6 +133,7 @@ std::vector<EpisodeResult> RunEpisodes(const std::vector<const dataset::Dataset*
       r.actions.push_back(chosen);
       prev[i] = chosen;
       if (chosen == kStop) {
+        r.stopped = true;
         r.success = inside[size_t(state[i])];
         r.states.push_back(state[i]);
         continue;  // the episode ends either way
@@ -141,6 +143,7 @@ std::vector<EpisodeResult> RunEpisodes(const std::vector<const dataset::Dataset*
       r.path_m += (d.node_position[d.node[next]] - d.node_position[d.node[state[i]]]).norm();
       state[i] = next;
       r.states.push_back(next);
+      if (inside[size_t(next)]) r.reached = true;
       if (!settings.stop && inside[size_t(next)]) {
         r.success = true;
         if (!settings.full_budget) continue;

@@ -39,6 +39,8 @@ struct EpisodeResult {
   std::vector<int> actions;  ///< actions taken (after collision fallback)
   std::vector<int> states;   ///< start, then the state after every action
   bool success = false;
+  bool stopped = false;      ///< ended by `stop` (inside the goal region or not)
+  bool reached = false;      ///< some state it visited, the start included, is in the goal region
   int collisions = 0;        ///< preferred moves that collided
   double path_m = 0;         ///< metres travelled
   double geodesic_m = 0;     ///< shortest metres from start to the target position

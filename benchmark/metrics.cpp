@@ -1,12 +1,22 @@
 #include "benchmark/metrics.h"
 
 #include <algorithm>
+#include <limits>
 
 namespace mjnav::benchmark {
 
 Scores Score(const std::vector<EpisodeResult>& episodes) {
   Scores s;
   s.episodes = int(episodes.size());
+  int stops_inside = 0;
+  for (const auto& e : episodes) {
+    s.stops += e.stopped;
+    s.reached += e.reached;
+    stops_inside += e.stopped && e.success;
+  }
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  s.stop_precision = s.stops > 0 ? double(stops_inside) / s.stops : nan;
+  s.stop_recall = s.reached > 0 ? double(stops_inside) / s.reached : nan;
   if (episodes.empty()) return s;
   for (const auto& e : episodes) {
     s.collisions += e.collisions;

@@ -15,6 +15,13 @@ struct Scores {
   double spl_actions = 0;  ///< the same with L = fewest actions, P = actions taken but the stop
   double collisions = 0;   ///< per episode
   double length = 0;       ///< actions per episode
+  /// How well an agent stops (stop on): of the episodes it ended with `stop`, the share inside
+  /// the goal region (precision), and of the episodes that reached the region, the share it
+  /// stopped in (recall). NaN where nothing was counted (no stop issued; none reached the region).
+  int stops = 0;           ///< episodes ended by stop
+  int reached = 0;         ///< episodes that visited the goal region (the start included)
+  double stop_precision = 0;
+  double stop_recall = 0;
 };
 
 Scores Score(const std::vector<EpisodeResult>& episodes);

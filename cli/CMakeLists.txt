@@ -19,7 +19,8 @@ add_executable(mjnav
   scenes_info_command.cpp
   scenes_map_command.cpp
   split_command.cpp
+  study_command.cpp
   train_command.cpp
   validators.cpp
 )
-target_link_libraries(mjnav PRIVATE mjnav::results mjnav::agent mjnav::benchmark mjnav::renderer mjnav::dataset mjnav::scenes mjnav::core CLI11::CLI11 mujoco::mujoco)
+target_link_libraries(mjnav PRIVATE mjnav::study mjnav::results mjnav::agent mjnav::benchmark mjnav::renderer mjnav::dataset mjnav::scenes mjnav::core CLI11::CLI11 mujoco::mujoco)

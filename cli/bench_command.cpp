@@ -172,7 +172,8 @@ std::vector<results::WallPolygons> SceneWalls(const std::string& scene_dir, cons
 /// machine, wall time. Kept out of results.json, which stays the same bytes on any machine.
 Json RunInfo(const BenchFlags& f, const benchmark::SplitScenes& scenes, double wall_s) {
   Json info = {{"software_version", MJNAV_VERSION}, {"command", f.command}, {"seed", f.sampler.seed},
-               {"suite", f.suite}, {"stop", f.stop}, {"wall_time_s", wall_s}};
+               {"suite", f.suite}, {"stop", f.stop}, {"wall_time_s", wall_s},
+               {"working_dir", fs::current_path().string()}};
   ContentHash split_hash;
   split_hash.Add(ReadFile(f.split));
   info["split"] = {{"file", fs::absolute(f.split).string()}, {"hash", split_hash.Hex()}};
@@ -291,7 +292,10 @@ void RunBench(BenchFlags f) {
                         (f.tasks_file.empty() ? std::to_string(f.sampler.tasks_per_group) + " tasks per group"
                                               : std::to_string(tasks.size()) + " tasks from " + f.tasks_file) +
                         ", at most " + std::to_string(f.episodes.max_steps) + " steps";
-  const std::vector<results::TextTable> tables = results::PaperTables(table, groups, caption, semantic);
+  std::vector<results::TextTable> tables = results::PaperTables(table, groups, caption, semantic);
+  if (f.episodes.stop)
+    tables.push_back(results::StopTable(table, SuiteTitle(f.suite, false) + ", stop on: how the agents stop"));
+  WriteJsonFile(fs::path(f.out) / "scores.json", results::ScoresJson(table, groups));
   const std::string md = results::MarkdownTables(tables);
   WriteFileAtomic(fs::path(f.out) / "table.md", md);
   WriteFileAtomic(fs::path(f.out) / "table.html", results::HtmlTables(tables));
@@ -306,7 +310,7 @@ void RunBench(BenchFlags f) {
   WriteJsonFile(fs::path(f.out) / "run_info.json", RunInfo(f, scenes, SecondsSince(started)));
   out.Keep();
   std::printf("%s", md.c_str());
-  std::printf("wrote %s/: results.json, tasks.json, table.md/.html/.tex/.csv, curve_steps.svg/.csv%s, maps/\n", f.out.c_str(),
+  std::printf("wrote %s/: results.json, scores.json, tasks.json, table.md/.html/.tex/.csv, curve_steps.svg/.csv%s, maps/\n", f.out.c_str(),
               semantic ? "" : ", curve_threshold.svg/.csv");
 }
 

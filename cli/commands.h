@@ -25,5 +25,6 @@ void SetupBenchEnvCommand(CLI::App& app);
 void SetupExportTasksCommand(CLI::App& app);
 void SetupScenesImportAvdCommand(CLI::App& scenes);
 void SetupBenchRenderCommand(CLI::App& app);
+void SetupStudyCommand(CLI::App& app);
 
 }  // namespace mjnav::cli

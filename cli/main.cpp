@@ -71,6 +71,7 @@ int main(int argc, char** argv) {
   mjnav::cli::SetupBenchCommand(app);
   mjnav::cli::SetupExportTasksCommand(app);
   mjnav::cli::SetupReportCommand(app);
+  mjnav::cli::SetupStudyCommand(app);
   mjnav::cli::SetupBenchScenesCommand(app);
   mjnav::cli::SetupBenchRenderCommand(app);
   mjnav::cli::SetupBenchTrainCommand(app);

@@ -38,7 +38,7 @@ bool Given(const CLI::App* cmd, const char* flag) { return cmd->count(flag) > 0;
 
 void RunActorCritic(const TrainFlags& f, const CLI::App* cmd) {
   for (const char* flag : {"--no-gen", "--prior", "--pixel-decoder", "--optimizer", "--lr1", "--lr2", "--batch",
-                           "--stage1-accuracy", "--epochs1", "--epochs2"})
+                           "--stage1-accuracy", "--epochs1", "--epochs2", "--stop-weight", "--stage1-samples"})
     MJNAV_CHECK(!Given(cmd, flag), flag << ": a flag of --agent neonav, not of " << f.agent);
   agent::ActorCriticOptions o;
   const agent::TrainOptions& t = f.options;
@@ -54,6 +54,7 @@ void RunActorCritic(const TrainFlags& f, const CLI::App* cmd) {
               "baseline the same frozen view features; or --joint to train an encoder with the agent");
   o.agent.views = f.views;
   o.schedule = agent::ActorCriticSchedule::For(f.agent, f.schedule);
+  MJNAV_CHECK(t.stop_label != "facing", "--stop-label facing: a label of NeoNav's samples, not of " << f.agent);
   o.schedule.reward.stop_in_goal_region = t.stop_label == "goal-region";
   if (Given(cmd, "--model-updates")) o.schedule.model_updates = f.model_updates;
   if (Given(cmd, "--bc-updates")) o.schedule.bc_updates = f.bc_updates;
@@ -79,10 +80,11 @@ void RunActorCritic(const TrainFlags& f, const CLI::App* cmd) {
 
 void RunTrain(TrainFlags f, const CLI::App* cmd) {
   if (f.agent != "neonav" && f.agent != "neonav-semantic") return RunActorCritic(f, cmd);
-  for (const char* flag : {"--encoder", "--model-updates", "--bc-updates", "--updates", "--chunk", "--envs", "--unroll", "--lr",
+  for (const char* flag : {"--model-updates", "--bc-updates", "--updates", "--chunk", "--envs", "--unroll", "--lr",
                            "--ac-lr"})
     MJNAV_CHECK(!Given(cmd, flag), flag << ": a flag of the actor-critic baselines, not of --agent " << f.agent);
   agent::TrainOptions& o = f.options;
+  o.encoder_run = f.encoder;
   if (f.schedule == "cpu") {
     // The demo's: Adam at 1e-3, a short stage 1 and ten stage-2 epochs (flags given win).
     if (!Given(cmd, "--optimizer")) o.optimizer = "adam";
@@ -102,8 +104,10 @@ void RunTrain(TrainFlags f, const CLI::App* cmd) {
   o.model.prior = f.prior;
   o.model.pixel_decoder = f.pixel_decoder;
   agent::TrainReport r = agent::Train(o);
+  const std::filesystem::path run = o.out_dir;
+  results::WriteNeoNavTrainingCurves(run / "log.csv", run / "training_curves.svg", o.model.AgentName());
   std::printf("done: %lld samples; stage 1 %d epochs (validation accuracy %.3f), stage 2 %d epochs "
-              "(loss %.4f, action accuracy %.3f); run in %s\n",
+              "(loss %.4f, action accuracy %.3f); run in %s (training_curves.svg)\n",
               static_cast<long long>(r.samples), r.stage1_epochs, r.stage1_validation_accuracy,
               r.stage2_epochs, r.final_loss, r.train_accuracy, o.out_dir.c_str());
 }
@@ -136,7 +140,8 @@ void SetupTrainCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--encoder", f->encoder,
                   "baselines: the NeoNav run whose (frozen) encoder gives every agent of the split the same view "
-                  "features; with --joint it is the starting point (none: from scratch)");
+                  "features; with --joint it is the starting point (none: from scratch). NeoNav: start from that "
+                  "run's stage 1 (encoder and action classifier) and skip its own (ablations share one encoder)");
   cmd->add_option("--model-updates", f->model_updates, "I2A: environment-model updates (default: the schedule's)")
       ->check(CLI::Range(int64_t(0), agent::kMaxUpdates));
   cmd->add_option("--bc-updates", f->bc_updates, "baselines: behaviour-cloning updates (td-semantic: value regression on the expert's episodes; default: the schedule's)")
@@ -173,8 +178,14 @@ void SetupTrainCommand(CLI::App& app) {
                                    "train the encoder with the agent");
   cmd->add_option("--stop-label", o.stop_label,
                   "where stop is the label: goal-region (every state within 1 m and 90 deg of the target view, "
-                  "where stopping succeeds) or target (the target view only, the paper's)")
-      ->check(CLI::IsMember({"goal-region", "target"}))
+                  "where stopping succeeds), facing (the goal-region states with the target view's heading; "
+                  "elsewhere in the region the rotation towards it) or target (the target view only, the paper's)")
+      ->check(CLI::IsMember({"goal-region", "facing", "target"}))
+      ->capture_default_str();
+  cmd->add_option("--stop-weight", o.stop_weight,
+                  "NeoNav: weight of the stop-labelled samples in the cross-entropy (1 = unweighted; stop is a few "
+                  "% of the samples)")
+      ->check(FiniteRange(1e-3, 1000.0))
       ->capture_default_str();
   cmd->add_option("--optimizer", o.optimizer, "sgd (the paper's, momentum 0.9) or adam")
       ->check(CLI::IsMember({"sgd", "adam"}))
@@ -184,6 +195,10 @@ void SetupTrainCommand(CLI::App& app) {
   cmd->add_option("--batch", o.batch, "batch size")->check(CLI::Range(1, 65536))->capture_default_str();
   cmd->add_option("--stage1-accuracy", o.stage1_accuracy, "validation action accuracy that ends stage 1")
       ->check(FiniteRange(0.0, 1.0))
+      ->capture_default_str();
+  cmd->add_option("--stage1-samples", o.stage1_samples,
+                  "stage 1 samples per epoch, a fresh seeded draw each epoch (0 = all)")
+      ->check(CLI::Range(0, 100000000))
       ->capture_default_str();
   cmd->add_option("--epochs1", o.stage1_epochs, "stage 1 epoch limit")->check(CLI::Range(0, 100000))->capture_default_str();
   cmd->add_option("--epochs2", o.stage2_epochs, "stage 2 epochs")->check(CLI::Range(0, 100000))->capture_default_str();

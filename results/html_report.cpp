@@ -182,7 +182,10 @@ std::string TrainingSection(const std::vector<BenchFolder>& folders) {
   std::set<std::string> seen;
   for (const BenchFolder& b : folders)
     for (const Json& a : b.results["agents"]) {
-      const std::string run = a.value("run", "");
+      std::string run = a.value("run", "");
+      // A relative run is relative to where bench ran (run_info.json's working_dir).
+      if (!run.empty() && fs::path(run).is_relative() && b.run_info.is_object() && b.run_info.contains("working_dir"))
+        run = (fs::path(b.run_info["working_dir"].get<std::string>()) / run).lexically_normal().string();
       if (run.empty() || !seen.insert(run).second) continue;
       runs.push_back({a.value("agent", ""), run});
     }

@@ -14,8 +14,11 @@ struct MeanStd {
   double mean = 0, std = 0;
 };
 
-MeanStd Stats(const std::vector<double>& v) {
+/// Mean and sample standard deviation; NaN values (an undefined ratio of one run) are left out.
+MeanStd Stats(std::vector<double> v) {
+  v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return std::isnan(x); }), v.end());
   MeanStd m;
+  if (v.empty()) return {std::nan(""), std::nan("")};
   if (v.empty()) return m;
   for (double x : v) m.mean += x;
   m.mean /= v.size();
@@ -44,6 +47,12 @@ double Spl(const benchmark::Scores& s) { return s.spl; }
 double SplActions(const benchmark::Scores& s) { return s.spl_actions; }
 double Collisions(const benchmark::Scores& s) { return s.collisions; }
 double Length(const benchmark::Scores& s) { return s.length; }
+double StopsPercent(const benchmark::Scores& s) { return s.episodes ? 100.0 * s.stops / s.episodes : std::nan(""); }
+double StopPrecision(const benchmark::Scores& s) { return s.stop_precision; }
+double StopRecall(const benchmark::Scores& s) { return s.stop_recall; }
+
+/// A JSON number, or null for NaN (JSON has no NaN).
+Json NumberOrNull(double x) { return std::isnan(x) ? Json(nullptr) : Json(x); }
 
 }  // namespace
 
@@ -69,7 +78,9 @@ std::vector<TextTable> PaperTables(const std::vector<AgentScores>& agents,
   auto cell = [&](const AgentScores& a, const std::string& group, bool sr, bool spl) {
     auto one = [&](MeanStd m) {
       char text[48];
-      if (a.runs.size() > 1)
+      if (std::isnan(m.mean))
+        std::snprintf(text, sizeof text, "-");
+      else if (a.runs.size() > 1)
         std::snprintf(text, sizeof text, "%.1f \u00b1 %.1f", m.mean, m.std);
       else
         std::snprintf(text, sizeof text, "%.1f", m.mean);
@@ -100,6 +111,56 @@ std::vector<TextTable> PaperTables(const std::vector<AgentScores>& agents,
     return {table(caption + ": success rate", true, false, "success rate (%)"),
             table(caption + ": SPL", false, true, "SPL (%, metric lengths)")};
   return {table(caption, true, true, "success rate (%) / SPL (%, metric lengths)")};
+}
+
+TextTable StopTable(const std::vector<AgentScores>& agents, const std::string& caption) {
+  TextTable t;
+  t.caption = caption;
+  t.header = {"", "stops (% of episodes)", "stop precision (%)", "stop recall (%)"};
+  bool seeds = false;
+  for (const auto& a : agents) {
+    seeds = seeds || a.runs.size() > 1;
+    std::vector<std::string> row{DisplayName(a.agent) +
+                                 (a.runs.size() > 1 ? " (" + std::to_string(a.runs.size()) + " seeds)" : "")};
+    for (auto field : {StopsPercent, StopPrecision, StopRecall}) {
+      MeanStd m = Metric(a, "Average", field);
+      if (field != StopsPercent) {
+        m.mean *= 100;
+        m.std *= 100;
+      }
+      char text[48];
+      if (std::isnan(m.mean))
+        std::snprintf(text, sizeof text, "-");
+      else if (a.runs.size() > 1)
+        std::snprintf(text, sizeof text, "%.1f \u00b1 %.1f", m.mean, m.std);
+      else
+        std::snprintf(text, sizeof text, "%.1f", m.mean);
+      row.push_back(text);
+    }
+    t.rows.push_back(row);
+  }
+  t.note = "Precision: stops inside the goal region / stops issued; recall: stops inside / episodes that "
+           "reached the goal region (the start included); - where nothing was counted" +
+           std::string(seeds ? "; mean \u00b1 standard deviation over training seeds." : ".");
+  return t;
+}
+
+Json ScoresJson(const std::vector<AgentScores>& agents, const std::vector<std::string>& groups) {
+  Json j = {{"groups", Columns(groups)}, {"agents", Json::array()}};
+  for (const auto& a : agents) {
+    Json runs = Json::array();
+    for (const auto& run : a.runs) {
+      Json cells = Json::object();
+      for (const auto& [group, s] : run)
+        cells[group] = {{"episodes", s.episodes}, {"sr", s.success_rate}, {"spl", s.spl},
+                        {"spl_actions", s.spl_actions}, {"collisions", s.collisions}, {"length", s.length},
+                        {"stops", s.stops}, {"reached", s.reached}, {"stop_precision", NumberOrNull(s.stop_precision)},
+                        {"stop_recall", NumberOrNull(s.stop_recall)}};
+      runs.push_back(cells);
+    }
+    j["agents"].push_back({{"agent", DisplayName(a.agent)}, {"runs", runs}});
+  }
+  return j;
 }
 
 std::string MarkdownTables(const std::vector<TextTable>& tables) {
@@ -173,14 +234,15 @@ std::string LatexTables(const std::vector<TextTable>& tables) {
 
 std::string CsvTable(const std::vector<AgentScores>& agents, const std::vector<std::string>& groups) {
   std::string s = "agent,group,seeds,sr_mean,sr_std,spl_mean,spl_std,spl_actions_mean,spl_actions_std,"
-                  "collisions_mean,length_mean\n";
+                  "collisions_mean,length_mean,stop_precision_mean,stop_recall_mean\n";
   for (const auto& a : agents)
     for (const auto& c : Columns(groups)) {
       MeanStd sr = Metric(a, c, SuccessPercent), spl = Metric(a, c, Spl), spl_a = Metric(a, c, SplActions);
-      char line[320];
-      std::snprintf(line, sizeof line, "\"%s\",\"%s\",%zu,%.2f,%.2f,%.4f,%.4f,%.4f,%.4f,%.3f,%.2f\n", a.agent.c_str(), c.c_str(),
+      char line[384];
+      std::snprintf(line, sizeof line, "\"%s\",\"%s\",%zu,%.2f,%.2f,%.4f,%.4f,%.4f,%.4f,%.3f,%.2f,%.4f,%.4f\n", a.agent.c_str(), c.c_str(),
                     a.runs.size(), sr.mean, sr.std, spl.mean, spl.std, spl_a.mean, spl_a.std,
-                    Metric(a, c, Collisions).mean, Metric(a, c, Length).mean);
+                    Metric(a, c, Collisions).mean, Metric(a, c, Length).mean, Metric(a, c, StopPrecision).mean,
+                    Metric(a, c, StopRecall).mean);
       s += line;
     }
   return s;

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "benchmark/metrics.h"
+#include "core/json_io.h"
 
 namespace mjnav::results {
 
@@ -34,6 +35,17 @@ struct TextTable {
 std::vector<TextTable> PaperTables(const std::vector<AgentScores>& agents,
                                    const std::vector<std::string>& groups, const std::string& caption,
                                    bool semantic);
+
+/// How each agent stops (suites with stop on): per agent, the share of episodes ended by stop,
+/// the stop precision (stops inside the goal region / stops) and recall (stops inside / episodes
+/// that reached the region), over all groups; mean \u00b1 std over seeds, "-" where undefined.
+TextTable StopTable(const std::vector<AgentScores>& agents, const std::string& caption);
+
+/// Every run's scores per group, as JSON for scripts and `mjnav study`: {"groups": [...],
+/// "agents": [{"agent", "runs": [{"GROUP": {"sr", "spl", "spl_actions", "collisions",
+/// "length", "episodes", "stops", "reached", "stop_precision", "stop_recall"}}]}]} with SR and
+/// SPL as fractions, null where a ratio is undefined.
+Json ScoresJson(const std::vector<AgentScores>& agents, const std::vector<std::string>& groups);
 
 /// The row name a table shows for an agent ("random" -> "Random Walk").
 std::string DisplayName(const std::string& agent);

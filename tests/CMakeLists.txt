@@ -79,3 +79,9 @@ mjnav_add_test_executable(results_tests
   results/training_curves_test.cpp
 )
 target_link_libraries(results_tests PRIVATE mjnav::results mjnav::benchmark mjnav::dataset mjnav::core)
+
+mjnav_add_test_executable(study_tests
+  test_main.cpp
+  study/study_test.cpp
+)
+target_link_libraries(study_tests PRIVATE mjnav::study mjnav::core)

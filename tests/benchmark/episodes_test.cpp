@@ -1,6 +1,8 @@
 // Episodes and metrics on small graphs: SPL by hand, the oracle's perfect score, the random
 // agent against an independent Monte-Carlo estimate, collision fallback, stop semantics.
 
+#include <cmath>
+
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -84,7 +86,28 @@ TEST_CASE("the oracle scores SR 100% and metric SPL 1.0 with and without stop") 
     CHECK(s.spl == Approx(1.0));
     CHECK(s.collisions == 0.0);
     if (stop) CHECK(s.spl_actions == Approx(1.0));
+    // Every episode reaches the region; with stop each ends by a stop inside it.
+    CHECK(s.reached == s.episodes);
+    CHECK(s.stops == (stop ? s.episodes : 0));
+    if (stop) CHECK(s.stop_precision == 1.0);
+    if (stop) CHECK(s.stop_recall == 1.0);
   }
+}
+
+TEST_CASE("stop precision and recall on hand-made episodes") {
+  EpisodeResult inside, outside, missed, never;
+  inside.success = inside.stopped = inside.reached = true;  // stopped in the region
+  outside.stopped = true;                                   // stopped before reaching it
+  missed.reached = true;                                    // passed through, never stopped
+  Scores s = Score({inside, outside, missed, never});
+  CHECK(s.stops == 2);
+  CHECK(s.reached == 2);
+  CHECK(s.stop_precision == Approx(0.5));
+  CHECK(s.stop_recall == Approx(0.5));
+  Scores none = Score({missed, never});
+  CHECK(std::isnan(none.stop_precision));  // no stop issued: undefined
+  CHECK(none.stop_recall == 0.0);
+  CHECK(std::isnan(Score({never}).stop_recall));  // nobody reached the region
 }
 
 TEST_CASE("the random agent's success matches an independent Monte-Carlo estimate") {

@@ -69,3 +69,8 @@ add_test(NAME cli.html_report
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/html_report.py $<TARGET_FILE:mjnav> ${OUT}/html_report)
 add_test(NAME cli.readme_flags
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/readme_flags.py $<TARGET_FILE:mjnav> ${PROJECT_SOURCE_DIR}/README.md)
+# mjnav study on studies/tiny.json: bad study files, the tables, kill -9 during training and --resume.
+add_test(NAME cli.study
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/study.py $<TARGET_FILE:mjnav> ${OUT}/study
+                 ${PROJECT_SOURCE_DIR}/studies/tiny.json)
+set_tests_properties(cli.study PROPERTIES TIMEOUT 1800)

@@ -1,5 +1,7 @@
 // Tables in the paper's layout, in every format the bench writes.
 
+#include <cmath>
+
 #include <catch2/catch.hpp>
 
 #include "results/tables.h"
@@ -51,6 +53,33 @@ TEST_CASE("the semantic suite is tabled as the paper does: success rate, then SP
   CHECK(tables[0].rows[0] == std::vector<std::string>{"Random Walk", "25.0", "25.0"});
   CHECK(tables[1].caption == "Semantic, stop on: SPL");
   CHECK(tables[1].rows[0] == std::vector<std::string>{"Random Walk", "12.5", "12.5"});
+}
+
+}  // namespace mjnav::results
+
+namespace mjnav::results {
+
+TEST_CASE("the stop table and scores.json: precision and recall over seeds, undefined ones left out", "[results]") {
+  auto run = [](int stops, int inside, int reached) {
+    benchmark::Scores s;
+    s.episodes = 10;
+    s.stops = stops;
+    s.reached = reached;
+    s.stop_precision = stops ? double(inside) / stops : std::nan("");
+    s.stop_recall = reached ? double(inside) / reached : std::nan("");
+    return std::map<std::string, benchmark::Scores>{{"Average", s}};
+  };
+  std::vector<AgentScores> agents = {{"NeoNav (cpu)", {run(4, 2, 8), run(0, 0, 5)}}, {"random", {run(10, 1, 2)}}};
+  const TextTable t = StopTable(agents, "how they stop");
+  CHECK(t.header == std::vector<std::string>{"", "stops (% of episodes)", "stop precision (%)", "stop recall (%)"});
+  // Precision of the seed that never stopped is undefined: the mean is the other seed's.
+  CHECK(t.rows[0] == std::vector<std::string>{"NeoNav (cpu) (2 seeds)", "20.0 \u00b1 28.3", "50.0 \u00b1 0.0", "12.5 \u00b1 17.7"});
+  CHECK(t.rows[1] == std::vector<std::string>{"Random Walk", "100.0", "10.0", "50.0"});
+  const Json j = ScoresJson(agents, {});
+  CHECK(j["groups"] == Json::array({"Average"}));
+  CHECK(j["agents"][0]["runs"][1]["Average"]["stop_precision"].is_null());
+  CHECK(j["agents"][0]["runs"][0]["Average"]["stop_recall"] == 0.25);
+  CHECK(j["agents"][1]["agent"] == "Random Walk");
 }
 
 }  // namespace mjnav::results
