@@ -478,6 +478,8 @@ TrainReport Trainer::Run() {
     resumed = LoadCheckpoint(nullptr, probe);
     if (resumed) p = probe;
   }
+  // Another run's stage 1 is loaded (and checked) before the run folder is touched too.
+  if (!opt_.encoder_run.empty() && p.stage == 1 && p.epoch == 0) StartFromRun(opt_.encoder_run, p);
   OutputDir out(run_, "--out");
   if (!opt_.resume) {
     std::error_code ec;
@@ -496,8 +498,6 @@ TrainReport Trainer::Run() {
               validation_.size());
   std::fflush(stdout);
 
-
-  if (!opt_.encoder_run.empty() && p.stage == 1 && p.epoch == 0) StartFromRun(opt_.encoder_run, p);
   // Stage 1: encoder + classifier.
   if (p.stage == 1) {
     std::vector<torch::Tensor> params = encoder_->parameters();

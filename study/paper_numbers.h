@@ -5,6 +5,7 @@
 // paper, without numbers.
 
 #include <map>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,12 @@ struct PaperTable {
   std::string source;                ///< "Table 2 (tab:diffscene)"
   std::vector<std::string> columns;  ///< as the paper names them, "Avg." last
   std::map<std::string, std::vector<std::string>> rows;  ///< paper row name -> cells
+  std::vector<std::string> order;                        ///< the row names as the paper lists them
+
+  void Add(const std::string& row, std::vector<std::string> cells) {
+    rows[row] = std::move(cells);
+    order.push_back(row);
+  }
 };
 
 /// The paper's table for a suite and stop ("cross-scene", "on"), or for "data-efficiency";

@@ -198,10 +198,13 @@ std::string ScalingTable(const std::vector<const BenchResult*>& benches, const S
   std::vector<std::string> header = {"agent"};
   for (const auto* x : b) header.push_back(Houses(x->job.train_scenes) + " (`" + x->job.split + "`)");
   s += Header(header);
+  // The agents benched on two or more of the splits (the others have one cell).
   std::vector<std::string> agents;
+  std::map<std::string, int> splits_of;
   for (const auto* x : b)
-    for (const auto& a : x->agents)
-      if (std::find(agents.begin(), agents.end(), a.agent) == agents.end()) agents.push_back(a.agent);
+    for (const auto& a : x->agents) {
+      if (++splits_of[a.agent] == 2) agents.push_back(a.agent);
+    }
   for (const auto& name : agents) {
     std::vector<std::string> row = {name};
     for (const auto* x : b) {
@@ -215,7 +218,8 @@ std::string ScalingTable(const std::vector<const BenchResult*>& benches, const S
     std::vector<std::string> ph = {"agent"};
     ph.insert(ph.end(), p->columns.begin(), p->columns.end());
     s += Header(ph);
-    for (const auto& [row, cells] : p->rows) {
+    for (const auto& row : p->order) {
+      const std::vector<std::string>& cells = p->rows.at(row);
       std::vector<std::string> r = {row};
       r.insert(r.end(), cells.begin(), cells.end());
       s += Row(r);
@@ -364,8 +368,11 @@ Claims TestClaims(const std::vector<BenchResult>& benches, const StudySpec& spec
       if (b.job.suite == "cross-scene" && b.job.stop == "off") scaling.push_back(&b);
     std::sort(scaling.begin(), scaling.end(), [](const BenchResult* x, const BenchResult* y) { return x->job.train_scenes > y->job.train_scenes; });
     const std::string claim = "Graceful loss with fewer training scenes (NeoNav, cross-scene, stop off)";
-    std::vector<Score> sr;
-    for (const auto* b : scaling) sr.push_back(AverageSr(b, IsNeoNav));
+    std::vector<Score> sr, random;
+    for (const auto* b : scaling) {
+      sr.push_back(AverageSr(b, IsNeoNav));
+      random.push_back(AverageSr(b, [](const std::string& a) { return a == "Random Walk"; }));
+    }
     if (scaling.size() >= 2 && std::all_of(sr.begin(), sr.end(), [](const Score& s) { return s.found; })) {
       // Graceful: never a drop beyond two standard errors from one size to the next larger one
       // reversed, and the fewest houses keep at least 2/3 of the SR of the most (paper: 35.1 / 47.9 = 0.73).
@@ -377,7 +384,13 @@ Claims TestClaims(const std::vector<BenchResult>& benches, const StudySpec& spec
       }
       char ratio[64];
       std::snprintf(ratio, sizeof ratio, "; fewest / most = %.2f (>= 0.67 asked; paper 0.73)", sr.front().mean > 0 ? sr.back().mean / sr.front().mean : 0.0);
-      c.Add(claim, holds ? "holds" : "does not hold", e + ratio);
+      e += ratio;
+      // And still ahead of the random walk with the fewest houses (a loss to chance is not graceful).
+      if (random.back().found) {
+        e += "; with " + Houses(scaling.back()->job.train_scenes) + " against " + Describe(random.back()) + ": ";
+        if (Verdict(sr.back(), random.back(), 0, &e) != Outcome::kHolds) holds = false;
+      }
+      c.Add(claim, holds ? "holds" : "does not hold", e);
     } else {
       c.Add(claim, "not tested", "needs NeoNav benched cross-scene, stop off, on two or more splits");
     }

@@ -176,7 +176,8 @@ links = re.findall(r"!\[[^\]]*\]\(([^)]+)\)", text)
 assert any(l.endswith("curve_steps.svg") for l in links) and any("maps/" in l for l in links), links
 for l in links:
     ET.parse(os.path.join(os.path.dirname(page), l))  # every picture exists and is well-formed SVG
-assert text.count("| Oracle (shortest path) |") == 2 and "## bench_a\n" in text and "## bench_avd\n" in text
+# Two bench folders (stop on), each with its SR / SPL table and its stop precision / recall table.
+assert text.count("| Oracle (shortest path) |") == 4 and "## bench_a\n" in text and "## bench_avd\n" in text
 rows = list(csv.DictReader(open(f"{bench}/curve_threshold.csv")))
 oracle = [float(r["sr_mean"]) for r in rows if r["agent"] == "oracle"]
 assert oracle == sorted(oracle) and len(oracle) == 12, oracle  # success grows with the threshold

@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """mjnav study end to end on studies/tiny.json: bad study files are refused naming the field;
 the study runs to its tables; killed with SIGKILL during a training job and resumed, it gives
-the same tables.md and summary.json byte for byte and redoes nothing that had finished.
+the same tables.md and summary.json byte for byte (two jobs at a time, --jobs 2) and redoes
+nothing that had finished.
 
 usage: study.py MJNAV OUT_DIR TINY_JSON"""
 import json
@@ -92,9 +93,10 @@ def main():
         fail(f"a second run redid jobs:\n{log}")
     print("ok: a second run reuses every job")
 
-    # Killed (SIGKILL) while a training job has written a checkpoint, then resumed.
+    # Two jobs at a time, killed (SIGKILL) while a training job has written a checkpoint, then
+    # resumed: the same bytes as one job at a time straight through.
     part = os.path.join(out, "killed")
-    p = subprocess.Popen([mjnav, "study", study, "--out", part], stdout=subprocess.DEVNULL,
+    p = subprocess.Popen([mjnav, "study", study, "--out", part, "--jobs", "2"], stdout=subprocess.DEVNULL,
                          stderr=subprocess.DEVNULL)
     deadline = time.time() + 600
     killed_in = None
@@ -118,7 +120,16 @@ def main():
     done_before = {d: os.path.getmtime(os.path.join(part, "jobs", d, "job.json"))
                    for d in os.listdir(os.path.join(part, "jobs"))
                    if os.path.exists(os.path.join(part, "jobs", d, "job.json"))}
-    log = run(mjnav, study, part, "--resume")
+    alive = []  # the study's jobs run in its folder: none may outlive it
+    for pid in os.listdir("/proc"):
+        try:
+            if pid.isdigit() and os.readlink(f"/proc/{pid}/cwd") == os.path.realpath(part):
+                alive.append(pid)
+        except OSError:
+            pass
+    if alive:
+        fail(f"jobs outlived the killed study: pids {alive}")
+    log = run(mjnav, study, part, "--resume", "--jobs", "2")
     if "(resuming)" not in log:
         fail(f"the interrupted training job {killed_in} was not resumed:\n{log}")
     for d, mtime in done_before.items():

@@ -933,6 +933,22 @@ def baseline_checkpoint_cases(inputs):
          setup=with_both)
     case("bench_ac_semantic_suite", bench + ["--suite", "semantic", "--agent", "td-a3c:{W}/ac_run"],
          ["TD-A3C (cpu) takes target views"], setup=with_both)
+    # NeoNav starting from another run's stage 1 (--encoder), the stop weight and label.
+    neo = ["train"] + base + ["--epochs2", "1", "--out", "{W}/out"]
+    case("train_neonav_encoder_missing", neo + ["--encoder", "{W}/nonexistent"], ["nonexistent", "checkpoint.pt"],
+         setup=with_run)
+    case("train_neonav_encoder_is_baseline", neo + ["--encoder", "{W}/ac_run"],
+         ["ac_run", "a checkpoint of td-a3c, not of NeoNav"], setup=with_both)
+    case("train_neonav_encoder_other_modality", neo + ["--encoder", "{W}/run", "--modality", "rgb"],
+         ["--encoder", "trained on depth, this run takes rgb"], setup=with_run)
+    case("train_neonav_encoder_other_preset", neo + ["--encoder", "{W}/run", "--preset", "paper"],
+         ["--encoder", "model config field encoder"], setup=with_run)
+    for value in ("0", "-1", "nan", "5000"):
+        case("flag_train_stop_weight_%s" % value, neo + ["--stop-weight", value], ["--stop-weight"], setup=with_run)
+    case("flag_train_stage1_samples_negative", neo + ["--stage1-samples", "-5"], ["--stage1-samples"], setup=with_run)
+    case("train_ac_stop_label_facing", ac + ["--stop-label", "facing"], ["--stop-label facing", "not of td-a3c"],
+         setup=with_run)
+    case("train_ac_stop_weight", ac + ["--stop-weight", "3"], ["--stop-weight", "not of td-a3c"], setup=with_run)
     case("train_td_semantic_encoder", ac[:2] + ["td-semantic"] + ac[3:], ["--encoder: td-semantic learns its own"],
          setup=with_run)
     case("train_td_semantic_joint", ["train", "--agent", "td-semantic"] + base + ["--joint", "--out", "{W}/out"],
