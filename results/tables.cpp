@@ -19,7 +19,6 @@ MeanStd Stats(std::vector<double> v) {
   v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return std::isnan(x); }), v.end());
   MeanStd m;
   if (v.empty()) return {std::nan(""), std::nan("")};
-  if (v.empty()) return m;
   for (double x : v) m.mean += x;
   m.mean /= v.size();
   for (double x : v) m.std += (x - m.mean) * (x - m.mean);
