@@ -12,7 +12,6 @@
 #include <cstring>
 #include <cstdio>
 #include <map>
-#include <set>
 
 #include "benchmark/split.h"
 #include "core/atomic_file.h"
