@@ -5,11 +5,9 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <memory>
 #include <sstream>
-#include <thread>
 
 #include "agent/baseline_config.h"
 #include "agent/baseline_policy.h"
@@ -26,6 +24,7 @@
 #include "core/error.h"
 #include "core/hash.h"
 #include "core/json_io.h"
+#include "core/machine.h"
 #include "core/progress.h"
 #include "results/bench_outputs.h"
 #include "results/tables.h"
@@ -186,14 +185,8 @@ Json RunInfo(const BenchFlags& f, const benchmark::SplitScenes& scenes, double w
                               {"scene_hash", d.scene_hash}, {"nodes", int(d.node_position.size())},
                               {"states", d.num_states()}, {"objects", objects}});
   }
-  std::string cpu = "unknown CPU";
-  std::ifstream cpuinfo("/proc/cpuinfo");
-  for (std::string line; std::getline(cpuinfo, line);)
-    if (line.rfind("model name", 0) == 0 && line.find(':') != std::string::npos) {
-      cpu = line.substr(line.find(':') + 2);
-      break;
-    }
-  info["machine"] = {{"cpu", cpu}, {"cpus", std::max(1u, std::thread::hardware_concurrency())}};
+  const MachineInfo machine = ThisMachine();
+  info["machine"] = {{"cpu", machine.cpu}, {"cpus", machine.cpus}};
   return info;
 }
 

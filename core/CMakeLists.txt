@@ -4,6 +4,7 @@ add_library(mjnav_core
   error.cpp
   json_io.cpp
   label_layout.cpp
+  machine.cpp
   nav_graph.cpp
   path_name.cpp
   progress.cpp

@@ -10,22 +10,6 @@ namespace mjnav::results {
 
 namespace {
 
-struct MeanStd {
-  double mean = 0, std = 0;
-};
-
-/// Mean and sample standard deviation; NaN values (an undefined ratio of one run) are left out.
-MeanStd Stats(std::vector<double> v) {
-  v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return std::isnan(x); }), v.end());
-  MeanStd m;
-  if (v.empty()) return {std::nan(""), std::nan("")};
-  for (double x : v) m.mean += x;
-  m.mean /= v.size();
-  for (double x : v) m.std += (x - m.mean) * (x - m.mean);
-  m.std = v.size() > 1 ? std::sqrt(m.std / (v.size() - 1)) : 0.0;
-  return m;
-}
-
 std::vector<std::string> Columns(const std::vector<std::string>& groups) {
   std::vector<std::string> c = groups;
   c.push_back("Average");
@@ -38,7 +22,7 @@ MeanStd Metric(const AgentScores& a, const std::string& group, double (*field)(c
     auto it = run.find(group);
     if (it != run.end()) v.push_back(field(it->second));
   }
-  return Stats(v);
+  return MeanAndStd(v);
 }
 
 double SuccessPercent(const benchmark::Scores& s) { return 100.0 * s.success_rate; }
@@ -54,6 +38,33 @@ double StopRecall(const benchmark::Scores& s) { return s.stop_recall; }
 Json NumberOrNull(double x) { return std::isnan(x) ? Json(nullptr) : Json(x); }
 
 }  // namespace
+
+MeanStd MeanAndStd(std::vector<double> v) {
+  v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return std::isnan(x); }), v.end());
+  MeanStd m;
+  m.n = int(v.size());
+  if (v.empty()) return {std::nan(""), std::nan(""), 0};
+  for (double x : v) m.mean += x;
+  m.mean /= v.size();
+  for (double x : v) m.std += (x - m.mean) * (x - m.mean);
+  m.std = v.size() > 1 ? std::sqrt(m.std / (v.size() - 1)) : 0.0;
+  return m;
+}
+
+std::string FormatMeanStd(const MeanStd& m, bool several_seeds) {
+  char text[48];
+  if (std::isnan(m.mean))
+    std::snprintf(text, sizeof text, "-");
+  else if (several_seeds)
+    std::snprintf(text, sizeof text, "%.1f \u00b1 %.1f", m.mean, m.std);
+  else
+    std::snprintf(text, sizeof text, "%.1f", m.mean);
+  return text;
+}
+
+std::string RowName(const std::string& agent, size_t runs) {
+  return DisplayName(agent) + (runs > 1 ? " (" + std::to_string(runs) + " seeds)" : "");
+}
 
 std::map<std::string, benchmark::Scores> ScoreByGroup(const std::vector<benchmark::EpisodeResult>& episodes) {
   std::map<std::string, std::vector<benchmark::EpisodeResult>> by;
@@ -75,16 +86,7 @@ std::vector<TextTable> PaperTables(const std::vector<AgentScores>& agents,
                                    bool semantic) {
   const bool seeds = std::any_of(agents.begin(), agents.end(), [](const AgentScores& a) { return a.runs.size() > 1; });
   auto cell = [&](const AgentScores& a, const std::string& group, bool sr, bool spl) {
-    auto one = [&](MeanStd m) {
-      char text[48];
-      if (std::isnan(m.mean))
-        std::snprintf(text, sizeof text, "-");
-      else if (a.runs.size() > 1)
-        std::snprintf(text, sizeof text, "%.1f \u00b1 %.1f", m.mean, m.std);
-      else
-        std::snprintf(text, sizeof text, "%.1f", m.mean);
-      return std::string(text);
-    };
+    auto one = [&](const MeanStd& m) { return FormatMeanStd(m, a.runs.size() > 1); };
     MeanStd success = Metric(a, group, SuccessPercent), s = Metric(a, group, Spl);
     s.mean *= 100;
     s.std *= 100;
@@ -98,8 +100,7 @@ std::vector<TextTable> PaperTables(const std::vector<AgentScores>& agents,
     for (const auto& g : groups) t.header.push_back(g);
     t.header.push_back("Avg.");
     for (const auto& a : agents) {
-      std::vector<std::string> row{DisplayName(a.agent) +
-                                   (a.runs.size() > 1 ? " (" + std::to_string(a.runs.size()) + " seeds)" : "")};
+      std::vector<std::string> row{RowName(a.agent, a.runs.size())};
       for (const auto& c : Columns(groups)) row.push_back(cell(a, c, sr, spl));
       t.rows.push_back(row);
     }
@@ -119,22 +120,14 @@ TextTable StopTable(const std::vector<AgentScores>& agents, const std::string& c
   bool seeds = false;
   for (const auto& a : agents) {
     seeds = seeds || a.runs.size() > 1;
-    std::vector<std::string> row{DisplayName(a.agent) +
-                                 (a.runs.size() > 1 ? " (" + std::to_string(a.runs.size()) + " seeds)" : "")};
+    std::vector<std::string> row{RowName(a.agent, a.runs.size())};
     for (auto field : {StopsPercent, StopPrecision, StopRecall}) {
       MeanStd m = Metric(a, "Average", field);
       if (field != StopsPercent) {
         m.mean *= 100;
         m.std *= 100;
       }
-      char text[48];
-      if (std::isnan(m.mean))
-        std::snprintf(text, sizeof text, "-");
-      else if (a.runs.size() > 1)
-        std::snprintf(text, sizeof text, "%.1f \u00b1 %.1f", m.mean, m.std);
-      else
-        std::snprintf(text, sizeof text, "%.1f", m.mean);
-      row.push_back(text);
+      row.push_back(FormatMeanStd(m, a.runs.size() > 1));
     }
     t.rows.push_back(row);
   }

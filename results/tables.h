@@ -20,6 +20,20 @@ struct AgentScores {
   std::vector<std::map<std::string, benchmark::Scores>> runs;
 };
 
+/// Mean and sample standard deviation of the values that are not NaN (an undefined ratio of one
+/// run is left out); NaN for both when none is left.
+struct MeanStd {
+  double mean = 0, std = 0;
+  int n = 0;  ///< values used
+};
+MeanStd MeanAndStd(std::vector<double> values);
+
+/// A table cell: "-" for a NaN mean, "12.3 ± 1.1" for several seeds, else "12.3".
+std::string FormatMeanStd(const MeanStd& m, bool several_seeds);
+
+/// A row's name: DisplayName, then " (N seeds)" for several runs.
+std::string RowName(const std::string& agent, size_t runs);
+
 /// Scores per group of a set of episodes, plus "Average" over all of them.
 std::map<std::string, benchmark::Scores> ScoreByGroup(const std::vector<benchmark::EpisodeResult>& episodes);
 

@@ -74,6 +74,18 @@ void WriteSubsetSplit(const fs::path& study_dir, const Job& job) {
   benchmark::WriteSplit(study_dir / job.dir / "split.json", split);
 }
 
+/// A done job's job.json (with its key); null when the job is not done.
+Json DoneRecord(const fs::path& study_dir, const Job& job) {
+  const fs::path file = study_dir / job.dir / kJobJson;
+  if (!fs::exists(file)) return nullptr;
+  try {
+    Json j = ReadJsonFile(file);
+    return j.is_object() && j.value("key", "") == job.key ? j : Json();
+  } catch (const Error&) {
+    return nullptr;  // unreadable: not done
+  }
+}
+
 std::string CommandLine(const std::vector<std::string>& args) {
   std::string s = "mjnav";
   for (const auto& a : args) s += " " + (a.find_first_of(" \"'") == std::string::npos ? a : "'" + a + "'");
@@ -87,12 +99,13 @@ class Runner {
   RunSummary Run() {
     const size_t n = plan_.jobs.size();
     state_.assign(n, kWaiting);
-    for (size_t i = 0; i < n; ++i)
-      if (JobDone(o_.study_dir, plan_.jobs[i])) {
-        state_[i] = kDone;
-        ++summary_.reused;
-        Record(plan_.jobs[i], ReadJsonFile(o_.study_dir / plan_.jobs[i].dir / kJobJson).value("wall_s", 0.0));
-      }
+    for (size_t i = 0; i < n; ++i) {
+      const Json done = DoneRecord(o_.study_dir, plan_.jobs[i]);
+      if (done.is_null()) continue;
+      state_[i] = kDone;
+      ++summary_.reused;
+      Record(plan_.jobs[i], done.value("wall_s", 0.0));
+    }
     if (summary_.reused)
       std::printf("study: %d of %zu jobs were done before and are reused\n", summary_.reused, n);
     std::string failure;
@@ -251,15 +264,7 @@ class Runner {
 
 }  // namespace
 
-bool JobDone(const fs::path& study_dir, const Job& job) {
-  const fs::path file = study_dir / job.dir / kJobJson;
-  if (!fs::exists(file)) return false;
-  try {
-    return ReadJsonFile(file).value("key", "") == job.key;
-  } catch (const Error&) {
-    return false;  // unreadable: not done
-  }
-}
+bool JobDone(const fs::path& study_dir, const Job& job) { return !DoneRecord(study_dir, job).is_null(); }
 
 RunSummary RunJobs(const Plan& plan, const RunOptions& options) { return Runner(plan, options).Run(); }
 

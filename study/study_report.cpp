@@ -3,16 +3,16 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <functional>
 #include <map>
 #include <tuple>
-#include <thread>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/json_io.h"
+#include "core/machine.h"
 #include "results/html_report.h"
+#include "results/tables.h"
 #include "study/paper_numbers.h"
 
 namespace mjnav::study {
@@ -40,25 +40,8 @@ struct BenchResult {
   std::vector<AgentResult> agents;
 };
 
-struct Stat {
-  double mean = std::nan(""), std = 0;
-  int n = 0;
-};
-
-Stat Stats(const std::vector<double>& values) {
-  Stat s;
-  std::vector<double> v;
-  for (double x : values)
-    if (!std::isnan(x)) v.push_back(x);
-  s.n = int(v.size());
-  if (v.empty()) return s;
-  s.mean = 0;
-  for (double x : v) s.mean += x;
-  s.mean /= v.size();
-  for (double x : v) s.std += (x - s.mean) * (x - s.mean);
-  s.std = v.size() > 1 ? std::sqrt(s.std / (v.size() - 1)) : 0.0;
-  return s;
-}
+using results::MeanAndStd;
+using results::MeanStd;
 
 std::string Houses(int n) { return std::to_string(n) + (n == 1 ? " house" : " houses"); }
 
@@ -92,21 +75,14 @@ BenchResult ReadBench(const fs::path& study_dir, const Plan& plan, const BenchJo
   return r;
 }
 
-std::string Format(const Stat& s, int seeds, int decimals = 1) {
-  if (std::isnan(s.mean)) return "-";
-  char text[64];
-  if (seeds > 1)
-    std::snprintf(text, sizeof text, "%.*f ± %.*f", decimals, s.mean, decimals, s.std);
-  else
-    std::snprintf(text, sizeof text, "%.*f", decimals, s.mean);
-  return text;
-}
+/// A cell over an agent's seeds (results' formatting, as bench's tables).
+std::string Format(const MeanStd& m, int seeds) { return results::FormatMeanStd(m, seeds > 1); }
 
 std::string SrSpl(const AgentResult& a, const std::string& group, bool semantic) {
   auto it = a.cells.find(group);
   if (it == a.cells.end()) return "";
-  const std::string sr = Format(Stats(it->second.sr), a.seeds);
-  return semantic ? sr : sr + " / " + Format(Stats(it->second.spl), a.seeds);
+  const std::string sr = Format(MeanAndStd(it->second.sr), a.seeds);
+  return semantic ? sr : sr + " / " + Format(MeanAndStd(it->second.spl), a.seeds);
 }
 
 std::string Title(const std::string& suite) {
@@ -141,9 +117,7 @@ std::string PaperCell(const PaperTable& p, const std::vector<std::string>& cells
   return "";
 }
 
-std::string AgentLabel(const AgentResult& a) {
-  return a.agent + (a.seeds > 1 ? " (" + std::to_string(a.seeds) + " seeds)" : "");
-}
+std::string AgentLabel(const AgentResult& a) { return results::RowName(a.agent, size_t(a.seeds)); }
 
 std::string SuiteTable(const BenchResult& b, const StudySpec& spec) {
   const bool semantic = b.job.suite == "semantic";
@@ -178,8 +152,8 @@ std::string SuiteTable(const BenchResult& b, const StudySpec& spec) {
     s += Header({"agent", "stop precision (%)", "stop recall (%)"});
     for (const auto& a : b.agents) {
       const Cell& c = a.cells.at("Average");
-      Stat p = Stats(c.precision), r = Stats(c.recall);
-      for (Stat* x : {&p, &r}) {
+      MeanStd p = MeanAndStd(c.precision), r = MeanAndStd(c.recall);
+      for (MeanStd* x : {&p, &r}) {
         x->mean *= 100;
         x->std *= 100;
       }
@@ -246,7 +220,7 @@ Score AverageSr(const BenchResult* b, const std::function<bool(const std::string
   for (const auto& a : b->agents) {
     if (!match(a.agent)) continue;
     const Cell& c = a.cells.at("Average");
-    Stat st = Stats(c.sr);
+    MeanStd st = MeanAndStd(c.sr);
     s.found = true;
     s.agent = a.agent;
     s.mean = st.mean;
@@ -404,7 +378,7 @@ Claims TestClaims(const std::vector<BenchResult>& benches, const StudySpec& spec
             Describe(neo) + " against " + Describe(random));
       for (const auto& a : on->agents)
         if (IsNeoNav(a.agent)) {
-          Stat p = Stats(a.cells.at("Average").precision);
+          MeanStd p = MeanAndStd(a.cells.at("Average").precision);
           c.Add("NeoNav's stop precision at least 50% (cross-scene)", !std::isnan(p.mean) && p.mean >= 0.5 ? "holds" : "does not hold",
                 "stop precision " + (std::isnan(p.mean) ? std::string("undefined (no stop issued)") : Number(100 * p.mean) + "%"));
         }
@@ -418,7 +392,7 @@ Json Summary(const std::vector<BenchResult>& benches) {
   for (const auto& b : benches)
     for (const auto& a : b.agents) {
       const Cell& c = a.cells.at("Average");
-      Stat sr = Stats(c.sr), spl = Stats(c.spl), p = Stats(c.precision), r = Stats(c.recall);
+      MeanStd sr = MeanAndStd(c.sr), spl = MeanAndStd(c.spl), p = MeanAndStd(c.precision), r = MeanAndStd(c.recall);
       auto num = [](double x) { return std::isnan(x) ? Json(nullptr) : Json(std::round(x * 1e4) / 1e4); };
       records.push_back({{"suite", b.job.suite}, {"stop", b.job.stop}, {"split", b.job.split},
                          {"train_scenes", b.job.train_scenes}, {"agent", a.agent}, {"sr_mean", num(sr.mean)},
@@ -430,14 +404,8 @@ Json Summary(const std::vector<BenchResult>& benches) {
 }
 
 std::string Machine() {
-  std::string cpu = "unknown CPU";
-  std::ifstream cpuinfo("/proc/cpuinfo");
-  for (std::string line; std::getline(cpuinfo, line);)
-    if (line.rfind("model name", 0) == 0 && line.find(':') != std::string::npos) {
-      cpu = line.substr(line.find(':') + 2);
-      break;
-    }
-  return cpu + ", " + std::to_string(std::max(1u, std::thread::hardware_concurrency())) + " CPUs";
+  const MachineInfo m = ThisMachine();
+  return m.cpu + ", " + std::to_string(m.cpus) + " CPUs";
 }
 
 std::string Duration(double s) {
