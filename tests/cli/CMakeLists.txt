@@ -74,3 +74,6 @@ add_test(NAME cli.study
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/study.py $<TARGET_FILE:mjnav> ${OUT}/study
                  ${PROJECT_SOURCE_DIR}/studies/tiny.json)
 set_tests_properties(cli.study PROPERTIES TIMEOUT 1800)
+mjnav_cli_failure(study_missing_file "/nonexistent/study.json: no such study file"
+                  study /nonexistent/study.json --out ${OUT}/study_missing)
+mjnav_cli_failure(study_no_out "--out: required (the study folder)" study ${PROJECT_SOURCE_DIR}/studies/tiny.json)
