@@ -1,5 +1,6 @@
 add_library(mjnav_benchmark
   basic_policies.cpp
+  episode_records.cpp
   episodes.cpp
   habitat_episodes.cpp
   metrics.cpp

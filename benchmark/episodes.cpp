@@ -68,7 +68,10 @@ std::vector<char> GoalRegion(const dataset::Dataset& d, const Task& t, const Epi
 
 std::vector<EpisodeResult> RunEpisodes(const std::vector<const dataset::Dataset*>& scenes,
                                        const std::vector<Task>& tasks, Policy& policy,
-                                       const EpisodeSettings& settings, ProgressBar* progress) {
+                                       const EpisodeSettings& settings, ProgressBar* progress,
+                                       const std::vector<size_t>& numbers) {
+  MJNAV_CHECK(numbers.empty() || numbers.size() == tasks.size(),
+              "RunEpisodes: " << numbers.size() << " task numbers for " << tasks.size() << " tasks");
   std::vector<EpisodeResult> results(tasks.size());
   std::vector<int> state(tasks.size()), prev(tasks.size(), -1);
   std::vector<Rng> rngs;
@@ -98,7 +101,7 @@ std::vector<EpisodeResult> RunEpisodes(const std::vector<const dataset::Dataset*
     results[i].shortest_actions = dist->second.actions[t.start];
     state[i] = t.start;
     results[i].reached = (*region_of[i])[size_t(t.start)];
-    rngs.push_back(ChildRng(settings.seed, i));
+    rngs.push_back(ChildRng(settings.seed, numbers.empty() ? i : numbers[i]));
     if (!settings.stop && (*region_of[i])[size_t(t.start)]) {
       results[i].success = true;
       if (!settings.full_budget) continue;

@@ -23,7 +23,7 @@ struct EpisodeSettings {
   bool stop = true;
   int semantic_steps = 5;    ///< semantic goals: the goal region is this many actions from a view
   bool full_budget = false;  ///< never end early: every episode runs max_steps moves (for curves)
-  uint64_t seed = 0;  ///< drives stochastic policies (episode i uses ChildRng(seed, i))
+  uint64_t seed = 0;  ///< drives stochastic policies (the suite's task i uses ChildRng(seed, i))
 };
 
 struct Task {
@@ -54,8 +54,11 @@ std::vector<int> PreferenceOrder(const ActionProbabilities& p, bool stochastic, 
 
 /// Runs every task to its end, all active episodes batched into one policy call per step;
 /// `progress`, when given, counts steps (of max_steps) and notes the episodes done.
+/// `numbers` (a shard's tasks): each task's position in the whole suite, which picks its
+/// episode's random stream, so a shard's episodes are those of the unsharded run; empty: 0, 1, ...
 std::vector<EpisodeResult> RunEpisodes(const std::vector<const dataset::Dataset*>& scenes,
                                        const std::vector<Task>& tasks, Policy& policy,
-                                       const EpisodeSettings& settings, ProgressBar* progress = nullptr);
+                                       const EpisodeSettings& settings, ProgressBar* progress = nullptr,
+                                       const std::vector<size_t>& numbers = {});
 
 }  // namespace mjnav::benchmark

@@ -2,6 +2,9 @@ add_executable(mjnav
   main.cpp
   neo_command.cpp
   bench_command.cpp
+  bench_merge_command.cpp
+  bench_results.cpp
+  bench_shard.cpp
   report_command.cpp
   bench_env_command.cpp
   bench_render_command.cpp

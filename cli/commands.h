@@ -21,6 +21,7 @@ void SetupBenchTrainCommand(CLI::App& app);
 void SetupReportCommand(CLI::App& app);
 void SetupNeoCommand(CLI::App& app);
 void SetupBenchCommand(CLI::App& app);
+void SetupBenchMergeCommand(CLI::App& bench);
 void SetupBenchEnvCommand(CLI::App& app);
 void SetupExportTasksCommand(CLI::App& app);
 void SetupScenesImportAvdCommand(CLI::App& scenes);

@@ -11,6 +11,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/progress.h"
+#include "core/shard.h"
 #include "dataset/native_format.h"
 #include "renderer/scene_dataset.h"
 #include "scenes/scene_folder.h"
@@ -26,22 +27,11 @@ struct RenderFlags {
   int size = 64;
   std::string modalities = "rgb,depth,semantic";
   int jobs = std::max(1u, std::thread::hardware_concurrency());
-  std::string shard = "0/1";
+  std::string shard;  // "" : from a Slurm array, else everything
   bool resume = false;
   int compression = 1;
   double lod = 0.5;
 };
-
-std::pair<int, int> ParseShard(const std::string& text) {
-  int i = -1, n = -1;
-  char slash = 0;
-  std::string rest;
-  std::istringstream in(text);
-  in >> i >> slash >> n;
-  MJNAV_CHECK(!in.fail() && slash == '/' && (in >> rest, rest.empty()) && n >= 1 && i >= 0 && i < n,
-              "--shard " << text << ": expected I/N with 0 <= I < N, e.g. 0/4");
-  return {i, n};
-}
 
 /// A finished file from an earlier run must have been rendered with the same settings.
 void CheckResumable(const fs::path& file, const fs::path& scene_dir, const RenderFlags& f,
@@ -59,7 +49,7 @@ void CheckResumable(const fs::path& file, const fs::path& scene_dir, const Rende
 }
 
 void RunRender(const RenderFlags& f) {
-  auto [shard, shards] = ParseShard(f.shard);
+  const Shard shard = ResolveShard(f.shard, SlurmArrayEnvironment());
   dataset::Modalities modalities = dataset::Modalities::Parse(f.modalities, "--modalities");
   renderer::SceneRenderSettings settings;
   settings.render.width = settings.render.height = f.size;
@@ -84,7 +74,7 @@ void RunRender(const RenderFlags& f) {
     MJNAV_CHECK(!IsSameOrInside(f.out, dir),
                 "--out " << f.out << ": is inside the scene folder " << dir.string()
                          << "; write the datasets elsewhere");
-    if (int(k % shards) == shard) mine.push_back(dir);
+    if (shard.Mine((long long)(k))) mine.push_back(dir);
   }
   std::vector<int> states;
   int64_t total = 0;
@@ -95,8 +85,9 @@ void RunRender(const RenderFlags& f) {
   OutputDir out(f.out, "--out");
   // Only files of runs that died: a render running beside this one keeps its own.
   if (f.resume) RemoveStaleStaging(f.out);
-  std::printf("rendering %zu of %zu scenes (shard %d/%d) at %dx%d, %s, %d jobs into %s\n",
-              mine.size(), f.scenes.size(), shard, shards, f.size, f.size,
+  const std::string shard_note = shard.ToString() + (shard.Whole() ? "" : ", from " + shard.source);
+  std::printf("rendering %zu of %zu scenes (shard %s) at %dx%d, %s, %d jobs into %s\n",
+              mine.size(), f.scenes.size(), shard_note.c_str(), f.size, f.size,
               modalities.ToString().c_str(), f.jobs, f.out.c_str());
   std::fflush(stdout);
   renderer::RenderPool pool(f.jobs);
@@ -150,8 +141,8 @@ void SetupRenderCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--shard", f->shard,
                   "I/N: render only the scenes whose position in the list is I modulo N, so N "
-                  "machines can split a set; I is 0-based (0 <= I < N: 0/4 ... 3/4)")
-      ->capture_default_str();
+                  "machines can split a set; I is 0-based (0 <= I < N: 0/4 ... 3/4); in a Slurm array job "
+                  "it defaults to the task's place in the array (SLURM_ARRAY_TASK_ID), else 0/1");
   cmd->add_flag("--resume", f->resume,
                 "skip scenes whose dataset is already complete (checked against --size, "
                 "--modalities and the scene hash) and remove what an interrupted run left");

@@ -11,6 +11,7 @@
 #include "core/error.h"
 #include "core/progress.h"
 #include "core/rng.h"
+#include "core/shard.h"
 #include "scenes/catalog.h"
 #include "scenes/model_library.h"
 #include "scenes/scene_folder.h"
@@ -30,6 +31,7 @@ struct GenerateOptions {
   int triangle_budget = 1500;
   bool no_cache = false;
   bool resume = false;
+  std::string shard;  // "": from a Slurm array, else every scene
 };
 
 void ParseRooms(const std::string& text, int& lo, int& hi) {
@@ -50,6 +52,9 @@ void RunGenerate(const GenerateOptions& opt) {
   params.triangle_budget = opt.triangle_budget;
   params.style = opt.style;
   params.Validate();
+  const Shard shard = ResolveShard(opt.shard, SlurmArrayEnvironment());
+  int mine = 0;
+  for (int k = 0; k < opt.count; ++k) mine += shard.Mine(k);
   EnsureWritableDir(opt.out, "--out");
   auto catalog = scenes::OpenCatalog(opt.catalog);
   scenes::ModelOptions models;
@@ -58,8 +63,13 @@ void RunGenerate(const GenerateOptions& opt) {
 
   // Folders an interrupted run was still building: never complete, so start them again.
   if (opt.resume) RemoveStaleStaging(opt.out);
-  ProgressBar bar("generating " + opt.kind, opt.count, "scenes");
+  if (!shard.Whole())
+    std::printf("generating %d of %d scenes (shard %s, from %s)\n", mine, opt.count, shard.ToString().c_str(),
+                shard.source.c_str());
+  ProgressBar bar("generating " + opt.kind, mine, "scenes");
   for (int k = 0; k < opt.count; ++k) {
+    // Scene k's seed and name depend on k alone, so the shards of a set give the set's bytes.
+    if (!shard.Mine(k)) continue;
     char name[64];
     std::snprintf(name, sizeof name, "%s_%04d", opt.kind.c_str(), k);
     uint64_t scene_seed = ChildRng(opt.seed, static_cast<uint64_t>(k))();
@@ -116,6 +126,10 @@ void SetupScenesGenerateCommand(CLI::App& scenes) {
   cmd->add_flag("--resume", opt->resume,
                 "keep scene folders that are already complete (an interrupted run leaves none "
                 "half-written) and generate only the missing ones; the result is the same bytes");
+  cmd->add_option("--shard", opt->shard,
+                  "I/N: generate only the scenes whose number is I modulo N (0-based), so N machines can "
+                  "split a set into one --out; in a Slurm array job it defaults to the task's place in the "
+                  "array (SLURM_ARRAY_TASK_ID), else 0/1");
   cmd->callback([opt] { RunGenerate(*opt); });
 }
 

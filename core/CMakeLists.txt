@@ -8,6 +8,7 @@ add_library(mjnav_core
   nav_graph.cpp
   path_name.cpp
   progress.cpp
+  shard.cpp
 )
 add_library(mjnav::core ALIAS mjnav_core)
 target_include_directories(mjnav_core PUBLIC ${PROJECT_SOURCE_DIR})

@@ -17,6 +17,7 @@ mjnav_add_test_executable(core_tests
   core/reliability_test.cpp
   core/nav_graph_test.cpp
   core/rng_test.cpp
+  core/shard_test.cpp
 )
 target_link_libraries(core_tests PRIVATE mjnav::core)
 

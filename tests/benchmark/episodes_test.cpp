@@ -2,12 +2,14 @@
 // agent against an independent Monte-Carlo estimate, collision fallback, stop semantics.
 
 #include <cmath>
+#include <cstring>
 
 #include <catch2/catch.hpp>
 
 #include <algorithm>
 
 #include "benchmark/basic_policies.h"
+#include "benchmark/episode_records.h"
 #include "benchmark/episodes.h"
 #include "benchmark/metrics.h"
 #include "benchmark/scene_graph.h"
@@ -218,6 +220,55 @@ TEST_CASE("the same seed gives the same episodes") {
   int differ = 0;
   for (size_t i = 0; i < a.size(); ++i) differ += a[i].actions != c[i].actions;
   CHECK(differ > 0);
+}
+
+TEST_CASE("a shard's episodes are the unsharded run's, and their records read back exactly") {
+  dataset::Dataset d = Lattice();
+  auto random = MakeRandomPolicy();
+  EpisodeSettings settings;
+  settings.seed = 3;
+  settings.stop = false;
+  std::vector<Task> tasks = AllPairs(d, 5);
+  const auto whole = RunEpisodes({&d}, tasks, *random, settings);
+  // Shard 1 of 3: tasks 1, 4, 7, ... with their numbers in the suite.
+  std::vector<Task> mine;
+  std::vector<size_t> numbers;
+  for (size_t k = 1; k < tasks.size(); k += 3) {
+    mine.push_back(tasks[k]);
+    numbers.push_back(k);
+  }
+  const auto part = RunEpisodes({&d}, mine, *random, settings, nullptr, numbers);
+  REQUIRE(part.size() == numbers.size());
+  for (size_t i = 0; i < part.size(); ++i) {
+    const EpisodeResult& w = whole[numbers[i]];
+    CHECK(part[i].actions == w.actions);
+    CHECK(part[i].path_m == w.path_m);
+    // Every field survives the record, doubles bit for bit.
+    const Json text = ParseJson(EpisodeRecord(part[i], numbers[i]).dump(), "record");
+    size_t index = 0;
+    const EpisodeResult back = ReadEpisodeRecord(JsonField(text, "record"), tasks, {&d}, &index);
+    CHECK(index == numbers[i]);
+    CHECK(back.task.start == w.task.start);
+    CHECK(back.task.target == w.task.target);
+    CHECK(back.task.group == w.task.group);
+    CHECK(back.actions == w.actions);
+    CHECK(back.states == w.states);
+    CHECK(back.success == w.success);
+    CHECK(back.stopped == w.stopped);
+    CHECK(back.reached == w.reached);
+    CHECK(back.collisions == w.collisions);
+    CHECK(std::memcmp(&back.path_m, &w.path_m, sizeof(double)) == 0);
+    CHECK(std::memcmp(&back.geodesic_m, &w.geodesic_m, sizeof(double)) == 0);
+    CHECK(back.shortest_actions == w.shortest_actions);
+  }
+  // A record naming a state the scene does not have, or a task past the suite, is refused.
+  Json bad = EpisodeRecord(part[0], numbers[0]);
+  bad["states"][0] = 99999;
+  size_t index = 0;
+  CHECK_THROWS_WITH(ReadEpisodeRecord(JsonField(bad, "shard.json", "agents[0]"), tasks, {&d}, &index),
+                    Catch::Contains("shard.json: agents[0].states[0]"));
+  bad = EpisodeRecord(part[0], tasks.size());
+  CHECK_THROWS_WITH(ReadEpisodeRecord(JsonField(bad, "shard.json"), tasks, {&d}, &index), Catch::Contains("task"));
 }
 
 TEST_CASE("bad tasks fail naming the state") {

@@ -77,3 +77,8 @@ set_tests_properties(cli.study PROPERTIES TIMEOUT 1800)
 mjnav_cli_failure(study_missing_file "/nonexistent/study.json: no such study file"
                   study /nonexistent/study.json --out ${OUT}/study_missing)
 mjnav_cli_failure(study_no_out "--out: required (the study folder)" study ${PROJECT_SOURCE_DIR}/studies/tiny.json)
+# Scale-out without a cluster: bench --shard I/N (and from Slurm's array variables) merged equals
+# the unsharded bench byte for byte; sharded generate and render; bad shards and merges refused.
+add_test(NAME cli.bench_shards
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/bench_shards.py $<TARGET_FILE:mjnav> ${OUT}/bench_shards)
+set_tests_properties(cli.bench_shards PROPERTIES TIMEOUT 900)

@@ -1,0 +1,174 @@
+// mjnav bench merge: joins the shards of one `mjnav bench --shard I/N` into the files an unsharded
+// run writes, byte for byte (results.json, scores.json, tasks.json, tables, curves, maps); refuses
+// shards of different runs, missing shards and a shard given twice, naming which.
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <memory>
+
+#include "benchmark/split.h"
+#include "benchmark/tasks_file.h"
+#include "cli/bench_results.h"
+#include "cli/bench_shard.h"
+#include "cli/commands.h"
+#include "cli/validators.h"
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "core/hash.h"
+#include "core/progress.h"
+
+namespace mjnav::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct MergeFlags {
+  std::vector<std::string> shards;
+  std::string out;
+  std::string command;
+};
+
+std::string TasksHash(const fs::path& dir) {
+  const fs::path file = dir / "tasks.json";
+  MJNAV_CHECK(fs::is_regular_file(file), file.string() << ": no such file (every shard writes the suite's tasks.json)");
+  ContentHash hash;
+  hash.Add(ReadFile(file));
+  return hash.Hex();
+}
+
+/// `shard` must come from the same bench as `first`: the same software, shard count, settings,
+/// tasks, scenes and agents (with the same weights); the error names the member that differs.
+void CheckSameBench(const BenchShardRecord& first, const BenchShardRecord& shard) {
+  const std::string here = (shard.dir / kBenchShardFile).string(), there = first.dir.string();
+  const Json& a = shard.root;
+  const Json& b = first.root;
+  const auto differs = [&](const std::string& what, const std::string& detail) {
+    MJNAV_FAIL(here << ": " << what << " differs from " << there << "'s (" << detail
+                    << "): shards of another bench cannot be merged");
+  };
+  if (a["software_version"] != b["software_version"])
+    differs("software_version", a["software_version"].dump() + " here, " + b["software_version"].dump() + " there");
+  if (a["shard"]["count"] != b["shard"]["count"])
+    differs("shard.count", "shard " + a["shard"]["index"].dump() + "/" + a["shard"]["count"].dump() + ", shard " +
+                               b["shard"]["index"].dump() + "/" + b["shard"]["count"].dump() + " there");
+  std::string diff = FirstMemberDifference(a["settings"], b["settings"]);
+  if (diff.empty()) diff = FirstMemberDifference(b["settings"], a["settings"]);
+  if (!diff.empty()) differs("settings", diff);
+  if (a["tasks_hash"] != b["tasks_hash"]) differs("tasks_hash", "the tasks differ");
+  if (a["scenes"] != b["scenes"]) differs("scenes", "other scenes or datasets");
+  if (a["agents"].size() != b["agents"].size())
+    differs("agents", std::to_string(a["agents"].size()) + " agents here, " + std::to_string(b["agents"].size()) +
+                          " there");
+  for (size_t k = 0; k < a["agents"].size(); ++k)
+    for (const char* key : {"label", "agent", "runs", "fingerprints"})
+      if (a["agents"][k][key] != b["agents"][k][key])
+        differs("agents[" + std::to_string(k) + "]." + key, a["agents"][k][key].dump() + " here, " +
+                                                                 b["agents"][k][key].dump() + " there");
+}
+
+void RunMerge(const MergeFlags& f) {
+  const auto started = std::chrono::steady_clock::now();
+  std::vector<BenchShardRecord> shards;
+  std::map<int, fs::path> by_index;
+  for (const std::string& dir : f.shards) {
+    MJNAV_CHECK(fs::is_directory(dir), dir << ": not a folder (a shard's --out)");
+    MJNAV_CHECK(!IsSameOrInside(f.out, dir) && !IsSameOrInside(dir, f.out),
+                "--out " << f.out << ": overlaps the shard folder " << dir << "; merge into another folder");
+    shards.push_back(ReadBenchShard(dir));
+    const BenchShardRecord& shard = shards.back();
+    const JsonField root(shard.root, (shard.dir / kBenchShardFile).string());
+    if (shard.root["tasks_hash"] != TasksHash(dir))
+      root["tasks_hash"].Fail("does not match " + (fs::path(dir) / "tasks.json").string() +
+                              " (changed after the shard ran)");
+    CheckSameBench(shards.front(), shard);
+    const auto [it, fresh] = by_index.emplace(shard.shard.index, shard.dir);
+    MJNAV_CHECK(fresh, dir << ": is shard " << shard.shard.ToString() << ", and so is " << it->second.string()
+                           << " (a shard given twice)");
+  }
+  const int count = shards.front().shard.count;
+  std::string missing;
+  for (int k = 0; k < count; ++k)
+    if (!by_index.count(k)) missing += (missing.empty() ? "" : ", ") + std::to_string(k) + "/" + std::to_string(count);
+  MJNAV_CHECK(missing.empty(), "bench merge: shard" << (by_index.size() + 1 < size_t(count) ? "s " : " ") << missing
+                                                     << " missing (given " << shards.size() << " of " << count << ")");
+
+  const BenchShardRecord& first = shards.front();
+  const fs::path first_file = first.dir / kBenchShardFile;
+  const BenchSettings s = ReadBenchSettings(JsonField(first.root, first_file.string())["settings"]);
+  const benchmark::Split split = benchmark::ReadSplit(s.split);
+  const benchmark::SplitScenes scenes =
+      benchmark::LoadSplitScenes(split, s.split, s.data, benchmark::ScenesOfSuite(s.suite));
+  for (size_t k = 0; k < scenes.names.size(); ++k) {
+    const Json& recorded = first.root["scenes"];
+    MJNAV_CHECK(k < recorded.size() && recorded[k].value("name", "") == scenes.names[k] &&
+                    recorded[k].value("scene_hash", "") == scenes.data[k].scene_hash,
+                scenes.files[k].string() << ": not the dataset the shards ran on (" << first_file.string()
+                                         << " records other scenes or scene hashes)");
+  }
+  const std::string tasks_file = (first.dir / "tasks.json").string();
+  const std::vector<benchmark::Task> tasks = benchmark::ReadTasksFile(tasks_file, scenes.names, scenes.pointers());
+  const bool semantic = s.suite == "semantic";
+
+  std::vector<BenchAgent> agents;
+  const Json& agent_list = first.root["agents"];
+  for (size_t a = 0; a < agent_list.size(); ++a) {
+    const JsonField agent = JsonField(first.root, first_file.string())["agents"][a];
+    BenchAgent merged{agent["label"].String(), {agent["agent"].String(), {}, {}, {}}};
+    for (size_t r = 0; r < agent["runs"].Size(); ++r) merged.outcome.runs.push_back(agent["runs"][r].String());
+    for (size_t r = 0; r < merged.outcome.runs.size(); ++r) {
+      for (bool full_budget : {false, true}) {
+        if (full_budget && semantic) continue;
+        std::vector<benchmark::EpisodeResult> episodes(tasks.size());
+        std::vector<char> filled(tasks.size(), 0);
+        for (const BenchShardRecord& shard : shards)
+          ReadShardEpisodes(shard, a, r, full_budget, tasks, scenes, episodes, filled);
+        for (size_t t = 0; t < tasks.size(); ++t)
+          MJNAV_CHECK(filled[t], (by_index.at(int(t % size_t(count))) / kBenchShardFile).string()
+                                     << ": agents[" << a << "]." << (full_budget ? "full_budget" : "episodes") << "["
+                                     << r << "]: no episode of task " << t);
+        (full_budget ? merged.outcome.full_budget : merged.outcome.episodes).push_back(std::move(episodes));
+      }
+    }
+    agents.push_back(std::move(merged));
+  }
+
+  OutputDir out(f.out, "--out");
+  WriteFileAtomic(fs::path(f.out) / "tasks.json", ReadFile(tasks_file));
+  const std::string md = WriteBenchResults(f.out, s, scenes, tasks, std::move(agents));
+  double longest = 0;
+  Json parts = Json::array();
+  for (int k = 0; k < count; ++k) {
+    const BenchShardRecord& shard = *std::find_if(shards.begin(), shards.end(),
+                                                 [&](const BenchShardRecord& r) { return r.shard.index == k; });
+    longest = std::max(longest, shard.root.value("wall_time_s", 0.0));
+    parts.push_back({{"shard", shard.shard.ToString()}, {"dir", fs::absolute(shard.dir).string()},
+                     {"command", shard.root.value("command", "")}, {"wall_time_s", shard.root.value("wall_time_s", 0.0)},
+                     {"machine", shard.root.value("machine", Json::object())}});
+  }
+  // The wall time of the sharded bench: its longest shard, then the merge.
+  Json info = BenchRunInfo(s, f.command, scenes, longest + SecondsSince(started));
+  info["shards"] = parts;
+  WriteJsonFile(fs::path(f.out) / "run_info.json", info);
+  out.Keep();
+  std::printf("%s", md.c_str());
+  std::printf("merged %d shards into %s/: the files of one unsharded bench\n", count, f.out.c_str());
+}
+
+}  // namespace
+
+void SetupBenchMergeCommand(CLI::App& bench) {
+  auto f = std::make_shared<MergeFlags>();
+  CLI::App* cmd = bench.add_subcommand(
+      "merge", "Join the shard folders of one `mjnav bench --shard I/N` run (all N of them) into the results\n"
+               "folder an unsharded run writes, byte for byte");
+  cmd->add_option("SHARD_DIR", f->shards, "the shards' --out folders, in any order")->required();
+  cmd->add_option("--out", f->out, "results folder")->required();
+  cmd->callback([f, cmd] {
+    f->command = CommandLineOf(*cmd);
+    RunMerge(*f);
+  });
+}
+
+}  // namespace mjnav::cli
