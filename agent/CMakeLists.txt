@@ -11,6 +11,7 @@ add_library(mjnav_agent
   bench_train.cpp
   checkpoint.cpp
   compute_threads.cpp
+  data_parallel.cpp
   gated_lstm_a3c.cpp
   i2a.cpp
   imagine.cpp
@@ -33,3 +34,14 @@ target_link_libraries(mjnav_agent PUBLIC mjnav::benchmark mjnav::dataset mjnav::
 target_include_directories(mjnav_agent SYSTEM PRIVATE ${TORCH_INCLUDE_DIRS})
 target_compile_options(mjnav_agent PRIVATE ${TORCH_CXX_FLAGS_LIST})
 target_precompile_headers(mjnav_agent PRIVATE <torch/torch.h>)
+
+# Data-parallel training needs c10d's Gloo backend: Debian's LibTorch exports it from
+# libtorch_cpu, its headers need gloo's (libgloo-dev). Without them one rank still trains.
+find_path(MJNAV_C10D_GLOO_HEADER torch/csrc/distributed/c10d/ProcessGroupGloo.hpp HINTS ${TORCH_INCLUDE_DIRS})
+find_path(MJNAV_GLOO_HEADER gloo/algorithm.h HINTS ${TORCH_INCLUDE_DIRS})
+if(MJNAV_C10D_GLOO_HEADER AND MJNAV_GLOO_HEADER)
+  set_source_files_properties(data_parallel.cpp PROPERTIES COMPILE_DEFINITIONS "MJNAV_HAVE_GLOO;USE_C10D_GLOO")
+  message(STATUS "mjnav: data-parallel training with c10d Gloo")
+else()
+  message(STATUS "mjnav: no c10d Gloo headers (libgloo-dev): training runs on one rank only")
+endif()

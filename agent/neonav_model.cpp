@@ -130,7 +130,7 @@ torch::Tensor NeoNavHeadsImpl::Classify(torch::Tensor front, torch::Tensor neo, 
 
 NeoNavHeadsImpl::Output NeoNavHeadsImpl::forward(torch::Tensor views, torch::Tensor target,
                                                  torch::Tensor prev_action, torch::Tensor action,
-                                                 bool sample) {
+                                                 bool sample, torch::Tensor noise) {
   const int64_t b = views.size(0);
   Output out;
   // A label goal takes the target view's place as a learned feature.
@@ -142,7 +142,7 @@ NeoNavHeadsImpl::Output NeoNavHeadsImpl::forward(torch::Tensor views, torch::Ten
   out.logvar_q = q_logvar_->forward(h);
   torch::Tensor z = out.mu_q;
   if (config_.generate && sample)
-    z = out.mu_q + torch::randn_like(out.mu_q) * torch::exp(0.5 * out.logvar_q);
+    z = out.mu_q + (noise.defined() ? noise : torch::randn_like(out.mu_q)) * torch::exp(0.5 * out.logvar_q);
   torch::Tensor front = views.select(1, 0);
   if (config_.prior == "mop") {
     torch::Tensor f = torch::relu(p_front_->forward(front));
@@ -188,17 +188,19 @@ torch::Tensor StopWeightedMean(torch::Tensor rows, torch::Tensor optimal_mask, d
   return (w * rows).sum() / w.sum();
 }
 
+torch::Tensor Scaled(torch::Tensor term, double share) { return share == 1.0 ? term : term * share; }
+
 LossTerms NeoNavLoss(const ModelConfig& c, const NeoNavHeadsImpl::Output& out,
                      torch::Tensor next_feature, torch::Tensor optimal_mask, torch::Tensor next_image,
-                     double stop_weight) {
+                     double stop_weight, const BatchShare& share) {
   LossTerms t;
-  t.recon = (out.neo_feature - next_feature).pow(2).sum(1).mean();
-  t.kl = c.generate ? GaussianKl(out.mu_q, out.logvar_q, out.mu_p, out.logvar_p).mean()
+  t.recon = Scaled((out.neo_feature - next_feature).pow(2).sum(1).mean(), share.rows);
+  t.kl = c.generate ? Scaled(GaussianKl(out.mu_q, out.logvar_q, out.mu_p, out.logvar_p).mean(), share.rows)
                     : torch::zeros({}, out.logits.options());
-  t.ce = StopWeightedMean(MultiHotCrossEntropy(out.logits, optimal_mask), optimal_mask, stop_weight);
+  t.ce = Scaled(StopWeightedMean(MultiHotCrossEntropy(out.logits, optimal_mask), optimal_mask, stop_weight), share.stop);
   t.pixel = torch::zeros({}, out.logits.options());
   if (out.image.defined() && next_image.defined())
-    t.pixel = (out.image - next_image).pow(2).sum({1, 2, 3}).mean();
+    t.pixel = Scaled((out.image - next_image).pow(2).sum({1, 2, 3}).mean(), share.rows);
   t.total = c.alpha * (t.recon + t.pixel) + c.beta * t.kl + c.gamma * t.ce;
   return t;
 }

@@ -38,8 +38,10 @@ class NeoNavHeadsImpl : public torch::nn::Module {
   /// one-hot), `prev_action` [B, 7] one-hot
   /// (zeros at the start), `action` [B, 7] one-hot of the optimal action the prior is
   /// conditioned on (training). `sample` draws z with the reparameterisation; else z = mean.
+  /// `noise` [B, latent]: the reparameterisation's standard normal draws (a data-parallel rank
+  /// passes its rows of the whole batch's); undefined: drawn here.
   Output forward(torch::Tensor views, torch::Tensor target, torch::Tensor prev_action,
-                 torch::Tensor action, bool sample);
+                 torch::Tensor action, bool sample, torch::Tensor noise = {});
   /// Stage 1: the classifier on the true next front feature instead of the imagined one.
   torch::Tensor ClassifyWithNext(torch::Tensor front, torch::Tensor next, torch::Tensor prev_action);
   /// Action probabilities for acting: z = mean of q, no image.
@@ -78,11 +80,23 @@ torch::Tensor StopWeightedMean(torch::Tensor rows, torch::Tensor optimal_mask, d
 struct LossTerms {
   torch::Tensor total, recon, kl, ce, pixel;
 };
+
+/// One rank's part of a data-parallel batch (agent/data_parallel.h): its rows' share of the
+/// batch, and its share of the stop-weighted rows' weight. Each term, scaled by its share,
+/// sums over the ranks to the whole batch's mean. 1 and 1: the whole batch.
+struct BatchShare {
+  double rows = 1.0;
+  double stop = 1.0;
+};
+
 /// J = alpha * recon + beta * KL + gamma * CE (+ alpha * pixel loss with the decoder), batch
-/// means (CE: StopWeightedMean). `next_feature` [B, F] is f of the true next front view;
-/// `next_image` may be undefined.
+/// means (CE: StopWeightedMean), each scaled by `share`. `next_feature` [B, F] is f of the true
+/// next front view; `next_image` may be undefined.
 LossTerms NeoNavLoss(const ModelConfig& config, const NeoNavHeadsImpl::Output& out,
                      torch::Tensor next_feature, torch::Tensor optimal_mask,
-                     torch::Tensor next_image = {}, double stop_weight = 1.0);
+                     torch::Tensor next_image = {}, double stop_weight = 1.0, const BatchShare& share = {});
+
+/// `term` times `share`, untouched when the share is 1 (so one rank computes what it always did).
+torch::Tensor Scaled(torch::Tensor term, double share);
 
 }  // namespace mjnav::agent

@@ -16,6 +16,7 @@
 #include <string>
 
 #include "agent/model_config.h"
+#include "core/ranks.h"
 
 namespace mjnav::agent {
 
@@ -54,6 +55,11 @@ struct TrainOptions {
   /// kernels depends on it, so the same seed gives the same weights only with the same count.
   int threads = 2;
   bool resume = false;
+  /// This process's place in a data-parallel group (docs/SCALING.md): every rank takes its rows
+  /// of each --batch, gradients are summed, rank 0 writes the run folder. One of one by default.
+  RankInfo ranks;
+  /// Seconds the ranks wait for each other (joining, every collective) before giving up.
+  int dist_timeout_s = 300;
 
   /// Everything that must match for --resume, as JSON (the data and options, not the paths).
   Json ToJson() const;

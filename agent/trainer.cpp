@@ -4,9 +4,11 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 
 #include "agent/checkpoint.h"
 #include "agent/compute_threads.h"
+#include "agent/data_parallel.h"
 #include "agent/model_inputs.h"
 #include "agent/neonav_model.h"
 #include "agent/optimizer_state.h"
@@ -38,6 +40,8 @@ Json TrainOptions::ToJson() const {
   if (stop_weight != 1.0) j["stop_weight"] = stop_weight;
   if (!encoder_run.empty()) j["encoder_run"] = encoder_run;
   if (stage1_samples > 0) j["stage1_samples"] = stage1_samples;
+  // The summation order depends on the ranks, as on --threads: resume with the same world size.
+  if (ranks.world > 1) j["world_size"] = ranks.world;
   return j;
 }
 
@@ -60,6 +64,8 @@ void TrainOptions::Validate() const {
               "--stop-label: '" << stop_label << "' (expected goal-region, facing or target)");
   MJNAV_CHECK(std::isfinite(stop_weight) && stop_weight > 0 && stop_weight <= 1000,
               "--stop-weight: " << stop_weight << " is not in (0, 1000]");
+  MJNAV_CHECK(dist_timeout_s >= 1 && dist_timeout_s <= 86400,
+              "--dist-timeout: " << dist_timeout_s << " is not in [1, 86400] seconds");
   MJNAV_CHECK(stage1_samples >= 0, "--stage1-samples: " << stage1_samples << " is negative");
   MJNAV_CHECK(semantic_steps >= 0 && semantic_steps <= 1000, "--semantic-steps: " << semantic_steps << " is out of range");
   MJNAV_CHECK(model.goal != "label" || model.labels == int(benchmark::SemanticCategories().size()),
@@ -86,6 +92,11 @@ struct Progress {
   double stage1_accuracy = 0;
 };
 
+/// One step's loss terms and correct actions, summed over the ranks (the whole batch's).
+struct StepValues {
+  double total = 0, recon = 0, kl = 0, ce = 0, pixel = 0, correct = 0;
+};
+
 class Trainer {
  public:
   Trainer(const TrainOptions& o, benchmark::Split split)
@@ -108,9 +119,15 @@ class Trainer {
   void SaveCheckpoint(const torch::optim::Optimizer& optimizer, const Progress& p);
   bool LoadCheckpoint(torch::optim::Optimizer* optimizer, Progress& p);
   std::unique_ptr<torch::optim::Optimizer> MakeOptimizer(std::vector<torch::Tensor> params, double lr);
-  void Log(const Progress& p, int64_t step, const LossTerms& t, double accuracy);
+  void Log(const Progress& p, int64_t step, const StepValues& v, double accuracy);
   void TrimLog(const Progress& p, bool resumed);
-  [[noreturn]] void FailNotFinite(const Progress& p, int64_t step, const LossTerms& t);
+  [[noreturn]] void FailNotFinite(const Progress& p, int64_t step, const StepValues& v);
+  bool leader() const { return !dp_ || dp_->leader(); }
+  /// The loss terms and `correct` of this rank's rows, summed over the ranks.
+  StepValues Gather(const LossTerms& t, double correct, const std::string& where);
+  /// After the optimiser's step: gradients summed before it, batch-norm statistics from rank 0 after.
+  void SumGradients(torch::optim::Optimizer& optimizer, const std::string& where);
+  void ShareBuffers(const std::string& where);
 
   // One stage-1 epoch over `order`; returns the training accuracy.
   double Stage1Epoch(torch::optim::Optimizer& optimizer, const Progress& p, Rng& rng);
@@ -131,6 +148,15 @@ class Trainer {
     torch::Tensor label;    // [B, labels] one-hot of a label goal
   };
   BatchIndex MakeBatch(const std::vector<int>& samples, size_t begin, size_t end, Rng& rng) const;
+  /// This rank's rows of a batch every rank made, and their share of it. A rank left without
+  /// rows (a last batch smaller than the group) takes row 0 with a share of 0: its gradients
+  /// exist, as zeros, like every other rank's.
+  struct RankRows {
+    BatchIndex x;
+    BatchShare share;
+    int64_t rows = 0;  ///< real rows (0: the stand-in row)
+  };
+  RankRows MyRows(const BatchIndex& full) const;
 
   TrainOptions opt_;
   benchmark::Split split_;
@@ -145,6 +171,7 @@ class Trainer {
   torch::Tensor images_;    // [S_total, C, H, W]
   torch::Tensor features_;  // [S_total, F], stage 2 with a frozen encoder
   TrainingLog log_;
+  std::unique_ptr<DataParallel> dp_;
 };
 
 std::unique_ptr<torch::optim::Optimizer> Trainer::MakeOptimizer(std::vector<torch::Tensor> params, double lr) {
@@ -247,6 +274,47 @@ Trainer::BatchIndex Trainer::MakeBatch(const std::vector<int>& samples, size_t b
   return x;
 }
 
+Trainer::RankRows Trainer::MyRows(const BatchIndex& full) const {
+  const int64_t b = full.state.size(0);
+  if (!dp_ || dp_->world() == 1) return {full, {}, b};
+  auto [first, last] = dp_->Rows(b);
+  RankRows mine;
+  mine.rows = last - first;
+  const int64_t begin = mine.rows > 0 ? first : 0, n = std::max<int64_t>(mine.rows, 1);
+  auto rows = [&](const torch::Tensor& t) { return t.narrow(0, begin, n); };
+  mine.x = {rows(full.state), rows(full.views), rows(full.target), rows(full.next),
+            rows(full.prev), rows(full.action), rows(full.optimal), rows(full.label)};
+  // The stop-weighted mean's weights: 1, or --stop-weight for rows labelled stop.
+  torch::Tensor w = 1 + (opt_.stop_weight - 1) * full.optimal.select(1, kStop).to(torch::kDouble);
+  mine.share.rows = double(mine.rows) / double(b);
+  mine.share.stop = mine.rows > 0 ? w.narrow(0, first, mine.rows).sum().item<double>() / w.sum().item<double>() : 0.0;
+  return mine;
+}
+
+StepValues Trainer::Gather(const LossTerms& t, double correct, const std::string& where) {
+  torch::Tensor v = torch::tensor({t.total.item<double>(), t.recon.item<double>(), t.kl.item<double>(),
+                                   t.ce.item<double>(), t.pixel.item<double>(), correct}, torch::kDouble);
+  if (dp_) dp_->Sum(v, where);
+  const double* x = v.data_ptr<double>();
+  return {x[0], x[1], x[2], x[3], x[4], x[5]};
+}
+
+void Trainer::SumGradients(torch::optim::Optimizer& optimizer, const std::string& where) {
+  if (!dp_ || dp_->world() == 1) return;
+  std::vector<torch::Tensor> params;
+  for (auto& group : optimizer.param_groups())
+    for (auto& p : group.params()) params.push_back(p);
+  dp_->SumGradients(params, where);
+}
+
+void Trainer::ShareBuffers(const std::string& where) {
+  if (!dp_ || dp_->world() == 1) return;
+  std::vector<torch::Tensor> buffers;
+  for (auto& b : encoder_->buffers()) buffers.push_back(b);
+  for (auto& b : heads_->buffers()) buffers.push_back(b);
+  dp_->Broadcast(buffers, where);
+}
+
 torch::Tensor Accuracy(torch::Tensor logits, torch::Tensor optimal) {
   torch::Tensor best = logits.argmax(1, true);
   return optimal.gather(1, best).squeeze(1);
@@ -258,30 +326,37 @@ double Trainer::Stage1Epoch(torch::optim::Optimizer& optimizer, const Progress& 
   if (opt_.stage1_samples > 0 && size_t(opt_.stage1_samples) < order.size()) order.resize(size_t(opt_.stage1_samples));
   encoder_->train();
   heads_->train();
-  ProgressBar bar("stage 1 epoch " + std::to_string(p.epoch + 1), int64_t(order.size()), "samples");
+  ProgressBar bar("stage 1 epoch " + std::to_string(p.epoch + 1), int64_t(order.size()), "samples", leader());
   double correct = 0;
   int64_t step = int64_t(p.epoch) * int64_t((order.size() + opt_.batch - 1) / opt_.batch);
   for (size_t begin = 0; begin < order.size(); begin += opt_.batch, ++step) {
     size_t end = std::min(order.size(), begin + size_t(opt_.batch));
-    BatchIndex x = MakeBatch(order, begin, end, rng);
-    const int64_t b = int64_t(end - begin);
+    // Every rank makes the whole batch (the same draws), then takes its rows.
+    const RankRows mine = MyRows(MakeBatch(order, begin, end, rng));
+    const BatchIndex& x = mine.x;
+    const int64_t b = x.state.size(0);
+    const std::string where = "stage 1 epoch " + std::to_string(p.epoch + 1) + " step " + std::to_string(step);
     torch::Tensor pair = images_.index_select(0, torch::cat({x.state, x.next})).to(device_);
     torch::Tensor f = encoder_->forward(pair);
     torch::Tensor logits = heads_->ClassifyWithNext(f.narrow(0, 0, b), f.narrow(0, b, b), x.prev.to(device_));
     LossTerms t;
-    t.ce = StopWeightedMean(MultiHotCrossEntropy(logits, x.optimal.to(device_)), x.optimal.to(device_), opt_.stop_weight);
+    t.ce = Scaled(StopWeightedMean(MultiHotCrossEntropy(logits, x.optimal.to(device_)), x.optimal.to(device_), opt_.stop_weight),
+                  mine.share.stop);
     t.total = t.ce;
     t.recon = t.kl = t.pixel = torch::zeros({});
-    if (!std::isfinite(t.total.item<double>())) FailNotFinite(p, step, t);
+    const double acc = mine.rows > 0 ? Accuracy(logits.detach().cpu(), x.optimal).sum().item<double>() : 0.0;
+    const StepValues v = Gather(t, acc, where);
+    if (!std::isfinite(v.total)) FailNotFinite(p, step, v);
     optimizer.zero_grad();
     t.total.backward();
+    SumGradients(optimizer, where);
     optimizer.step();
-    double acc = Accuracy(logits.detach().cpu(), x.optimal).sum().item<double>();
-    correct += acc;
-    Log(p, step, t, acc / b);
+    ShareBuffers(where);
+    correct += v.correct;
+    Log(p, step, v, v.correct / double(end - begin));
     bar.Update(int64_t(end));
     char note[64];
-    std::snprintf(note, sizeof note, "ce %.3f acc %.2f", t.ce.item<double>(), correct / end);
+    std::snprintf(note, sizeof note, "ce %.3f acc %.2f", v.ce, correct / end);
     bar.SetNote(note);
   }
   bar.Finish();
@@ -297,11 +372,18 @@ double Trainer::Stage1Validation() {
   double correct = 0;
   for (size_t begin = 0; begin < validation_.size(); begin += 256) {
     size_t end = std::min(validation_.size(), begin + 256);
-    BatchIndex x = MakeBatch(validation_, begin, end, rng);
-    const int64_t b = int64_t(end - begin);
+    const RankRows mine = MyRows(MakeBatch(validation_, begin, end, rng));
+    if (mine.rows == 0) continue;
+    const BatchIndex& x = mine.x;
+    const int64_t b = x.state.size(0);
     torch::Tensor f = encoder_->forward(images_.index_select(0, torch::cat({x.state, x.next})).to(device_));
     torch::Tensor logits = heads_->ClassifyWithNext(f.narrow(0, 0, b), f.narrow(0, b, b), x.prev.to(device_));
     correct += Accuracy(logits.cpu(), x.optimal).sum().item<double>();
+  }
+  if (dp_ && dp_->world() > 1) {
+    torch::Tensor sum = torch::tensor({correct}, torch::kDouble);
+    dp_->Sum(sum, "stage 1 validation");
+    correct = sum.item<double>();
   }
   return correct / validation_.size();
 }
@@ -338,7 +420,7 @@ void Trainer::StartFromRun(const fs::path& run, Progress& p) {
   p.epoch = 0;
   p.stage1_epochs = 0;
   p.stage1_accuracy = m["stage1_accuracy"].Number();
-  std::printf("stage 1 from %s (validation accuracy %.3f there)\n", run.c_str(), p.stage1_accuracy);
+  if (leader()) std::printf("stage 1 from %s (validation accuracy %.3f there)\n", run.c_str(), p.stage1_accuracy);
 }
 
 void Trainer::CacheFeatures() {
@@ -353,36 +435,48 @@ double Trainer::Stage2Epoch(torch::optim::Optimizer& optimizer, const Progress& 
   Shuffle(order, rng);
   heads_->train();
   if (opt_.joint) encoder_->train();
-  ProgressBar bar("stage 2 epoch " + std::to_string(p.epoch + 1), int64_t(order.size()), "samples");
+  ProgressBar bar("stage 2 epoch " + std::to_string(p.epoch + 1), int64_t(order.size()), "samples", leader());
   double correct = 0, loss_sum = 0;
   int64_t step = int64_t(p.epoch) * int64_t((order.size() + opt_.batch - 1) / opt_.batch);
   const int64_t k = opt_.model.views;
   for (size_t begin = 0; begin < order.size(); begin += opt_.batch, ++step) {
     size_t end = std::min(order.size(), begin + size_t(opt_.batch));
-    BatchIndex x = MakeBatch(order, begin, end, rng);
-    const int64_t b = int64_t(end - begin);
+    const RankRows mine = MyRows(MakeBatch(order, begin, end, rng));
+    const BatchIndex& x = mine.x;
+    const int64_t b = x.state.size(0);
+    const std::string where = "stage 2 epoch " + std::to_string(p.epoch + 1) + " step " + std::to_string(step);
     torch::Tensor all = torch::cat({x.views.reshape({-1}), x.target, x.next});
     torch::Tensor f = opt_.joint ? encoder_->forward(images_.index_select(0, all).to(device_))
                                  : features_.index_select(0, all.to(device_));
     torch::Tensor views = f.narrow(0, 0, b * k).reshape({b, k, -1});
     torch::Tensor target = opt_.model.goal == "label" ? x.label.to(device_) : f.narrow(0, b * k, b);
     torch::Tensor next = f.narrow(0, b * k + b, b);
-    auto out = heads_->forward(views, target, x.prev.to(device_), x.action.to(device_), true);
+    // The reparameterisation's draws for the whole batch, so each rank's rows get the ones a
+    // single process would give them (one rank: the very draws forward() would make).
+    torch::Tensor noise;
+    if (opt_.model.generate && dp_->world() > 1)
+      noise = torch::randn({int64_t(end - begin), opt_.model.latent}, torch::TensorOptions().device(device_))
+                  .narrow(0, mine.rows > 0 ? dp_->Rows(int64_t(end - begin)).first : 0, b);
+    auto out = heads_->forward(views, target, x.prev.to(device_), x.action.to(device_), true, noise);
     torch::Tensor next_image;
     if (opt_.model.pixel_decoder) next_image = images_.index_select(0, x.next).to(device_);
-    LossTerms t = NeoNavLoss(opt_.model, out, next.detach(), x.optimal.to(device_), next_image, opt_.stop_weight);
-    if (!std::isfinite(t.total.item<double>())) FailNotFinite(p, step, t);
+    LossTerms t = NeoNavLoss(opt_.model, out, next.detach(), x.optimal.to(device_), next_image, opt_.stop_weight,
+                             mine.share);
+    const double acc = mine.rows > 0 ? Accuracy(out.logits.detach().cpu(), x.optimal).sum().item<double>() : 0.0;
+    const StepValues v = Gather(t, acc, where);
+    if (!std::isfinite(v.total)) FailNotFinite(p, step, v);
     optimizer.zero_grad();
     t.total.backward();
+    SumGradients(optimizer, where);
     optimizer.step();
-    double acc = Accuracy(out.logits.detach().cpu(), x.optimal).sum().item<double>();
-    correct += acc;
-    loss_sum += t.total.item<double>() * b;
-    Log(p, step, t, acc / b);
+    if (opt_.joint) ShareBuffers(where);
+    correct += v.correct;
+    loss_sum += v.total * double(end - begin);
+    Log(p, step, v, v.correct / double(end - begin));
     bar.Update(int64_t(end));
     char note[96];
-    std::snprintf(note, sizeof note, "loss %.3f recon %.2f kl %.2f ce %.3f acc %.2f", t.total.item<double>(),
-                  t.recon.item<double>(), t.kl.item<double>(), t.ce.item<double>(), correct / end);
+    std::snprintf(note, sizeof note, "loss %.3f recon %.2f kl %.2f ce %.3f acc %.2f", v.total, v.recon, v.kl, v.ce,
+                  correct / end);
     bar.SetNote(note);
   }
   bar.Finish();
@@ -390,11 +484,11 @@ double Trainer::Stage2Epoch(torch::optim::Optimizer& optimizer, const Progress& 
   return correct / order.size();
 }
 
-void Trainer::Log(const Progress& p, int64_t step, const LossTerms& t, double accuracy) {
+void Trainer::Log(const Progress& p, int64_t step, const StepValues& v, double accuracy) {
+  if (!leader()) return;
   char line[256];
   std::snprintf(line, sizeof line, "%d,%d,%lld,%.6g,%.6g,%.6g,%.6g,%.6g,%.4f\n", p.stage, p.epoch + 1,
-                static_cast<long long>(step), t.total.item<double>(), t.recon.item<double>(),
-                t.kl.item<double>(), t.ce.item<double>(), t.pixel.item<double>(), accuracy);
+                static_cast<long long>(step), v.total, v.recon, v.kl, v.ce, v.pixel, accuracy);
   log_.Append(line);
 }
 
@@ -407,15 +501,15 @@ void Trainer::TrimLog(const Progress& p, bool resumed) {
   });
 }
 
-void Trainer::FailNotFinite(const Progress& p, int64_t step, const LossTerms& t) {
+void Trainer::FailNotFinite(const Progress& p, int64_t step, const StepValues& v) {
   MJNAV_FAIL("stage " << p.stage << " epoch " << p.epoch + 1 << " step " << step
-                      << ": the loss is not finite (total " << t.total.item<double>() << ", recon "
-                      << t.recon.item<double>() << ", kl " << t.kl.item<double>() << ", ce "
-                      << t.ce.item<double>() << "); training stopped, " << (run_ / kCheckpoint).string()
+                      << ": the loss is not finite (total " << v.total << ", recon " << v.recon << ", kl " << v.kl
+                      << ", ce " << v.ce << "); training stopped, " << (run_ / kCheckpoint).string()
                       << " keeps the last good epoch");
 }
 
 void Trainer::SaveCheckpoint(const torch::optim::Optimizer& optimizer, const Progress& p) {
+  if (!leader()) return;  // the other ranks hold the same weights
   Json meta = {{"format", kNeoNavCheckpointFormat}, {"model", opt_.model.ToJson()},
                {"options", opt_.ToJson()}, {"stage", p.stage}, {"epoch", p.epoch},
                {"stage1_epochs", p.stage1_epochs}, {"stage1_accuracy", p.stage1_accuracy},
@@ -451,6 +545,10 @@ bool Trainer::LoadCheckpoint(torch::optim::Optimizer* optimizer, Progress& p) {
                 file.string() << ": option " << it.key() << ": " << it.value().dump()
                               << " here, " << meta["options"].value(it.key(), Json()).dump()
                               << " in the checkpoint (--resume continues the same run)");
+  const int saved_world = meta["options"].value("world_size", 1);
+  MJNAV_CHECK(saved_world == opt_.ranks.world,
+              file.string() << ": option world_size: " << opt_.ranks.world << " here, " << saved_world
+                            << " in the checkpoint (--resume continues the same run: start as many ranks as it had)");
   p.stage = m["stage"].Int(1, 2);
   p.epoch = m["epoch"].Int(0, kMaxEpochs);
   p.stage1_epochs = m["stage1_epochs"].Int(0, kMaxEpochs);
@@ -478,25 +576,48 @@ TrainReport Trainer::Run() {
     resumed = LoadCheckpoint(nullptr, probe);
     if (resumed) p = probe;
   }
+  // The ranks meet and check each other (the same options, and the same checkpoint to resume)
+  // before anything is written.
+  Json group_config = opt_.ToJson();
+  group_config["resume_from"] = {{"stage", p.stage}, {"epoch", p.epoch}};
+  dp_ = std::make_unique<DataParallel>(opt_.ranks, group_config, std::chrono::seconds(opt_.dist_timeout_s));
   // Another run's stage 1 is loaded (and checked) before the run folder is touched too.
   if (!opt_.encoder_run.empty() && p.stage == 1 && p.epoch == 0) StartFromRun(opt_.encoder_run, p);
-  OutputDir out(run_, "--out");
-  if (!opt_.resume) {
-    std::error_code ec;
-    fs::remove(run_ / kCheckpoint, ec);
-    log_.Start(false, {});
-  } else {
-    if (resumed) std::printf("resuming from stage %d after epoch %d\n", p.stage, p.epoch);
-    // Without a checkpoint nothing is kept: rows a killed first epoch logged go too.
-    TrimLog(p, resumed);
+  if (dp_->world() > 1) {
+    std::vector<torch::Tensor> state;
+    for (auto* module : {static_cast<torch::nn::Module*>(encoder_.get()), static_cast<torch::nn::Module*>(heads_.get())}) {
+      for (auto& t : module->parameters()) state.push_back(t);
+      for (auto& t : module->buffers()) state.push_back(t);
+    }
+    dp_->Broadcast(state, "the initial weights from rank 0");
   }
-  out.Keep();
+  std::optional<OutputDir> out;
+  if (leader()) {  // rank 0 alone writes the run folder
+    out.emplace(run_, "--out");
+    if (!opt_.resume) {
+      std::error_code ec;
+      fs::remove(run_ / kCheckpoint, ec);
+      log_.Start(false, {});
+    } else {
+      if (resumed) std::printf("resuming from stage %d after epoch %d\n", p.stage, p.epoch);
+      // Without a checkpoint nothing is kept: rows a killed first epoch logged go too.
+      TrimLog(p, resumed);
+    }
+    out->Keep();
+  }
   TrainReport report;
   report.samples = int64_t(samples_.size());
-  std::printf("training %s (%s preset, %s, K=%d) on %zu samples (%zu for stage-1 validation)\n",
-              opt_.model.goal == "label" ? "NeoNav-Semantic" : "NeoNav", opt_.model.preset.c_str(), opt_.modality.c_str(), opt_.model.views, samples_.size(),
-              validation_.size());
-  std::fflush(stdout);
+  if (leader()) {
+    std::printf("training %s (%s preset, %s, K=%d) on %zu samples (%zu for stage-1 validation)%s\n",
+                opt_.model.goal == "label" ? "NeoNav-Semantic" : "NeoNav", opt_.model.preset.c_str(),
+                opt_.modality.c_str(), opt_.model.views, samples_.size(), validation_.size(),
+                dp_->world() > 1 ? (", " + std::to_string(dp_->world()) + " ranks of " +
+                                    std::to_string(opt_.batch / dp_->world()) + "-" +
+                                    std::to_string((opt_.batch + dp_->world() - 1) / dp_->world()) + " rows each")
+                                       .c_str()
+                                 : "");
+    std::fflush(stdout);
+  }
 
   // Stage 1: encoder + classifier.
   if (p.stage == 1) {
@@ -511,8 +632,9 @@ TrainReport Trainer::Run() {
       double train_acc = Stage1Epoch(*optimizer, p, rng);
       p.stage1_accuracy = Stage1Validation();
       ++p.epoch;
-      std::printf("stage 1 epoch %d: train accuracy %.3f, validation accuracy %.3f\n", p.epoch, train_acc,
-                  p.stage1_accuracy);
+      if (leader())
+        std::printf("stage 1 epoch %d: train accuracy %.3f, validation accuracy %.3f\n", p.epoch, train_acc,
+                    p.stage1_accuracy);
       std::fflush(stdout);
       reached = p.stage1_accuracy >= opt_.stage1_accuracy;
       SaveCheckpoint(*optimizer, p);
@@ -539,8 +661,9 @@ TrainReport Trainer::Run() {
     auto t0 = std::chrono::steady_clock::now();
     accuracy = Stage2Epoch(*optimizer, p, rng, &loss);
     ++p.epoch;
-    std::printf("stage 2 epoch %d: loss %.4f, action accuracy %.3f, %.0f samples/s\n", p.epoch, loss,
-                accuracy, samples_.size() / SecondsSince(t0));
+    if (leader())
+      std::printf("stage 2 epoch %d: loss %.4f, action accuracy %.3f, %.0f samples/s\n", p.epoch, loss,
+                  accuracy, samples_.size() / SecondsSince(t0));
     std::fflush(stdout);
     SaveCheckpoint(*optimizer, p);
   }

@@ -13,6 +13,7 @@
 #include "cli/validators.h"
 #include "results/training_curves.h"
 #include "core/error.h"
+#include "core/ranks.h"
 
 namespace mjnav::cli {
 namespace {
@@ -103,7 +104,9 @@ void RunTrain(TrainFlags f, const CLI::App* cmd) {
   o.model.generate = !f.no_gen;
   o.model.prior = f.prior;
   o.model.pixel_decoder = f.pixel_decoder;
+  o.ranks = ResolveRanks(RankEnvironment());
   agent::TrainReport r = agent::Train(o);
+  if (o.ranks.rank != 0) return;  // rank 0 writes the run folder and reports
   const std::filesystem::path run = o.out_dir;
   results::WriteNeoNavTrainingCurves(run / "log.csv", run / "training_curves.svg", o.model.AgentName());
   std::printf("done: %lld samples; stage 1 %d epochs (validation accuracy %.3f), stage 2 %d epochs "
@@ -206,6 +209,12 @@ void SetupTrainCommand(CLI::App& app) {
   cmd->add_option("--threads", o.threads,
                   "torch threads; recorded in the run: the same seed and thread count give the same weights")
       ->check(CLI::Range(1, 256))
+      ->capture_default_str();
+  cmd->add_option("--dist-timeout", o.dist_timeout_s,
+                  "data-parallel training (started with RANK/WORLD_SIZE/MASTER_ADDR/MASTER_PORT, or under srun "
+                  "with SLURM_PROCID/SLURM_NTASKS): seconds the ranks wait for each other to join and at every step "
+                  "before stopping with an error (docs/SCALING.md)")
+      ->check(CLI::Range(1, 86400))
       ->capture_default_str();
   cmd->add_option("--device", o.device, "cpu or cuda (a CUDA build of LibTorch via Torch_DIR)")
       ->check(CLI::IsMember({"cpu", "cuda"}))

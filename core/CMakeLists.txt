@@ -8,6 +8,7 @@ add_library(mjnav_core
   nav_graph.cpp
   path_name.cpp
   progress.cpp
+  ranks.cpp
   shard.cpp
 )
 add_library(mjnav::core ALIAS mjnav_core)

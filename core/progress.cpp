@@ -20,15 +20,15 @@ std::string FormatDuration(double seconds) {
 
 }  // namespace
 
-ProgressBar::ProgressBar(std::string label, int64_t total, std::string unit)
-    : label_(std::move(label)), unit_(std::move(unit)), total_(total) {
+ProgressBar::ProgressBar(std::string label, int64_t total, std::string unit, bool shown)
+    : label_(std::move(label)), unit_(std::move(unit)), total_(total), shown_(shown) {
   tty_ = ::isatty(STDERR_FILENO) != 0;
   start_ = last_draw_ = std::chrono::steady_clock::now();
   Draw(false);
 }
 
 ProgressBar::~ProgressBar() {
-  if (!finished_ && tty_) std::fputc('\n', stderr);
+  if (!finished_ && tty_ && shown_) std::fputc('\n', stderr);
 }
 
 void ProgressBar::Update(int64_t done) {
@@ -45,6 +45,7 @@ void ProgressBar::Finish() {
 }
 
 void ProgressBar::Draw(bool final_line) {
+  if (!shown_) return;
   auto now = std::chrono::steady_clock::now();
   last_draw_ = now;
   double elapsed = std::chrono::duration<double>(now - start_).count();

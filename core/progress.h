@@ -15,7 +15,8 @@ inline double SecondsSince(std::chrono::steady_clock::time_point start) {
 
 class ProgressBar {
  public:
-  ProgressBar(std::string label, int64_t total, std::string unit = "items");
+  /// `shown` false draws nothing (the ranks of a data-parallel group other than rank 0).
+  ProgressBar(std::string label, int64_t total, std::string unit = "items", bool shown = true);
   ~ProgressBar();
   ProgressBar(const ProgressBar&) = delete;
   ProgressBar& operator=(const ProgressBar&) = delete;
@@ -38,6 +39,7 @@ class ProgressBar {
   int64_t done_ = 0;
   bool tty_ = false;
   bool finished_ = false;
+  bool shown_ = true;
   std::chrono::steady_clock::time_point start_;
   std::chrono::steady_clock::time_point last_draw_;
 };

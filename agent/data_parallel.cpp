@@ -1,0 +1,184 @@
+#include "agent/data_parallel.h"
+
+#include <algorithm>
+#include <cstdio>
+
+#include "core/error.h"
+
+#ifdef MJNAV_HAVE_GLOO
+#include <torch/csrc/distributed/c10d/PrefixStore.hpp>
+#include <torch/csrc/distributed/c10d/ProcessGroupGloo.hpp>
+#include <torch/csrc/distributed/c10d/TCPStore.hpp>
+#endif
+
+namespace mjnav::agent {
+
+namespace {
+
+/// Gradients are summed in flat buffers of at most this many elements (16 MB of floats).
+constexpr int64_t kBucketElements = int64_t(4) << 20;
+
+std::string Where(const RankInfo& r) {
+  return "rank " + std::to_string(r.rank) + " of " + std::to_string(r.world);
+}
+
+}  // namespace
+
+#ifdef MJNAV_HAVE_GLOO
+
+bool HaveGloo() { return true; }
+
+struct DataParallel::Group {
+  c10::intrusive_ptr<c10d::Store> store;
+  c10::intrusive_ptr<c10d::ProcessGroupGloo> gloo;
+};
+
+namespace {
+
+std::vector<uint8_t> Bytes(const std::string& s) { return {s.begin(), s.end()}; }
+
+/// Runs one collective to its end; a rank that died or hung becomes one clear error.
+void Finish(const c10::intrusive_ptr<c10d::Work>& work, const RankInfo& r, const std::string& where) {
+  try {
+    work->wait();
+  } catch (const std::exception& e) {
+    std::string why = e.what();
+    why = why.substr(0, why.find('\n'));
+    MJNAV_FAIL(Where(r) << ": lost contact with the other ranks during " << where << " (" << why
+                        << "): a rank died or hung; stopping. The run folder keeps the last finished epoch: "
+                        << "start every rank again with --resume");
+  }
+}
+
+}  // namespace
+
+DataParallel::DataParallel(const RankInfo& ranks, const Json& config, std::chrono::seconds timeout)
+    : ranks_(ranks), timeout_(timeout) {
+  if (!ranks_.Distributed()) return;
+  group_ = std::make_unique<Group>();
+  const std::string endpoint = ranks_.master_addr + ":" + std::to_string(ranks_.master_port);
+  c10d::TCPStoreOptions options;
+  options.port = uint16_t(ranks_.master_port);
+  options.isServer = ranks_.rank == 0;
+  options.numWorkers = ranks_.world;
+  options.waitWorkers = false;  // the handshake below waits, and says who is missing
+  options.timeout = timeout_;
+  try {
+    group_->store = c10::make_intrusive<c10d::TCPStore>(ranks_.master_addr, options);
+  } catch (const std::exception& e) {
+    std::string why = e.what();
+    why = why.substr(0, why.find('\n'));
+    if (ranks_.rank == 0)
+      MJNAV_FAIL(Where(ranks_) << ": cannot serve the group's store on port " << ranks_.master_port << " ("
+                               << why << "); is the port in use? Choose another with MASTER_PORT");
+    MJNAV_FAIL(Where(ranks_) << ": no rank 0 answered at MASTER_ADDR:MASTER_PORT = " << endpoint << " within "
+                             << timeout_.count() << " s (" << why << "); start rank 0 there, or fix MASTER_ADDR");
+  }
+  // Every rank says what it runs; each checks the others against itself before any collective.
+  const Json mine = {{"world", ranks_.world}, {"software_version", MJNAV_VERSION}, {"config", config}};
+  group_->store->set("mjnav/join/" + std::to_string(ranks_.rank), Bytes(mine.dump()));
+  for (int r = 0; r < ranks_.world; ++r) {
+    const std::string key = "mjnav/join/" + std::to_string(r);
+    try {
+      group_->store->wait({key}, timeout_);
+    } catch (const std::exception&) {
+      if (r == 0)
+        MJNAV_FAIL(Where(ranks_) << ": rank 0 did not answer at MASTER_ADDR:MASTER_PORT = " << endpoint << " within "
+                                 << timeout_.count() << " s; start rank 0 there, or fix MASTER_ADDR");
+      MJNAV_FAIL(Where(ranks_) << ": rank " << r << " did not join within " << timeout_.count() << " s at "
+                               << endpoint << " (every rank must be started, with the same WORLD_SIZE)");
+    }
+    const std::vector<uint8_t> raw = group_->store->get(key);
+    const Json theirs = ParseJson(std::string(raw.begin(), raw.end()), "rank " + std::to_string(r) + "'s record");
+    MJNAV_CHECK(theirs.value("world", -1) == ranks_.world,
+                Where(ranks_) << ": rank " << r << " was started with a world size of " << theirs.value("world", -1)
+                              << ", this rank with " << ranks_.world << " (WORLD_SIZE or SLURM_NTASKS must agree)");
+    MJNAV_CHECK(theirs.value("software_version", "") == std::string(MJNAV_VERSION),
+                Where(ranks_) << ": rank " << r << " runs mjnav " << theirs.value("software_version", "")
+                              << ", this rank " << MJNAV_VERSION);
+    const std::string diff = FirstMemberDifference(config, theirs["config"]);
+    MJNAV_CHECK(diff.empty() && config == theirs["config"],
+                Where(ranks_) << ": rank " << r << " trains another configuration ("
+                              << (diff.empty() ? "options differ" : diff) << "); start every rank with the same flags");
+  }
+  auto gloo_options = c10d::ProcessGroupGloo::Options::create(timeout_);
+  gloo_options->devices.push_back(c10d::ProcessGroupGloo::createDefaultDevice());
+  try {
+    group_->gloo = c10::make_intrusive<c10d::ProcessGroupGloo>(
+        c10::make_intrusive<c10d::PrefixStore>("gloo", group_->store), ranks_.rank, ranks_.world, gloo_options);
+  } catch (const std::exception& e) {
+    std::string why = e.what();
+    MJNAV_FAIL(Where(ranks_) << ": the ranks met at " << endpoint << " but could not connect to each other ("
+                             << why.substr(0, why.find('\n')) << ")");
+  }
+  std::fprintf(stderr, "%s: joined the group at %s (%s)\n", Where(ranks_).c_str(), endpoint.c_str(),
+               ranks_.source.c_str());
+}
+
+void DataParallel::Broadcast(const std::vector<torch::Tensor>& tensors, const std::string& where) {
+  if (!group_) return;
+  torch::NoGradGuard no_grad;
+  for (const torch::Tensor& t : tensors) {
+    std::vector<torch::Tensor> one = {t.is_contiguous() && t.device().is_cpu() ? t : t.contiguous().cpu()};
+    Finish(group_->gloo->broadcast(one), ranks_, where);
+    if (!one[0].is_same(t)) t.copy_(one[0]);
+  }
+}
+
+void DataParallel::SumGradients(const std::vector<torch::Tensor>& params, const std::string& where) {
+  if (!group_) return;
+  torch::NoGradGuard no_grad;
+  std::vector<torch::Tensor> grads;
+  for (const torch::Tensor& p : params)
+    if (p.grad().defined()) grads.push_back(p.grad());
+  for (size_t begin = 0; begin < grads.size();) {
+    size_t end = begin;
+    int64_t elements = 0;
+    while (end < grads.size() && (end == begin || elements + grads[end].numel() <= kBucketElements))
+      elements += grads[end++].numel();
+    std::vector<torch::Tensor> flat;
+    for (size_t k = begin; k < end; ++k) flat.push_back(grads[k].reshape({-1}).to(torch::kCPU, torch::kFloat));
+    std::vector<torch::Tensor> bucket = {torch::cat(flat)};
+    Finish(group_->gloo->allreduce(bucket), ranks_, where);
+    int64_t offset = 0;
+    for (size_t k = begin; k < end; ++k) {
+      const int64_t n = grads[k].numel();
+      grads[k].copy_(bucket[0].narrow(0, offset, n).view(grads[k].sizes()));
+      offset += n;
+    }
+    begin = end;
+  }
+}
+
+void DataParallel::Sum(torch::Tensor& values, const std::string& where) {
+  if (!group_) return;
+  std::vector<torch::Tensor> one = {values};
+  Finish(group_->gloo->allreduce(one), ranks_, where);
+}
+
+#else  // no Gloo in this LibTorch
+
+bool HaveGloo() { return false; }
+
+struct DataParallel::Group {};
+
+DataParallel::DataParallel(const RankInfo& ranks, const Json&, std::chrono::seconds timeout)
+    : ranks_(ranks), timeout_(timeout) {
+  MJNAV_CHECK(!ranks_.Distributed(),
+              Where(ranks_) << " (" << ranks_.source << "): this mjnav was built without c10d's Gloo backend, so it "
+                            << "trains on one rank only; install libgloo-dev and rebuild (docs/SCALING.md)");
+}
+
+void DataParallel::Broadcast(const std::vector<torch::Tensor>&, const std::string&) {}
+void DataParallel::SumGradients(const std::vector<torch::Tensor>&, const std::string&) {}
+void DataParallel::Sum(torch::Tensor&, const std::string&) {}
+
+#endif
+
+DataParallel::~DataParallel() = default;
+
+std::pair<int64_t, int64_t> DataParallel::Rows(int64_t rows) const {
+  return {rows * ranks_.rank / ranks_.world, rows * (ranks_.rank + 1) / ranks_.world};
+}
+
+}  // namespace mjnav::agent
