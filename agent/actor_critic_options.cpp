@@ -72,8 +72,10 @@ Json ActorCriticSchedule::ToJson() const {
 }
 
 Json ActorCriticOptions::ToJson() const {
-  return {{"data_dir", data_dir}, {"split_file", split_file}, {"encoder_run", encoder_run}, {"joint", joint},
-          {"modality", modality}, {"schedule", schedule.ToJson()}, {"seed", seed}, {"threads", threads}};
+  Json j = {{"data_dir", data_dir}, {"split_file", split_file}, {"encoder_run", encoder_run}, {"joint", joint},
+            {"modality", modality}, {"schedule", schedule.ToJson()}, {"seed", seed}, {"threads", threads}};
+  if (ranks.world > 1) j["world_size"] = ranks.world;  // written only when set: older runs resume
+  return j;
 }
 
 void ActorCriticOptions::Validate() const {
@@ -83,6 +85,8 @@ void ActorCriticOptions::Validate() const {
   schedule.Validate();
   MJNAV_CHECK(device == "cpu" || device == "cuda", "--device: '" << device << "' (expected cpu or cuda)");
   MJNAV_CHECK(threads >= 1 && threads <= 256, "--threads: " << threads << " is not in [1, 256]");
+  MJNAV_CHECK(dist_timeout_s >= 1 && dist_timeout_s <= 86400,
+              "--dist-timeout: " << dist_timeout_s << " is not in [1, 86400] seconds");
   if (agent.TakesImages()) {
     MJNAV_CHECK(encoder_run.empty() && !joint,
                 (joint ? "--joint" : "--encoder") << ": td-semantic learns its own convolutions on the images (no shared encoder)");

@@ -16,6 +16,7 @@
 #include <string>
 
 #include "agent/baseline_config.h"
+#include "core/ranks.h"
 #include "agent/training_envs.h"
 
 namespace mjnav::agent {
@@ -62,6 +63,11 @@ struct ActorCriticOptions {
   int threads = 2;              ///< torch's intra-op threads (part of the run's config)
   std::string device = "cpu";
   bool resume = false;
+  /// A data-parallel group (docs/SCALING.md): each rank runs its own `schedule.envs`
+  /// environments on its own random streams, the gradients are averaged, rank 0 writes the run
+  /// (its log and best.pt from its own environments' episodes). One of one by default.
+  RankInfo ranks;
+  int dist_timeout_s = 300;     ///< seconds the ranks wait for each other
 
   /// Everything that must match for --resume (the data and options, not the paths).
   Json ToJson() const;

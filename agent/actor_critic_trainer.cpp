@@ -16,6 +16,7 @@
 #include "agent/baseline_run.h"
 #include "agent/checkpoint.h"
 #include "agent/compute_threads.h"
+#include "agent/data_parallel.h"
 #include "agent/model_inputs.h"
 #include "agent/neonav_model.h"
 #include "agent/optimizer_state.h"
@@ -94,6 +95,8 @@ class ActorCriticTrainer {
                       int optimizer_phase);
   std::vector<torch::Tensor> PhaseParameters(int phase);
   void RunPhase(int phase, int64_t total, Progress& p, torch::optim::Optimizer& optimizer, bool resumed);
+  /// Rank 0: creates the run folder, or trims what an interrupted run logged past its checkpoint.
+  void StartRunFolder(bool resumed, const Progress& p);
 
   /// Features [N, F] of global state indices: the cache, or the encoder with --joint.
   torch::Tensor Features(const std::vector<int64_t>& states, bool grad);
@@ -130,6 +133,8 @@ class ActorCriticTrainer {
   int64_t log_every_ = 1;
   double phase_seconds_ = 0;  // the running phase's time and updates in this call
   int64_t phase_updates_ = 0;
+  std::unique_ptr<DataParallel> dp_;
+  bool leader() const { return !dp_ || dp_->leader(); }
 };
 
 void ActorCriticTrainer::LoadEncoder() {
@@ -259,6 +264,12 @@ void ActorCriticTrainer::Step(torch::optim::Optimizer& optimizer, torch::Tensor 
                                         << " keeps the last good chunk");
   optimizer.zero_grad();
   loss.backward();
+  // Each rank's loss is its own environments' mean: the average of the ranks' gradients is
+  // the gradient of the mean over all of them (the same on every rank, so clipping agrees).
+  if (dp_->world() > 1)
+    dp_->SumGradients(optimizer.param_groups().front().params(),
+                      std::string(PhaseName(progress_.phase)) + " update " + std::to_string(progress_.update + 1),
+                      1.0 / dp_->world());
   torch::nn::utils::clip_grad_norm_(optimizer.param_groups().front().params(), opt_.schedule.grad_clip);
   optimizer.step();
 }
@@ -404,6 +415,13 @@ std::vector<torch::Tensor> ActorCriticTrainer::PhaseParameters(int phase) {
 
 void ActorCriticTrainer::SaveCheckpoint(const fs::path& file, const torch::optim::Optimizer* optimizer,
                                         const Progress& p, int optimizer_phase) {
+  if (dp_->world() > 1) {
+    std::vector<torch::Tensor> weights = net_->parameters();
+    if (!raw_)
+      for (auto& t : encoder_->parameters()) weights.push_back(t);
+    dp_->KeepInStep(weights, std::string(PhaseName(p.phase)) + " update " + std::to_string(p.update));
+  }
+  if (!leader()) return;  // the other ranks hold the same weights
   Json meta = {{"format", kAgentCheckpointFormat}, {"model", config_.ToJson()},
                {"encoder", raw_ ? Json() : encoder_config_.ToJson()},
                {"options", opt_.ToJson()}, {"phase", p.phase}, {"update", p.update},
@@ -441,6 +459,10 @@ bool ActorCriticTrainer::LoadCheckpoint(Progress& p) {
       for (const char* key : {"model_updates", "bc_updates", "updates"}) (*j)["schedule"].erase(key);
   const std::string option_diff = FirstMemberDifference(options, saved);
   MJNAV_CHECK(option_diff.empty(), file.string() << ": option " << option_diff << " (--resume continues the same run)");
+  const int saved_world = saved.value("world_size", 1);
+  MJNAV_CHECK(saved_world == opt_.ranks.world,
+              file.string() << ": option world_size: " << opt_.ranks.world << " here, " << saved_world
+                            << " in the checkpoint (--resume continues the same run: start as many ranks as it had)");
   p.phase = m["phase"].Int(kModelPhase, kActorCriticPhase);
   p.update = int64_t(m["update"].Number());
   if (!(p.update >= 0 && p.update <= kMaxUpdates)) m["update"].Fail("is out of range");
@@ -480,13 +502,14 @@ void ActorCriticTrainer::RunPhase(int phase, int64_t total, Progress& p, torch::
   if (resumed) LoadOptimizer(optimizer, p);
   for (auto& group : optimizer.param_groups())
     static_cast<torch::optim::AdamOptions&>(group.options()).lr(phase == kActorCriticPhase ? s.ac_lr : s.lr);
-  ProgressBar bar(PhaseName(phase), total, "updates");
+  ProgressBar bar(PhaseName(phase), total, "updates", leader());
   phase_seconds_ = 0;
   phase_updates_ = 0;
   bar.Update(p.update);
   while (p.update < total) {
     const int64_t chunk = p.update / s.chunk, end = std::min(total, (chunk + 1) * s.chunk);
-    const uint64_t stream = (uint64_t(phase) << 40) + uint64_t(chunk);
+    // Rank r > 0 runs its environments on streams of its own; rank 0's are one process's.
+    const uint64_t stream = (uint64_t(phase) << 40) + uint64_t(chunk) + (uint64_t(dp_->rank()) << 56);
     Rng rng = ChildRng(opt_.seed, stream);
     torch::manual_seed(opt_.seed * 7919 + stream);
     envs_->Restart(rng);
@@ -523,7 +546,7 @@ void ActorCriticTrainer::RunPhase(int phase, int64_t total, Progress& p, torch::
                       episodes.empty() ? "" : std::to_string(sc.success_rate).c_str(),
                       episodes.empty() ? "" : std::to_string(sc.spl).c_str(),
                       n == 0 ? "" : std::to_string(ret / double(n)).c_str());
-        log_.Append(row);
+        if (leader()) log_.Append(row);
         for (auto& ep : episodes) chunk_episodes.push_back(std::move(ep));
         finished_returns_.clear();
         char note[128];
@@ -546,16 +569,25 @@ void ActorCriticTrainer::RunPhase(int phase, int64_t total, Progress& p, torch::
     phase_seconds_ += seconds;
     phase_updates_ += int64_t(n);
     benchmark::Scores sc = benchmark::Score(chunk_episodes);
+    double episodes = double(chunk_episodes.size());
+    if (dp_->world() > 1) {  // the chunk's scores over every rank's environments, so all ranks decide alike
+      torch::Tensor sums = torch::tensor({sc.success_rate * episodes, sc.spl * episodes, episodes}, torch::kDouble);
+      dp_->Sum(sums, std::string(PhaseName(phase)) + " update " + std::to_string(end) + " scores");
+      episodes = sums[2].item<double>();
+      sc.success_rate = episodes > 0 ? sums[0].item<double>() / episodes : 0.0;
+      sc.spl = episodes > 0 ? sums[1].item<double>() / episodes : 0.0;
+    }
     if (phase != kModelPhase) {
       p.last_success = sc.success_rate;
       p.last_spl = sc.spl;
     }
     // best.pt: the actor-critic chunk with the highest training success rate.
-    if (phase == kActorCriticPhase && !chunk_episodes.empty() && sc.success_rate > p.best_success) {
+    if (phase == kActorCriticPhase && episodes > 0 && sc.success_rate > p.best_success) {
       p.best_success = sc.success_rate;
       SaveCheckpoint(run_ / kBest, nullptr, p, phase);
     }
     SaveCheckpoint(run_ / kCheckpoint, &optimizer, p, phase);
+    if (!leader()) continue;
     if (phase == kModelPhase)
       std::printf("%s: %lld/%lld updates, loss %.4f, %.1f updates/s\n", PhaseName(phase), static_cast<long long>(end),
                   static_cast<long long>(total), chunk_terms.loss / n, rate);
@@ -565,7 +597,7 @@ void ActorCriticTrainer::RunPhase(int phase, int64_t total, Progress& p, torch::
                   chunk_terms.accuracy / n, rate);
     else
       std::printf("%s: %lld/%lld updates, %zu episodes, training SR %.3f SPL %.3f, %.1f updates/s\n", PhaseName(phase),
-                  static_cast<long long>(end), static_cast<long long>(total), chunk_episodes.size(), sc.success_rate,
+                  static_cast<long long>(end), static_cast<long long>(total), size_t(episodes), sc.success_rate,
                   sc.spl, rate);
     std::fflush(stdout);
   }
@@ -578,20 +610,7 @@ void ActorCriticTrainer::RunPhase(int phase, int64_t total, Progress& p, torch::
   }
 }
 
-ActorCriticReport ActorCriticTrainer::Run() {
-  opt_.Validate();
-  LoadEncoder();
-  LoadData();
-  torch::manual_seed(opt_.seed + 1);
-  net_ = MakeActorCriticNet(config_);
-  net_->to(device_);
-  head_.assign(size_t(envs_->size()), 0);
-  return_.assign(size_t(envs_->size()), 0.0);
-  log_every_ = std::max<int64_t>(1, opt_.schedule.chunk / 10);
-  // The data and the checkpoint are checked before the run folder is touched.
-  Progress p;
-  bool resumed = false;
-  if (opt_.resume) resumed = LoadCheckpoint(p);
+void ActorCriticTrainer::StartRunFolder(bool resumed, const Progress& p) {
   OutputDir out(run_, "--out");
   if (!opt_.resume) {
     std::error_code ec;
@@ -613,6 +632,37 @@ ActorCriticReport ActorCriticTrainer::Run() {
     }
   }
   out.Keep();
+}
+
+ActorCriticReport ActorCriticTrainer::Run() {
+  opt_.Validate();
+  LoadEncoder();
+  LoadData();
+  torch::manual_seed(opt_.seed + 1);
+  net_ = MakeActorCriticNet(config_);
+  net_->to(device_);
+  head_.assign(size_t(envs_->size()), 0);
+  return_.assign(size_t(envs_->size()), 0.0);
+  log_every_ = std::max<int64_t>(1, opt_.schedule.chunk / 10);
+  // The data and the checkpoint are checked before the run folder is touched.
+  Progress p;
+  bool resumed = false;
+  if (opt_.resume) resumed = LoadCheckpoint(p);
+  // The ranks meet and check each other (the same options and checkpoint) before anything is written.
+  Json group_config = opt_.ToJson();
+  group_config["resume_from"] = {{"phase", p.phase}, {"update", p.update}};
+  dp_ = std::make_unique<DataParallel>(opt_.ranks, group_config, std::chrono::seconds(opt_.dist_timeout_s));
+  if (dp_->world() > 1) {
+    std::vector<torch::Tensor> state;
+    for (auto& t : net_->parameters()) state.push_back(t);
+    for (auto& t : net_->buffers()) state.push_back(t);
+    if (!raw_) {
+      for (auto& t : encoder_->parameters()) state.push_back(t);
+      for (auto& t : encoder_->buffers()) state.push_back(t);
+    }
+    dp_->Broadcast(state, "the initial weights from rank 0");
+  }
+  if (leader()) StartRunFolder(resumed, p);
   if (raw_) {  // TD-Semantic's features are the images
     features_ = images_.flatten(1).to(device_);
     images_ = torch::Tensor();
@@ -621,9 +671,11 @@ ActorCriticReport ActorCriticTrainer::Run() {
     features_ = EncodeAll(encoder_, images_, device_);
     images_ = torch::Tensor();
   }
-  std::printf("training %s (%s, K=%d) on %zu scenes, %s schedule, %d environments x %d steps per update\n",
-              config_.AgentName().c_str(), modality_.c_str(), config_.views, scenes_.size(),
-              opt_.schedule.name.c_str(), opt_.schedule.envs, opt_.schedule.unroll);
+  if (leader())
+    std::printf("training %s (%s, K=%d) on %zu scenes, %s schedule, %d environments x %d steps per update%s\n",
+                config_.AgentName().c_str(), modality_.c_str(), config_.views, scenes_.size(),
+                opt_.schedule.name.c_str(), opt_.schedule.envs, opt_.schedule.unroll,
+                dp_->world() > 1 ? (" on each of " + std::to_string(dp_->world()) + " ranks").c_str() : "");
   std::fflush(stdout);
   const ActorCriticSchedule& s = opt_.schedule;
   const int64_t lengths[3] = {net_->environment_model_parameters().empty() ? 0 : s.model_updates, s.bc_updates,

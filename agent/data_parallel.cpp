@@ -125,7 +125,7 @@ void DataParallel::Broadcast(const std::vector<torch::Tensor>& tensors, const st
   }
 }
 
-void DataParallel::SumGradients(const std::vector<torch::Tensor>& params, const std::string& where) {
+void DataParallel::SumGradients(const std::vector<torch::Tensor>& params, const std::string& where, double scale) {
   if (!group_) return;
   torch::NoGradGuard no_grad;
   std::vector<torch::Tensor> grads;
@@ -140,6 +140,7 @@ void DataParallel::SumGradients(const std::vector<torch::Tensor>& params, const 
     for (size_t k = begin; k < end; ++k) flat.push_back(grads[k].reshape({-1}).to(torch::kCPU, torch::kFloat));
     std::vector<torch::Tensor> bucket = {torch::cat(flat)};
     Finish(group_->gloo->allreduce(bucket), ranks_, where);
+    if (scale != 1.0) bucket[0].mul_(scale);
     int64_t offset = 0;
     for (size_t k = begin; k < end; ++k) {
       const int64_t n = grads[k].numel();
@@ -148,6 +149,30 @@ void DataParallel::SumGradients(const std::vector<torch::Tensor>& params, const 
     }
     begin = end;
   }
+}
+
+bool DataParallel::KeepInStep(const std::vector<torch::Tensor>& tensors, const std::string& where) {
+  if (!group_) return true;
+  torch::NoGradGuard no_grad;
+  double fingerprint = 0;
+  for (size_t k = 0; k < tensors.size(); ++k) {
+    torch::Tensor x = tensors[k].detach().to(torch::kCPU, torch::kDouble);
+    fingerprint += (x.sum().item<double>() + x.pow(2).sum().item<double>()) * double(k + 1);
+  }
+  std::vector<torch::Tensor> high = {torch::tensor({fingerprint}, torch::kDouble)};
+  std::vector<torch::Tensor> low = {high[0].clone()};
+  c10d::AllreduceOptions max, min;
+  max.reduceOp = c10d::ReduceOp::MAX;
+  min.reduceOp = c10d::ReduceOp::MIN;
+  Finish(group_->gloo->allreduce(high, max), ranks_, where);
+  Finish(group_->gloo->allreduce(low, min), ranks_, where);
+  if (high[0].item<double>() == low[0].item<double>()) return true;
+  if (leader())
+    std::fprintf(stderr, "warning: at %s the ranks' weights differ (fingerprints %.17g to %.17g; CPUs that round "
+                 "differently?): every rank takes rank 0's\n", where.c_str(), low[0].item<double>(),
+                 high[0].item<double>());
+  Broadcast(tensors, where);
+  return false;
 }
 
 void DataParallel::Sum(torch::Tensor& values, const std::string& where) {
@@ -170,7 +195,8 @@ DataParallel::DataParallel(const RankInfo& ranks, const Json&, std::chrono::seco
 }
 
 void DataParallel::Broadcast(const std::vector<torch::Tensor>&, const std::string&) {}
-void DataParallel::SumGradients(const std::vector<torch::Tensor>&, const std::string&) {}
+void DataParallel::SumGradients(const std::vector<torch::Tensor>&, const std::string&, double) {}
+bool DataParallel::KeepInStep(const std::vector<torch::Tensor>&, const std::string&) { return true; }
 void DataParallel::Sum(torch::Tensor&, const std::string&) {}
 
 #endif

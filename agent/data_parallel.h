@@ -41,8 +41,13 @@ class DataParallel {
 
   /// Rank 0's values into `tensors` on every rank, in place (initial weights, buffers).
   void Broadcast(const std::vector<torch::Tensor>& tensors, const std::string& where);
-  /// Each defined gradient of `params` summed over the ranks, in place.
-  void SumGradients(const std::vector<torch::Tensor>& params, const std::string& where);
+  /// Each defined gradient of `params` summed over the ranks, times `scale`, in place
+  /// (1 / world() averages them).
+  void SumGradients(const std::vector<torch::Tensor>& params, const std::string& where, double scale = 1.0);
+  /// Whether every rank holds the same `tensors` (a fingerprint's minimum and maximum over the
+  /// ranks agree). Ranks on different CPUs may round differently; where they drift, rank 0's
+  /// values are broadcast and a warning says so. Called by every rank before rank 0 saves.
+  bool KeepInStep(const std::vector<torch::Tensor>& tensors, const std::string& where);
   /// `values` (a small CPU double tensor) summed over the ranks, in place.
   void Sum(torch::Tensor& values, const std::string& where);
 

@@ -509,6 +509,11 @@ void Trainer::FailNotFinite(const Progress& p, int64_t step, const StepValues& v
 }
 
 void Trainer::SaveCheckpoint(const torch::optim::Optimizer& optimizer, const Progress& p) {
+  if (dp_ && dp_->world() > 1) {
+    std::vector<torch::Tensor> weights = encoder_->parameters();
+    for (auto& t : heads_->parameters()) weights.push_back(t);
+    dp_->KeepInStep(weights, "stage " + std::to_string(p.stage) + " epoch " + std::to_string(p.epoch));
+  }
   if (!leader()) return;  // the other ranks hold the same weights
   Json meta = {{"format", kNeoNavCheckpointFormat}, {"model", opt_.model.ToJson()},
                {"options", opt_.ToJson()}, {"stage", p.stage}, {"epoch", p.epoch},

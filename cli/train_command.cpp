@@ -69,7 +69,10 @@ void RunActorCritic(const TrainFlags& f, const CLI::App* cmd) {
   o.threads = t.threads;
   o.device = t.device;
   o.resume = t.resume;
+  o.ranks = ResolveRanks(RankEnvironment());
+  o.dist_timeout_s = t.dist_timeout_s;
   agent::ActorCriticReport r = agent::TrainActorCritic(o);
+  if (o.ranks.rank != 0) return;  // rank 0 writes the run folder and reports
   const std::filesystem::path run = o.out_dir;
   results::WriteTrainingCurves(run / "log.csv", run / "training_curves.svg", o.agent.AgentName());
   const char* last_phase = o.agent.TakesImages() ? "value-regression (own actions)" : "actor-critic";
