@@ -82,3 +82,14 @@ mjnav_cli_failure(study_no_out "--out: required (the study folder)" study ${PROJ
 add_test(NAME cli.bench_shards
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/bench_shards.py $<TARGET_FILE:mjnav> ${OUT}/bench_shards)
 set_tests_properties(cli.bench_shards PROPERTIES TIMEOUT 900)
+# Data-parallel training on ranks started by hand (RANK/WORLD_SIZE/MASTER_ADDR/MASTER_PORT, Gloo over
+# loopback): 2 ranks equal 1 within float tolerance, a killed rank, --resume, and the refusals.
+add_test(NAME cli.distributed_train
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/distributed_train.py $<TARGET_FILE:mjnav> ${OUT}/distributed_train)
+set_tests_properties(cli.distributed_train PROPERTIES TIMEOUT 900)
+# A real single-node Slurm (slurm-wlm + munge, started in a temp folder and stopped by pid): an
+# sbatch array of generate and render equal to one process, srun -n 2 train equal to one rank, a
+# sharded bench array merged by a dependent job equal to the unsharded bench. Needs root (else skipped).
+add_test(NAME cli.slurm
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/slurm.py $<TARGET_FILE:mjnav> ${OUT}/slurm)
+set_tests_properties(cli.slurm PROPERTIES TIMEOUT 1200 SKIP_RETURN_CODE 77)

@@ -1,4 +1,4 @@
-"""Small inputs for the scale-out tests (bench_shards.py, slurm.py): three primitive houses, their
+"""Small inputs for the scale-out tests (bench_shards.py, slurm.py): four primitive houses, their
 64-pixel datasets, a split and a one-epoch NeoNav; and byte-for-byte folder comparison."""
 import filecmp
 import os
@@ -47,12 +47,21 @@ class Fixtures:
         self.scene_dirs = []
 
     def generate_args(self, out):
-        return ["scenes", "generate", "--out", out, "--count", "3", "--seed", "4", "--catalog", "primitives",
+        return ["scenes", "generate", "--out", out, "--count", "4", "--seed", "4", "--catalog", "primitives",
                 "--rooms", "3:3"]
 
-    def train_args(self, out):
+    def train_args(self, out, *extra):
         return ["train", "--data", self.data, "--split", self.split, "--preset", "cpu", "--epochs1", "1",
-                "--epochs2", "2", "--optimizer", "adam", "--seed", "0", "--out", out]
+                "--epochs2", "2", "--optimizer", "adam", "--seed", "0", "--threads", "1", "--out", out] + list(extra)
+
+    def stage2_args(self, out, *extra):
+        """Stage 2 from the fixture's stage 1 (self.run), the encoder frozen: what N ranks train
+        as one does up to float rounding (stage 1's batch norm sees each rank's rows only). SGD:
+        Adam divides by the gradients' running magnitude, which turns the rounding of a
+        near-zero gradient into a whole step of either sign."""
+        return ["train", "--data", self.data, "--split", self.split, "--preset", "cpu", "--encoder", self.run,
+                "--epochs2", "2", "--optimizer", "sgd", "--lr2", "0.01", "--seed", "0", "--threads", "1",
+                "--out", out] + list(extra)
 
     def bench_args(self, agents=None):
         args = ["bench", "--data", self.data, "--split", self.split, "--tasks-per-group", "4", "--stop", "on",
@@ -68,8 +77,36 @@ def make_fixtures(mjnav, out, train=True):
     mjnav_run(mjnav, fx.generate_args(fx.scenes))
     fx.scene_dirs = [os.path.join(fx.scenes, d) for d in sorted(os.listdir(fx.scenes))]
     mjnav_run(mjnav, ["render"] + fx.scene_dirs + ["--out", fx.data, "--size", "64", "--jobs", "1"])
-    mjnav_run(mjnav, ["split", "make", fx.data, "--train", "2", "--test", "1", "--targets-per-scene", "2",
+    mjnav_run(mjnav, ["split", "make", fx.data, "--train", "3", "--test", "1", "--targets-per-scene", "2",
                       "--seed", "0", "--out", fx.split])
     if train:
         mjnav_run(mjnav, fx.train_args(fx.run))
     return fx
+
+
+def checkpoint_tensors(path):
+    """Every parameter and buffer of a NeoNav checkpoint, read with PyTorch (python3-torch)."""
+    import torch
+    module = torch.jit.load(path)
+    tensors = {}
+    for part in ("encoder", "heads"):
+        sub = getattr(module, part)
+        for name, t in list(sub.named_parameters()) + list(sub.named_buffers()):
+            tensors[part + "." + name] = t.detach().double()
+    return tensors
+
+
+def weights_close(a_path, b_path, rel=1e-4):
+    """The largest difference of two checkpoints' tensors relative to the tensor's largest
+    magnitude, and its tensor; fails above `rel`."""
+    a, b = checkpoint_tensors(a_path), checkpoint_tensors(b_path)
+    if a.keys() != b.keys():
+        fail(f"{a_path} and {b_path} hold different tensors")
+    worst, name = 0.0, ""
+    for k in a:
+        d = (a[k] - b[k]).abs().max().item() / max(a[k].abs().max().item(), 1e-12)
+        if d > worst:
+            worst, name = d, k
+    if worst > rel:
+        fail(f"{b_path} differs from {a_path} by {worst:.3g} (relative) in {name}, above {rel}")
+    return worst, name
