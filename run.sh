@@ -10,7 +10,7 @@ PACKAGES=(
   nlohmann-json3-dev libcli11-dev catch2 libstb-dev
   libosmesa6-dev libhdf5-dev libmatio-dev libpng-dev
   python3-h5py python3-scipy python3-numpy python3-pil python3-torch
-  libtorch-dev libopenblas0-pthread
+  libtorch-dev libopenblas0-pthread libgloo-dev slurm-wlm munge
   sweethome3d-furniture assimp-testmodels
   chromium
 )
