@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <chrono>
+#include <cstdlib>
 #include <cstring>
 #include <cstdio>
 #include <map>
@@ -230,6 +231,12 @@ class Runner {
       // One job at a time: its progress bars and errors on the terminal; several: all in the log.
       if (o_.parallel > 1) dup2(fd, STDERR_FILENO);
       close(fd);
+      // A study's job is whole and one process: a study started inside a Slurm array task or
+      // as a rank must not hand its jobs a shard or a rank (docs/SCALING.md).
+      for (const char* name : {"SLURM_ARRAY_TASK_ID", "SLURM_ARRAY_TASK_MIN", "SLURM_ARRAY_TASK_MAX",
+                               "SLURM_ARRAY_TASK_COUNT", "SLURM_ARRAY_TASK_STEP", "RANK", "WORLD_SIZE",
+                               "SLURM_PROCID", "SLURM_NTASKS"})
+        unsetenv(name);
       std::vector<char*> argv;
       argv.push_back(const_cast<char*>(o_.executable.c_str()));
       for (auto& a : args) argv.push_back(a.data());

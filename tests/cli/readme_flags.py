@@ -31,6 +31,9 @@ commands = []
 for name in subcommands(help_of([])):
     nested = subcommands(help_of([name]))
     commands += [[name, n] for n in nested] if nested else [[name]]
+    # A command with subcommands and flags of its own (bench, bench merge) needs both rows.
+    if nested and set(re.findall(r"^\s+(?:-\w,)?(--[a-z][a-z0-9-]*)", help_of([name]), re.M)) - {"--help"}:
+        commands.append([name])
 for words in commands:
     prefix = "| `mjnav " + " ".join(words)
     mine = [r for r in rows if r.startswith(prefix + " ") or r.startswith(prefix + "`")]

@@ -19,7 +19,7 @@ std::string ErrorOf(const std::string& text, const Environment& env = {}) {
 
 }  // namespace
 
-TEST_CASE("--shard I/N splits positions I modulo N", "[core]") {
+TEST_CASE("shard I/N takes the positions I modulo N", "[core]") {
   const Shard s = ParseShard("1/3");
   CHECK(s.index == 1);
   CHECK(s.count == 3);
