@@ -125,8 +125,9 @@ class Trainer {
   bool leader() const { return !dp_ || dp_->leader(); }
   /// The loss terms and `correct` of this rank's rows, summed over the ranks.
   StepValues Gather(const LossTerms& t, double correct, const std::string& where);
-  /// After the optimiser's step: gradients summed before it, batch-norm statistics from rank 0 after.
+  /// Before the optimiser's step: each of its parameters' gradients summed over the ranks.
   void SumGradients(torch::optim::Optimizer& optimizer, const std::string& where);
+  /// After it: rank 0's batch-norm running statistics on every rank.
   void ShareBuffers(const std::string& where);
 
   // One stage-1 epoch over `order`; returns the training accuracy.
