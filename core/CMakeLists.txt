@@ -1,6 +1,7 @@
 add_library(mjnav_core
   atomic_file.cpp
   canvas.cpp
+  environment.cpp
   error.cpp
   json_io.cpp
   label_layout.cpp

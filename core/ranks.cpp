@@ -1,32 +1,12 @@
 #include "core/ranks.h"
 
-#include <cstdlib>
-#include <sstream>
-
 #include "core/error.h"
 
 namespace mjnav {
-namespace {
-
-long long Number(const Environment& env, const std::string& name, long long min, long long max) {
-  const std::string& text = env.at(name);
-  std::istringstream in(text);
-  long long value = 0;
-  std::string rest;
-  in >> value;
-  MJNAV_CHECK(!in.fail() && !(in >> rest) && value >= min && value <= max,
-              name << "=" << text << ": expected a whole number from " << min << " to " << max);
-  return value;
-}
-
-}  // namespace
 
 Environment RankEnvironment() {
-  Environment env;
-  for (const char* name : {"RANK", "WORLD_SIZE", "MASTER_ADDR", "MASTER_PORT", "SLURM_PROCID", "SLURM_NTASKS",
-                           "SLURM_STEP_NODELIST", "SLURM_JOB_NODELIST", "SLURM_JOB_ID", "SLURM_STEP_ID"})
-    if (const char* value = std::getenv(name)) env[name] = value;
-  return env;
+  return ReadEnvironment({"RANK", "WORLD_SIZE", "MASTER_ADDR", "MASTER_PORT", "SLURM_PROCID", "SLURM_NTASKS",
+                          "SLURM_STEP_NODELIST", "SLURM_JOB_NODELIST", "SLURM_JOB_ID", "SLURM_STEP_ID"});
 }
 
 std::string FirstSlurmHost(const std::string& nodelist) {
@@ -58,14 +38,14 @@ RankInfo ResolveRanks(const Environment& env) {
     MJNAV_CHECK(env.count("RANK") && env.count("WORLD_SIZE"),
                 (env.count("RANK") ? "RANK" : "WORLD_SIZE") << " is set without " << (env.count("RANK") ? "WORLD_SIZE" : "RANK")
                                                             << ": give both (or neither) for data-parallel training");
-    info.world = int(Number(env, "WORLD_SIZE", 1, 4096));
-    info.rank = int(Number(env, "RANK", 0, 4095));
+    info.world = int(EnvironmentNumber(env, "WORLD_SIZE", 1, 4096));
+    info.rank = int(EnvironmentNumber(env, "RANK", 0, 4095));
     MJNAV_CHECK(info.rank < info.world,
                 "RANK=" << info.rank << ": not a rank of WORLD_SIZE=" << info.world << " (ranks are 0 to " << info.world - 1 << ")");
     info.source = "RANK/WORLD_SIZE";
   } else if (env.count("SLURM_PROCID") && env.count("SLURM_NTASKS")) {
-    info.world = int(Number(env, "SLURM_NTASKS", 1, 4096));
-    info.rank = int(Number(env, "SLURM_PROCID", 0, 4095));
+    info.world = int(EnvironmentNumber(env, "SLURM_NTASKS", 1, 4096));
+    info.rank = int(EnvironmentNumber(env, "SLURM_PROCID", 0, 4095));
     MJNAV_CHECK(info.rank < info.world, "SLURM_PROCID=" << info.rank << ": not a task of SLURM_NTASKS=" << info.world);
     info.source = "SLURM_PROCID/SLURM_NTASKS";
     for (const char* list : {"SLURM_STEP_NODELIST", "SLURM_JOB_NODELIST"})
@@ -75,8 +55,8 @@ RankInfo ResolveRanks(const Environment& env) {
       }
     // One port per job step, so steps sharing a node do not meet each other's rank 0.
     if (env.count("SLURM_JOB_ID")) {
-      const long long job = Number(env, "SLURM_JOB_ID", 0, 1LL << 40);
-      const long long step = env.count("SLURM_STEP_ID") ? Number(env, "SLURM_STEP_ID", 0, 1LL << 33) : 0;
+      const long long job = EnvironmentNumber(env, "SLURM_JOB_ID", 0, 1LL << 40);
+      const long long step = env.count("SLURM_STEP_ID") ? EnvironmentNumber(env, "SLURM_STEP_ID", 0, 1LL << 33) : 0;
       info.master_port = int(20000 + (job * 16 + step) % 40000);
     }
   }
@@ -84,7 +64,7 @@ RankInfo ResolveRanks(const Environment& env) {
     info.master_addr = env.at("MASTER_ADDR");
     MJNAV_CHECK(!info.master_addr.empty(), "MASTER_ADDR is empty: give rank 0's host name or address");
   }
-  if (env.count("MASTER_PORT")) info.master_port = int(Number(env, "MASTER_PORT", 1, 65535));
+  if (env.count("MASTER_PORT")) info.master_port = int(EnvironmentNumber(env, "MASTER_PORT", 1, 65535));
   return info;
 }
 

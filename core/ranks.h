@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "core/shard.h"
+#include "core/environment.h"
 
 namespace mjnav {
 

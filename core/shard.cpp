@@ -1,6 +1,5 @@
 #include "core/shard.h"
 
-#include <cstdlib>
 #include <sstream>
 
 #include "core/error.h"
@@ -8,16 +7,9 @@
 namespace mjnav {
 namespace {
 
-/// A whole non-negative number, or fails naming the variable.
+/// A Slurm array variable: a whole number from 0.
 long long ReadCount(const Environment& env, const std::string& name) {
-  const std::string& text = env.at(name);
-  std::istringstream in(text);
-  long long value = -1;
-  std::string rest;
-  in >> value;
-  MJNAV_CHECK(!in.fail() && !(in >> rest) && value >= 0 && value <= 100000000,
-              name << "=" << text << ": expected a whole number from 0 (Slurm array variable)");
-  return value;
+  return EnvironmentNumber(env, name, 0, 100000000);
 }
 
 }  // namespace
@@ -38,11 +30,8 @@ Shard ParseShard(const std::string& text, const std::string& flag) {
 }
 
 Environment SlurmArrayEnvironment() {
-  Environment env;
-  for (const char* name : {"SLURM_ARRAY_TASK_ID", "SLURM_ARRAY_TASK_MIN", "SLURM_ARRAY_TASK_MAX",
-                           "SLURM_ARRAY_TASK_COUNT", "SLURM_ARRAY_TASK_STEP"})
-    if (const char* value = std::getenv(name)) env[name] = value;
-  return env;
+  return ReadEnvironment({"SLURM_ARRAY_TASK_ID", "SLURM_ARRAY_TASK_MIN", "SLURM_ARRAY_TASK_MAX",
+                          "SLURM_ARRAY_TASK_COUNT", "SLURM_ARRAY_TASK_STEP"});
 }
 
 Shard ResolveShard(const std::string& text, const Environment& env, const std::string& flag) {

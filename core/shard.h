@@ -3,8 +3,9 @@
 // shard I of N takes the items whose position is I modulo N. Given as --shard I/N, or, when the
 // flag is absent, taken from Slurm's array variables (docs/SCALING.md).
 
-#include <map>
 #include <string>
+
+#include "core/environment.h"
 
 namespace mjnav {
 
@@ -23,7 +24,6 @@ Shard ParseShard(const std::string& text, const std::string& flag = "--shard");
 
 /// The environment variables a Slurm array task sees (SLURM_ARRAY_TASK_ID, _MIN, _MAX, _COUNT,
 /// _STEP), or whatever subset of them is set.
-using Environment = std::map<std::string, std::string>;
 Environment SlurmArrayEnvironment();
 
 /// --shard when given (`text` non-empty), else the Slurm array task's place in its array:
