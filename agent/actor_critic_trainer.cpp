@@ -459,10 +459,7 @@ bool ActorCriticTrainer::LoadCheckpoint(Progress& p) {
       for (const char* key : {"model_updates", "bc_updates", "updates"}) (*j)["schedule"].erase(key);
   const std::string option_diff = FirstMemberDifference(options, saved);
   MJNAV_CHECK(option_diff.empty(), file.string() << ": option " << option_diff << " (--resume continues the same run)");
-  const int saved_world = saved.value("world_size", 1);
-  MJNAV_CHECK(saved_world == opt_.ranks.world,
-              file.string() << ": option world_size: " << opt_.ranks.world << " here, " << saved_world
-                            << " in the checkpoint (--resume continues the same run: start as many ranks as it had)");
+  CheckResumedWorldSize(saved, opt_.ranks, file.string());
   p.phase = m["phase"].Int(kModelPhase, kActorCriticPhase);
   p.update = int64_t(m["update"].Number());
   if (!(p.update >= 0 && p.update <= kMaxUpdates)) m["update"].Fail("is out of range");
@@ -652,16 +649,9 @@ ActorCriticReport ActorCriticTrainer::Run() {
   Json group_config = opt_.ToJson();
   group_config["resume_from"] = {{"phase", p.phase}, {"update", p.update}};
   dp_ = std::make_unique<DataParallel>(opt_.ranks, group_config, std::chrono::seconds(opt_.dist_timeout_s));
-  if (dp_->world() > 1) {
-    std::vector<torch::Tensor> state;
-    for (auto& t : net_->parameters()) state.push_back(t);
-    for (auto& t : net_->buffers()) state.push_back(t);
-    if (!raw_) {
-      for (auto& t : encoder_->parameters()) state.push_back(t);
-      for (auto& t : encoder_->buffers()) state.push_back(t);
-    }
-    dp_->Broadcast(state, "the initial weights from rank 0");
-  }
+  std::vector<const torch::nn::Module*> modules = {net_.get()};
+  if (!raw_) modules.push_back(encoder_.get());
+  dp_->BroadcastModules(modules, "the initial weights from rank 0");
   if (leader()) StartRunFolder(resumed, p);
   if (raw_) {  // TD-Semantic's features are the images
     features_ = images_.flatten(1).to(device_);

@@ -203,6 +203,23 @@ void DataParallel::Sum(torch::Tensor&, const std::string&) {}
 
 DataParallel::~DataParallel() = default;
 
+void DataParallel::BroadcastModules(const std::vector<const torch::nn::Module*>& modules, const std::string& where) {
+  if (!ranks_.Distributed()) return;
+  std::vector<torch::Tensor> state;
+  for (const torch::nn::Module* module : modules) {
+    for (const auto& t : module->parameters()) state.push_back(t);
+    for (const auto& t : module->buffers()) state.push_back(t);
+  }
+  Broadcast(state, where);
+}
+
+void CheckResumedWorldSize(const Json& saved, const RankInfo& ranks, const std::string& file) {
+  const int world = saved.value("world_size", 1);
+  MJNAV_CHECK(world == ranks.world, file << ": option world_size: " << ranks.world << " here, " << world
+                                         << " in the checkpoint (--resume continues the same run: start as many "
+                                         << "ranks as it had)");
+}
+
 std::pair<int64_t, int64_t> DataParallel::Rows(int64_t rows) const {
   return {rows * ranks_.rank / ranks_.world, rows * (ranks_.rank + 1) / ranks_.world};
 }

@@ -41,6 +41,8 @@ class DataParallel {
 
   /// Rank 0's values into `tensors` on every rank, in place (initial weights, buffers).
   void Broadcast(const std::vector<torch::Tensor>& tensors, const std::string& where);
+  /// Rank 0's parameters and buffers of `modules` on every rank (the start of a training).
+  void BroadcastModules(const std::vector<const torch::nn::Module*>& modules, const std::string& where);
   /// Each defined gradient of `params` summed over the ranks, times `scale`, in place
   /// (1 / world() averages them).
   void SumGradients(const std::vector<torch::Tensor>& params, const std::string& where, double scale = 1.0);
@@ -57,6 +59,10 @@ class DataParallel {
   std::chrono::seconds timeout_;
   std::unique_ptr<Group> group_;
 };
+
+/// A checkpoint's options (`saved`, read from `file`) must have been trained on as many ranks as
+/// `ranks` has: the summation order depends on them, as on the thread count.
+void CheckResumedWorldSize(const Json& saved, const RankInfo& ranks, const std::string& file);
 
 /// Whether this LibTorch was built with c10d's Gloo backend (it decides whether WORLD_SIZE > 1 can run).
 bool HaveGloo();

@@ -155,7 +155,8 @@ class Trainer {
   struct RankRows {
     BatchIndex x;
     BatchShare share;
-    int64_t rows = 0;  ///< real rows (0: the stand-in row)
+    int64_t rows = 0;   ///< real rows (0: the stand-in row)
+    int64_t first = 0;  ///< the batch row `x` starts at
   };
   RankRows MyRows(const BatchIndex& full) const;
 
@@ -277,18 +278,19 @@ Trainer::BatchIndex Trainer::MakeBatch(const std::vector<int>& samples, size_t b
 
 Trainer::RankRows Trainer::MyRows(const BatchIndex& full) const {
   const int64_t b = full.state.size(0);
-  if (!dp_ || dp_->world() == 1) return {full, {}, b};
+  if (!dp_ || dp_->world() == 1) return {full, {}, b, 0};
   auto [first, last] = dp_->Rows(b);
   RankRows mine;
   mine.rows = last - first;
-  const int64_t begin = mine.rows > 0 ? first : 0, n = std::max<int64_t>(mine.rows, 1);
-  auto rows = [&](const torch::Tensor& t) { return t.narrow(0, begin, n); };
+  mine.first = mine.rows > 0 ? first : 0;
+  const int64_t n = std::max<int64_t>(mine.rows, 1);
+  auto rows = [&](const torch::Tensor& t) { return t.narrow(0, mine.first, n); };
   mine.x = {rows(full.state), rows(full.views), rows(full.target), rows(full.next),
             rows(full.prev), rows(full.action), rows(full.optimal), rows(full.label)};
   // The stop-weighted mean's weights: 1, or --stop-weight for rows labelled stop.
   torch::Tensor w = 1 + (opt_.stop_weight - 1) * full.optimal.select(1, kStop).to(torch::kDouble);
   mine.share.rows = double(mine.rows) / double(b);
-  mine.share.stop = mine.rows > 0 ? w.narrow(0, first, mine.rows).sum().item<double>() / w.sum().item<double>() : 0.0;
+  mine.share.stop = mine.rows > 0 ? w.narrow(0, mine.first, mine.rows).sum().item<double>() / w.sum().item<double>() : 0.0;
   return mine;
 }
 
@@ -457,7 +459,7 @@ double Trainer::Stage2Epoch(torch::optim::Optimizer& optimizer, const Progress& 
     torch::Tensor noise;
     if (opt_.model.generate && dp_->world() > 1)
       noise = torch::randn({int64_t(end - begin), opt_.model.latent}, torch::TensorOptions().device(device_))
-                  .narrow(0, mine.rows > 0 ? dp_->Rows(int64_t(end - begin)).first : 0, b);
+                  .narrow(0, mine.first, b);
     auto out = heads_->forward(views, target, x.prev.to(device_), x.action.to(device_), true, noise);
     torch::Tensor next_image;
     if (opt_.model.pixel_decoder) next_image = images_.index_select(0, x.next).to(device_);
@@ -551,10 +553,7 @@ bool Trainer::LoadCheckpoint(torch::optim::Optimizer* optimizer, Progress& p) {
                 file.string() << ": option " << it.key() << ": " << it.value().dump()
                               << " here, " << meta["options"].value(it.key(), Json()).dump()
                               << " in the checkpoint (--resume continues the same run)");
-  const int saved_world = meta["options"].value("world_size", 1);
-  MJNAV_CHECK(saved_world == opt_.ranks.world,
-              file.string() << ": option world_size: " << opt_.ranks.world << " here, " << saved_world
-                            << " in the checkpoint (--resume continues the same run: start as many ranks as it had)");
+  CheckResumedWorldSize(meta["options"], opt_.ranks, file.string());
   p.stage = m["stage"].Int(1, 2);
   p.epoch = m["epoch"].Int(0, kMaxEpochs);
   p.stage1_epochs = m["stage1_epochs"].Int(0, kMaxEpochs);
@@ -589,14 +588,7 @@ TrainReport Trainer::Run() {
   dp_ = std::make_unique<DataParallel>(opt_.ranks, group_config, std::chrono::seconds(opt_.dist_timeout_s));
   // Another run's stage 1 is loaded (and checked) before the run folder is touched too.
   if (!opt_.encoder_run.empty() && p.stage == 1 && p.epoch == 0) StartFromRun(opt_.encoder_run, p);
-  if (dp_->world() > 1) {
-    std::vector<torch::Tensor> state;
-    for (auto* module : {static_cast<torch::nn::Module*>(encoder_.get()), static_cast<torch::nn::Module*>(heads_.get())}) {
-      for (auto& t : module->parameters()) state.push_back(t);
-      for (auto& t : module->buffers()) state.push_back(t);
-    }
-    dp_->Broadcast(state, "the initial weights from rank 0");
-  }
+  dp_->BroadcastModules({encoder_.get(), heads_.get()}, "the initial weights from rank 0");
   std::optional<OutputDir> out;
   if (leader()) {  // rank 0 alone writes the run folder
     out.emplace(run_, "--out");

@@ -25,7 +25,6 @@
 #include "cli/validators.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
-#include "core/hash.h"
 #include "core/json_io.h"
 #include "core/progress.h"
 #include "core/shard.h"
@@ -206,10 +205,8 @@ void RunBench(BenchFlags f) {
     agents.push_back({spec.label, std::move(mine_of)});
   }
   if (!shard.Whole()) {
-    ContentHash tasks_hash;
-    tasks_hash.Add(ReadFile(fs::path(f.out) / "tasks.json"));
-    WriteJsonFile(fs::path(f.out) / kBenchShardFile,
-                  BenchShardJson(shard, s, tasks_hash.Hex(), scenes, agents, numbers, f.command, SecondsSince(started)));
+    WriteJsonFile(fs::path(f.out) / kBenchShardFile, BenchShardJson(shard, s, ShardTasksHash(f.out), scenes, agents,
+                                                                    numbers, f.command, SecondsSince(started)));
     out.Keep();
     std::printf("wrote %s/: shard.json (%zu tasks of %zu) and tasks.json; join the %d shards with mjnav bench merge\n",
                 f.out.c_str(), mine.size(), tasks.size(), shard.count);

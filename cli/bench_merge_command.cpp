@@ -2,6 +2,7 @@
 // run writes, byte for byte (results.json, scores.json, tasks.json, tables, curves, maps); refuses
 // shards of different runs, missing shards and a shard given twice, naming which.
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -16,7 +17,6 @@
 #include "cli/validators.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
-#include "core/hash.h"
 #include "core/progress.h"
 
 namespace mjnav::cli {
@@ -29,14 +29,6 @@ struct MergeFlags {
   std::string out;
   std::string command;
 };
-
-std::string TasksHash(const fs::path& dir) {
-  const fs::path file = dir / "tasks.json";
-  MJNAV_CHECK(fs::is_regular_file(file), file.string() << ": no such file (every shard writes the suite's tasks.json)");
-  ContentHash hash;
-  hash.Add(ReadFile(file));
-  return hash.Hex();
-}
 
 /// `shard` must come from the same bench as `first`: the same software, shard count, settings,
 /// tasks, scenes and agents (with the same weights); the error names the member that differs.
@@ -79,7 +71,7 @@ void RunMerge(const MergeFlags& f) {
     shards.push_back(ReadBenchShard(dir));
     const BenchShardRecord& shard = shards.back();
     const JsonField root(shard.root, (shard.dir / kBenchShardFile).string());
-    if (shard.root["tasks_hash"] != TasksHash(dir))
+    if (shard.root["tasks_hash"] != ShardTasksHash(dir))
       root["tasks_hash"].Fail("does not match " + (fs::path(dir) / "tasks.json").string() +
                               " (changed after the shard ran)");
     CheckSameBench(shards.front(), shard);

@@ -28,6 +28,14 @@ std::string RunFingerprint(const std::string& run) {
   return hash.Hex();
 }
 
+std::string ShardTasksHash(const fs::path& dir) {
+  const fs::path file = dir / "tasks.json";
+  MJNAV_CHECK(fs::is_regular_file(file), file.string() << ": no such file (every shard writes the suite's tasks.json)");
+  ContentHash hash;
+  hash.Add(ReadFile(file));
+  return hash.Hex();
+}
+
 Json BenchShardJson(const Shard& shard, const BenchSettings& s, const std::string& tasks_hash,
                     const benchmark::SplitScenes& scenes, const std::vector<BenchAgent>& agents,
                     const std::vector<size_t>& task_indices, const std::string& command, double wall_s) {

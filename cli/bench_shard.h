@@ -18,7 +18,11 @@ inline constexpr const char* kBenchShardFile = "shard.json";
 /// oracle: shards of one merge must have run the same weights.
 std::string RunFingerprint(const std::string& run);
 
-/// The shard's record; `tasks_hash` hashes its tasks.json (the whole suite, the same in every shard).
+/// The content hash of DIR/tasks.json (the whole suite, the same in every shard); fails naming
+/// the file when there is none.
+std::string ShardTasksHash(const std::filesystem::path& dir);
+
+/// The shard's record; `tasks_hash` is ShardTasksHash of its folder.
 Json BenchShardJson(const Shard& shard, const BenchSettings& s, const std::string& tasks_hash,
                     const benchmark::SplitScenes& scenes, const std::vector<BenchAgent>& agents,
                     const std::vector<size_t>& task_indices, const std::string& command, double wall_s);

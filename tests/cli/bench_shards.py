@@ -13,19 +13,12 @@ import subprocess
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from scaleout_fixtures import compare_trees, fail, make_fixtures, mjnav_run  # noqa: E402
+from scaleout_fixtures import check_refused, compare_trees, fail, make_fixtures, mjnav_run  # noqa: E402
 
 
 def refused(mjnav, name, args, pattern, out, env=None):
     p = subprocess.run([mjnav] + args, capture_output=True, text=True, env=env)
-    last = p.stderr.strip().splitlines()[-1] if p.stderr.strip() else ""
-    if p.returncode != 1 or not last.startswith("mjnav: error:"):
-        fail(f"{name}: expected exit 1 and an 'mjnav: error:' line, got {p.returncode}: {p.stderr}")
-    if pattern not in last:
-        fail(f"{name}: the error lacks {pattern!r}: {last}")
-    if out and os.path.exists(out):
-        fail(f"{name}: {out} was written by a refused command")
-    print(f"ok: {name}: {last}")
+    check_refused(name, [(p.returncode, p.stdout, p.stderr)], pattern, out)
 
 
 def main():

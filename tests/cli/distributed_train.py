@@ -22,7 +22,8 @@ import sys
 import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from scaleout_fixtures import fail, make_fixtures, mjnav_run, weights_close  # noqa: E402
+from scaleout_fixtures import check_refused, fail, last_error, make_fixtures, mjnav_run, \
+    weights_close  # noqa: E402
 
 
 def free_port():
@@ -62,25 +63,6 @@ def all_ok(results, what):
             fail(f"{what}: rank {r} exit {code}\n{stdout[-2000:]}\n{stderr[-2000:]}")
         if "warning" in stderr and "differ" in stderr:
             fail(f"{what}: rank {r} saw the ranks' weights drift apart: {stderr[-1000:]}")
-
-
-def last_error(stderr):
-    lines = stderr.strip().splitlines()
-    return lines[-1] if lines else ""
-
-
-def refused_ranks(name, results, pattern, out=None):
-    seen = False
-    for r, (code, _, stderr) in enumerate(results):
-        line = last_error(stderr)
-        if code != 1 or not line.startswith("mjnav: error:"):
-            fail(f"{name}: rank {r}: expected exit 1 and an 'mjnav: error:' line, got {code}: {stderr[-1500:]}")
-        seen = seen or pattern in line
-    if not seen:
-        fail(f"{name}: no rank said {pattern!r}: {[last_error(e) for _, _, e in results]}")
-    if out and os.path.exists(out):
-        fail(f"{name}: {out} was written by a refused run")
-    print(f"ok: {name}: {[last_error(e) for _, _, e in results][0]}")
 
 
 def close_logs(a, b):
@@ -157,11 +139,11 @@ def main():
     port = free_port()  # nobody listens there
     p = subprocess.run([mjnav] + fx.stage2_args(bad, "--dist-timeout", "3"), env=rank_env(1, 2, port),
                        capture_output=True, text=True, timeout=60)
-    refused_ranks("unreachable_rank_0", [(p.returncode, p.stdout, p.stderr)], "no rank 0 answered", bad)
-    refused_ranks("world_sizes_differ",
+    check_refused("unreachable_rank_0", [(p.returncode, p.stdout, p.stderr)], "no rank 0 answered", bad)
+    check_refused("world_sizes_differ",
                   finish(start_ranks(mjnav, fx.stage2_args(bad, "--dist-timeout", "5"), 2, worlds=[2, 3])),
                   "was started with a world size of", bad)
-    refused_ranks("other_flags",
+    check_refused("other_flags",
                   finish(start_ranks(mjnav, fx.stage2_args(bad, "--dist-timeout", "5"), 2,
                                      extra=[[], ["--batch", "32"]])),
                   "trains another configuration (batch: 64 here, 32 there)", bad)
@@ -171,10 +153,10 @@ def main():
              "RANK is set without WORLD_SIZE"),
             ("bad_port", dict(rank_env(0, 2, port), MASTER_PORT="70000"), "MASTER_PORT=70000")]:
         p = subprocess.run([mjnav] + fx.stage2_args(bad), env=env, capture_output=True, text=True, timeout=60)
-        refused_ranks(name, [(p.returncode, p.stdout, p.stderr)], pattern, bad)
+        check_refused(name, [(p.returncode, p.stdout, p.stderr)], pattern, bad)
     alone = {k: v for k, v in os.environ.items() if not k.startswith("SLURM_")}
     p = subprocess.run([mjnav] + long + ["--resume"], env=alone, capture_output=True, text=True, timeout=120)
-    refused_ranks("resume_other_world", [(p.returncode, p.stdout, p.stderr)], "world_size", None)
+    check_refused("resume_other_world", [(p.returncode, p.stdout, p.stderr)], "world_size", None)
 
 
 if __name__ == "__main__":

@@ -18,6 +18,27 @@ def mjnav_run(mjnav, args, env=None, cwd=None):
     return p.stdout
 
 
+def last_error(stderr):
+    lines = stderr.strip().splitlines()
+    return lines[-1] if lines else ""
+
+
+def check_refused(name, results, pattern, out=None):
+    """Each of `results` ((exit code, stdout, stderr) of one process, or of each rank) exited 1
+    with an 'mjnav: error:' last line, one of them saying `pattern`, and `out` was not written."""
+    seen = False
+    for r, (code, _, stderr) in enumerate(results):
+        line = last_error(stderr)
+        if code != 1 or not line.startswith("mjnav: error:"):
+            fail(f"{name}: process {r}: expected exit 1 and an 'mjnav: error:' line, got {code}: {stderr[-1500:]}")
+        seen = seen or pattern in line
+    if not seen:
+        fail(f"{name}: no error said {pattern!r}: {[last_error(e) for _, _, e in results]}")
+    if out and os.path.exists(out):
+        fail(f"{name}: {out} was written by a refused command")
+    print(f"ok: {name}: {last_error(results[0][2])}")
+
+
 def files_under(root):
     found = []
     for base, _, names in os.walk(root):
