@@ -9,10 +9,11 @@ now() { date +%s.%N; }
 ratio() { python3 -c "import sys; a, b = map(float, sys.argv[1:]); print(f'{a:.1f} s vs {b:.1f} s: {a / b:.2f}x')" "$1" "$2"; }
 unset SLURM_ARRAY_TASK_ID RANK WORLD_SIZE
 
-"$mjnav" scenes generate --count 1 --seed 99 --out warm >/dev/null  # fills the model cache
-t0=$(now); "$mjnav" scenes generate --count "$houses" --seed 0 --out one >/dev/null; t1=$(now)
-"$mjnav" scenes generate --count "$houses" --seed 0 --out two --shard 0/2 >/dev/null &
-"$mjnav" scenes generate --count "$houses" --seed 0 --out two --shard 1/2 >/dev/null; wait; t2=$(now)
+# The same houses once, untimed: the model cache then holds every model both timed runs load.
+"$mjnav" scenes generate --count "$houses" --seed 0 --out warm >/dev/null 2>&1
+t0=$(now); "$mjnav" scenes generate --count "$houses" --seed 0 --out one >/dev/null 2>&1; t1=$(now)
+"$mjnav" scenes generate --count "$houses" --seed 0 --out two --shard 0/2 >/dev/null 2>&1 &
+"$mjnav" scenes generate --count "$houses" --seed 0 --out two --shard 1/2 >/dev/null 2>&1; wait; t2=$(now)
 diff -r one two >/dev/null && same=same || same=DIFFERENT
 echo "generate $houses houses: one process vs 2 shards: $(ratio "$(echo "$t1 - $t0" | bc)" "$(echo "$t2 - $t1" | bc)") ($same bytes)"
 
@@ -37,6 +38,10 @@ echo "train stage 2, 1 rank x 1 thread:  $(train --threads 1 --out r1t1)"
 port=$((20000 + RANDOM % 20000))
 RANK=1 WORLD_SIZE=2 MASTER_ADDR=127.0.0.1 MASTER_PORT=$port train --threads 1 --out r2t1 >/dev/null &
 echo "train stage 2, 2 ranks x 1 thread: $(RANK=0 WORLD_SIZE=2 MASTER_ADDR=127.0.0.1 MASTER_PORT=$port train --threads 1 --out r2t1)"
+wait
+port=$((port + 1))
+RANK=1 WORLD_SIZE=2 MASTER_ADDR=127.0.0.1 MASTER_PORT=$port train --threads 1 --batch 512 --out r2b512 >/dev/null &
+echo "train stage 2, --batch 512: 1 rank x 1 thread $(train --threads 1 --batch 512 --out r1b512), 2 ranks x 1 thread $(RANK=0 WORLD_SIZE=2 MASTER_ADDR=127.0.0.1 MASTER_PORT=$port train --threads 1 --batch 512 --out r2b512)"
 wait
 
 agents=(--agent random --agent oracle --agent neonav:r1t1)
