@@ -5,6 +5,8 @@
 #include <cstdlib>
 #include <sstream>
 
+#include "core/shell_words.h"
+
 namespace mjnav::cli {
 namespace {
 
@@ -71,9 +73,6 @@ std::string CommandLineOf(const CLI::App& cmd) {
   std::vector<std::string> words;
   for (const CLI::App* app = &cmd; app != nullptr; app = app->get_parent())
     words.insert(words.begin(), app->get_parent() ? app->get_name() : std::string("mjnav"));
-  auto quoted = [](const std::string& w) {
-    return w.find_first_of(" \t'\"") == std::string::npos && !w.empty() ? w : "'" + w + "'";
-  };
   for (const bool positional : {true, false})
     for (const CLI::Option* opt : cmd.get_options()) {
       if (opt->count() == 0 || opt->get_positional() != positional || opt->get_name() == "--help") continue;
@@ -83,12 +82,10 @@ std::string CommandLineOf(const CLI::App& cmd) {
       }
       for (const std::string& value : opt->results()) {
         if (!positional) words.push_back(opt->get_name());
-        words.push_back(quoted(value));
+        words.push_back(value);
       }
     }
-  std::string line;
-  for (const std::string& w : words) line += (line.empty() ? "" : " ") + w;
-  return line;
+  return ShellCommand(words);
 }
 
 }  // namespace mjnav::cli

@@ -11,6 +11,7 @@ add_library(mjnav_core
   progress.cpp
   ranks.cpp
   shard.cpp
+  shell_words.cpp
 )
 add_library(mjnav::core ALIAS mjnav_core)
 target_include_directories(mjnav_core PUBLIC ${PROJECT_SOURCE_DIR})

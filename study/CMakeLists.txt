@@ -2,6 +2,7 @@
 # beside the paper's. No torch: the jobs are mjnav commands.
 add_library(mjnav_study
   job_runner.cpp
+  slurm_submit.cpp
   paper_numbers.cpp
   study_plan.cpp
   study_report.cpp

@@ -13,12 +13,14 @@
 #include <cstring>
 #include <cstdio>
 #include <map>
+#include <thread>
 
 #include "benchmark/split.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/json_io.h"
 #include "core/progress.h"
+#include "core/shell_words.h"
 #include "scenes/scene_folder.h"
 
 namespace mjnav::study {
@@ -29,6 +31,7 @@ namespace {
 
 constexpr const char* kJobJson = "job.json";
 constexpr const char* kJobLog = "log.txt";
+constexpr const char* kFailedJson = "failed.json";
 
 std::string Duration(double s) {
   char text[32];
@@ -87,12 +90,6 @@ Json DoneRecord(const fs::path& study_dir, const Job& job) {
   }
 }
 
-std::string CommandLine(const std::vector<std::string>& args) {
-  std::string s = "mjnav";
-  for (const auto& a : args) s += " " + (a.find_first_of(" \"'") == std::string::npos ? a : "'" + a + "'");
-  return s;
-}
-
 class Runner {
  public:
   Runner(const Plan& plan, const RunOptions& o) : plan_(plan), o_(o), start_(std::chrono::steady_clock::now()) {}
@@ -102,7 +99,10 @@ class Runner {
     state_.assign(n, kWaiting);
     for (size_t i = 0; i < n; ++i) {
       const Json done = DoneRecord(o_.study_dir, plan_.jobs[i]);
-      if (done.is_null()) continue;
+      if (done.is_null()) {
+        if (!Mine(i)) state_[i] = kElsewhere;
+        continue;
+      }
       state_[i] = kDone;
       ++summary_.reused;
       Record(plan_.jobs[i], done.value("wall_s", 0.0));
@@ -111,14 +111,25 @@ class Runner {
       std::printf("study: %d of %zu jobs were done before and are reused\n", summary_.reused, n);
     std::string failure;
     while (true) {
+      if (failure.empty()) failure = LookElsewhere();
       while (failure.empty() && int(running_.size()) < o_.parallel) {
         const int next = NextReady();
         if (next < 0) break;
         Start(next);
       }
-      if (running_.empty()) break;
+      const int awaited = failure.empty() ? Awaited() : -1;
+      if (running_.empty()) {
+        if (awaited < 0) break;
+        AnnounceWait(awaited);
+        std::this_thread::sleep_for(kPoll);
+        continue;
+      }
       int status = 0;
-      const pid_t pid = waitpid(-1, &status, 0);
+      const pid_t pid = waitpid(-1, &status, awaited >= 0 ? WNOHANG : 0);
+      if (pid == 0) {
+        std::this_thread::sleep_for(kPoll);
+        continue;
+      }
       if (pid < 0) {
         if (errno == EINTR) continue;
         MJNAV_FAIL("study: waitpid failed: " << std::strerror(errno));
@@ -131,29 +142,35 @@ class Runner {
       const Job& job = plan_.jobs[size_t(i)];
       if (WIFEXITED(status) && WEXITSTATUS(status) == 0) {
         Finish(i, wall);
-      } else {
-        state_[size_t(i)] = kFailed;
-        if (failure.empty())
-          failure = job.label + " failed (" +
-                    (WIFEXITED(status) ? "exit status " + std::to_string(WEXITSTATUS(status))
-                                       : "killed by signal " + std::to_string(WTERMSIG(status))) +
-                    "); its output is in " + (o_.study_dir / job.dir / kJobLog).string() +
-                    "; fix the cause and run the study again with --resume";
+        continue;
       }
+      state_[size_t(i)] = kFailed;
+      const std::string how = WIFEXITED(status) ? "exit status " + std::to_string(WEXITSTATUS(status))
+                                                : "killed by signal " + std::to_string(WTERMSIG(status));
+      WriteJsonFile(o_.study_dir / job.dir / kFailedJson,
+                    {{"key", job.key}, {"label", job.label}, {"failure", how}, {"by", Who()}});
+      if (failure.empty())
+        failure = job.label + " failed (" + how + "); its output is in " + (o_.study_dir / job.dir / kJobLog).string() +
+                  "; fix the cause and run the study again with --resume";
     }
     MJNAV_CHECK(failure.empty(), "study: " << failure);
     for (size_t i = 0; i < n; ++i)
-      MJNAV_CHECK(state_[i] == kDone, "study: " << plan_.jobs[i].label << " was not run (a job it reads failed)");
+      MJNAV_CHECK(state_[i] == kDone || !Mine(i),
+                  "study: " << plan_.jobs[i].label << " was not run (a job it reads failed)");
     summary_.wall_s = SecondsSince(start_);
     return summary_;
   }
 
  private:
-  enum State { kWaiting, kRunning, kDone, kFailed };
+  enum State { kWaiting, kRunning, kDone, kFailed, kElsewhere };
   struct Child {
     int job = 0;
     std::chrono::steady_clock::time_point start;
   };
+  static constexpr std::chrono::milliseconds kPoll{250};
+
+  bool Mine(size_t i) const { return o_.mine.empty() || o_.mine[i]; }
+  std::string Who() const { return o_.shard_name.empty() ? "the study" : o_.shard_name; }
 
   int NextReady() const {
     for (size_t i = 0; i < plan_.jobs.size(); ++i) {
@@ -164,13 +181,63 @@ class Runner {
     return -1;
   }
 
+  /// The jobs other processes run: a done one becomes done here; one that failed (failed.json
+  /// written since this process started: an older one is an earlier attempt's) fails this one.
+  std::string LookElsewhere() {
+    for (size_t i = 0; i < plan_.jobs.size(); ++i) {
+      if (state_[i] != kElsewhere) continue;
+      const Job& job = plan_.jobs[i];
+      const Json done = DoneRecord(o_.study_dir, job);
+      if (!done.is_null()) {
+        state_[i] = kDone;
+        Record(job, done.value("wall_s", 0.0));
+        continue;
+      }
+      const fs::path failed = o_.study_dir / job.dir / kFailedJson;
+      std::error_code ec;
+      const auto when = fs::last_write_time(failed, ec);
+      if (ec || when < started_on_disk_) continue;
+      Json j;
+      try {
+        j = ReadJsonFile(failed);
+      } catch (const Error&) {
+        continue;  // not readable yet
+      }
+      if (j.value("key", "") != job.key) continue;
+      return job.label + " failed in " + j.value("by", std::string("another process")) + " (" +
+             j.value("failure", std::string("?")) + "); its output is in " +
+             (o_.study_dir / job.dir / kJobLog).string() + "; fix the cause and run the study again with --resume";
+    }
+    return "";
+  }
+
+  /// A job another process runs that this one waits for (one that a job of ours reads, or with
+  /// wait_for_all any), or -1.
+  int Awaited() const {
+    for (size_t i = 0; i < plan_.jobs.size(); ++i) {
+      if (o_.wait_for_all && state_[i] == kElsewhere) return int(i);
+      if (state_[i] != kWaiting) continue;
+      for (int d : plan_.jobs[i].deps)
+        if (state_[size_t(d)] == kElsewhere) return d;
+    }
+    return -1;
+  }
+
+  void AnnounceWait(int job) {
+    if (job == announced_) return;
+    announced_ = job;
+    std::printf("study: %s waits for %s (another process runs it)\n", Who().c_str(),
+                plan_.jobs[size_t(job)].label.c_str());
+    std::fflush(stdout);
+  }
+
   void Record(const Job& job, double wall) {
     seconds_[job.kind].push_back(wall);
     summary_.job_s += wall;
   }
 
   /// Seconds left: the mean time of finished jobs of each kind (of all jobs for a kind with none
-  /// yet) for every job not done.
+  /// yet) for every job of ours not done.
   double EstimateLeft() const {
     std::vector<double> all;
     for (const auto& [k, v] : seconds_) all.insert(all.end(), v.begin(), v.end());
@@ -181,7 +248,7 @@ class Runner {
     };
     double left = 0;
     for (size_t i = 0; i < plan_.jobs.size(); ++i) {
-      if (state_[i] == kDone) continue;
+      if (state_[i] == kDone || !Mine(i)) continue;
       auto it = seconds_.find(plan_.jobs[i].kind);
       left += it != seconds_.end() ? mean(it->second) : mean(all);
     }
@@ -197,6 +264,7 @@ class Runner {
     if (fs::exists(dir)) {
       resuming = o_.resume && job.resumable;
       if (!resuming) fs::remove_all(dir);
+      fs::remove(dir / kFailedJson);
     }
     fs::create_directories(dir);
     state_[size_t(i)] = kRunning;
@@ -214,7 +282,7 @@ class Runner {
     }
     std::vector<std::string> args = ExpandArgs(o_.study_dir, job);
     if (resuming) args.push_back("--resume");
-    WriteFileAtomic(dir / "command.txt", CommandLine(args) + "\n");
+    WriteFileAtomic(dir / "command.txt", "mjnav " + ShellCommand(args) + "\n");
     const std::string log = (dir / kJobLog).string();
     std::fflush(stderr);
     const pid_t pid = fork();
@@ -267,6 +335,8 @@ class Runner {
   std::map<pid_t, Child> running_;
   std::map<std::string, std::vector<double>> seconds_;
   RunSummary summary_;
+  const fs::file_time_type started_on_disk_ = fs::file_time_type::clock::now();
+  int announced_ = -1;
 };
 
 }  // namespace

@@ -6,9 +6,15 @@
 // an interrupted training continues from its last checkpoint (--resume), any other interrupted
 // job starts again. Progress: jobs done / total, time spent and an estimate of the time left,
 // the running job's own progress bar below it (one job at a time).
+//
+// A study can be split between processes that share the study folder (`mjnav study --shard`,
+// `--only-job`, or the array jobs of `--slurm`): each runs the jobs it is given and waits for the
+// ones it reads that another process runs (their job.json appears). A job that fails leaves
+// failed.json in its folder, so the processes waiting for it stop too instead of waiting forever.
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "study/study_plan.h"
 
@@ -19,6 +25,12 @@ struct RunOptions {
   std::string executable;  ///< the mjnav binary the jobs run
   int parallel = 1;        ///< --jobs
   bool resume = false;     ///< continue interrupted jobs instead of starting them again
+  /// The jobs this process runs (empty: all); those of others that a job of ours reads are
+  /// waited for.
+  std::vector<bool> mine;
+  /// Wait until every job of the plan is done, ours or not (the shard that writes the report).
+  bool wait_for_all = false;
+  std::string shard_name;  ///< "shard 1/4", in failed.json and in messages; "" when whole
 };
 
 struct RunSummary {
@@ -31,7 +43,8 @@ struct RunSummary {
 /// Whether `job` is done in `study_dir` (job.json with its key).
 bool JobDone(const std::filesystem::path& study_dir, const Job& job);
 
-/// Runs what is not done; fails naming the job and its log when one fails.
+/// Runs what is not done (of `options.mine`); fails naming the job and its log when one fails,
+/// here or in another process.
 RunSummary RunJobs(const Plan& plan, const RunOptions& options);
 
 }  // namespace mjnav::study

@@ -77,6 +77,16 @@ set_tests_properties(cli.study PROPERTIES TIMEOUT 1800)
 mjnav_cli_failure(study_missing_file "/nonexistent/study.json: no such study file"
                   study /nonexistent/study.json --out ${OUT}/study_missing)
 mjnav_cli_failure(study_no_out "--out: required (the study folder)" study ${PROJECT_SOURCE_DIR}/studies/tiny.json)
+mjnav_cli_failure(study_shard_past_end "--shard 2/2: expected I/N" study ${PROJECT_SOURCE_DIR}/studies/tiny.json
+                  --out ${OUT}/study_shard --shard 2/2)
+mjnav_cli_failure(study_unknown_job "--only-job: '99' is neither a job number (1 to 10"
+                  study ${PROJECT_SOURCE_DIR}/studies/tiny.json --out ${OUT}/study_job --only-job 99)
+mjnav_cli_failure(study_job_reads_undone "--only-job 2: render the scenes reads generate 3 scenes"
+                  study ${PROJECT_SOURCE_DIR}/studies/tiny.json --out ${OUT}/study_job_deps --only-job 2)
+mjnav_cli_failure(study_sbatch_without_slurm "--sbatch: only with --slurm"
+                  study ${PROJECT_SOURCE_DIR}/studies/tiny.json --out ${OUT}/study_sbatch --sbatch --time=1:00)
+mjnav_cli_failure(study_slurm_and_shard "--shard excludes --slurm"
+                  study ${PROJECT_SOURCE_DIR}/studies/tiny.json --out ${OUT}/study_slurm_shard --slurm --shard 0/2)
 # Scale-out without a cluster: bench --shard I/N (and from Slurm's array variables) merged equals
 # the unsharded bench byte for byte; sharded generate and render; bad shards and merges refused.
 add_test(NAME cli.bench_shards

@@ -7,10 +7,14 @@ docs/SCALING.md tells users to:
 - `srun -n 2 mjnav train` (ranks from SLURM_PROCID/SLURM_NTASKS and the node list) ends with the
   weights of one rank within float tolerance;
 - `sbatch --array=0-1` of `mjnav bench` and a job that depends on it (afterok) running
-  `mjnav bench merge`: the results equal the unsharded bench byte for byte.
+  `mjnav bench merge`: the results equal the unsharded bench byte for byte;
+- `mjnav study studies/tiny.json --slurm`: its jobs as array jobs with dependencies and a report
+  job; a second submission while they are queued is refused; the tables and summary equal a
+  local study's byte for byte, and every job ran once.
 Stops exactly the daemons it started. Needs root; exits 77 (skipped) otherwise.
 
 usage: slurm.py MJNAV OUT_DIR"""
+import json
 import os
 import shutil
 import sys
@@ -99,6 +103,42 @@ def main():
         compare_trees(full, W("bench_merged"), ignore=("run_info.json",))
         print(f"ok: sbatch --array=0-1 bench, then merge (afterok), equals the unsharded bench byte for byte "
               f"({time.time() - t0:.1f} s)")
+
+        # A whole study submitted by mjnav study --slurm, against the same study run locally.
+        t0 = time.time()
+        study = W("tiny.json")
+        shutil.copy(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "studies", "tiny.json"), study)
+        mjnav_run(mjnav, ["study", study, "--out", W("study_local")])
+        local_s = time.time() - t0
+        t0 = time.time()
+        submit = [mjnav, "study", study, "--out", W("study_slurm"), "--slurm", "--sbatch", "--time=30:00"]
+        p = slurm.run(submit, capture_output=True, text=True)
+        if p.returncode != 0:
+            fail(f"mjnav study --slurm: exit {p.returncode}\n{p.stdout}\n{p.stderr}")
+        ids = [line.split()[-1] for line in p.stdout.splitlines() if line.startswith("submitted ")]
+        if len(ids) < 3 or "as Slurm job" not in p.stdout:
+            fail(f"mjnav study --slurm submitted {ids}:\n{p.stdout}")
+        again = slurm.run(submit, capture_output=True, text=True)
+        if again.returncode == 0 or "still queued or running" not in again.stderr:
+            fail(f"a second --slurm submission while the first is queued was not refused:\n{again.stderr}")
+        states = slurm.wait(ids, timeout=900)
+        if len(states) < len(ids):
+            fail(f"scontrol lists {len(states)} jobs and array tasks for {len(ids)} submitted: {states}")
+        check_done(slurm, states, "study --slurm")
+        for name in ("tables.md", "summary.json"):
+            if open(W("study_local", name), "rb").read() != open(W("study_slurm", name), "rb").read():
+                fail(f"study --slurm: {name} differs from the local study's")
+        plan = json.load(open(W("study_slurm", "plan.json")))["jobs"]
+        for job in plan:
+            if not os.path.exists(W("study_slurm", job["dir"], "job.json")):
+                fail(f"study --slurm: {job['label']} has no job.json")
+        logs_dir = W("study_slurm", "slurm", "logs")
+        ran = sum(open(os.path.join(logs_dir, f)).read().count(": 1 jobs run") for f in os.listdir(logs_dir))
+        if ran != len(plan):
+            fail(f"study --slurm: {ran} array tasks ran a job, the plan has {len(plan)}")
+        print(f"ok: mjnav study --slurm: {len(plan)} jobs in {len(ids) - 1} array jobs and a report job "
+              f"({time.time() - t0:.1f} s; locally {local_s:.1f} s); a second submission while queued is refused; "
+              f"tables.md and summary.json equal the local study's byte for byte")
     print("ok: the cluster's daemons are stopped")
 
 

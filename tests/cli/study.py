@@ -2,7 +2,9 @@
 """mjnav study end to end on studies/tiny.json: bad study files are refused naming the field;
 the study runs to its tables; killed with SIGKILL during a training job and resumed, it gives
 the same tables.md and summary.json byte for byte (two jobs at a time, --jobs 2) and redoes
-nothing that had finished.
+nothing that had finished. Split in two shards that run at once (--shard 0/2, and 1/2 taken
+from Slurm's array variables) it gives the same bytes too; a job failing in one shard stops the
+other, which names it; --only-job runs one job.
 
 usage: study.py MJNAV OUT_DIR TINY_JSON"""
 import json
@@ -142,6 +144,57 @@ def main():
             fail(f"{name} after kill -9 in {killed_in} and --resume differs from the uninterrupted study")
     print(f"ok: killed in {killed_in}, resumed: tables.md and summary.json equal byte for byte; "
           f"{len(done_before)} finished jobs kept")
+
+    # Two shards at once in one folder: shard 1 from Slurm's array variables, shard 0 from the
+    # flag; shard 0 waits for shard 1 and writes the report.
+    sharded = os.path.join(out, "sharded")
+    array = dict(os.environ, SLURM_ARRAY_TASK_ID="1", SLURM_ARRAY_TASK_MIN="0", SLURM_ARRAY_TASK_MAX="1",
+                 SLURM_ARRAY_TASK_COUNT="2")
+    other = subprocess.Popen([mjnav, "study", study, "--out", sharded], env=array, stdout=subprocess.PIPE,
+                             stderr=subprocess.PIPE, text=True)
+    log = run(mjnav, study, sharded, "--shard", "0/2")
+    other_out, other_err = other.communicate()
+    if other.returncode != 0:
+        fail(f"shard 1/2 exit {other.returncode}:\n{other_out}\n{other_err}")
+    if "shard 1/2 (from SLURM_ARRAY_TASK_ID): 5 of 10 jobs" not in other_out:
+        fail(f"the second shard did not take 1/2 from the array variables:\n{other_out}")
+    if "5 jobs run" not in log or "5 jobs run" not in other_out:
+        fail(f"the shards did not split the 10 jobs 5 and 5:\n{log}\n{other_out}")
+    for name in ("tables.md", "summary.json"):
+        if open(os.path.join(full, name), "rb").read() != open(os.path.join(sharded, name), "rb").read():
+            fail(f"{name} of the study in two shards differs from the study in one process")
+    print("ok: --shard 0/2 and 1/2 (from SLURM_ARRAY_TASK_ID) at once: 5 jobs each, shard 0 wrote the "
+          "report; tables.md and summary.json equal byte for byte")
+
+    # A job that fails in shard 0 (TD-A3C's training, an invalid flag) stops shard 1, which waits
+    # for it (its bench reads it), with a line naming the job and the shard.
+    bad = json.loads(json.dumps(base))
+    bad["agents"][1]["flags"]["--updates"] = -1
+    bad_file = os.path.join(out, "failing.json")
+    with open(bad_file, "w") as f:
+        json.dump(bad, f)
+    failing = os.path.join(out, "failing")
+    shards = [subprocess.Popen([mjnav, "study", bad_file, "--out", failing, "--shard", f"{i}/2"],
+                               stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True) for i in (0, 1)]
+    errs = [p.communicate(timeout=600)[1] for p in shards]
+    if any(p.returncode == 0 for p in shards):
+        fail(f"a shard exited 0 although a job failed: {[p.returncode for p in shards]}")
+    if "study: train td-a3c seed 0 on main failed (exit status" not in errs[0]:
+        fail(f"shard 0 does not name its failed job:\n{errs[0]}")
+    if "study: train td-a3c seed 0 on main failed in shard 0/2 (exit status" not in errs[1]:
+        fail(f"shard 1 does not name the job that failed in shard 0:\n{errs[1]}")
+    print("ok: a job failing in shard 0 stops shard 1: " + errs[1].strip().splitlines()[-1])
+
+    # One job at a time, as --slurm's array tasks run them: by number, then by key (reused).
+    one = os.path.join(out, "one_job")
+    log = run(mjnav, study, one, "--only-job", "1")
+    key = json.load(open(os.path.join(one, "plan.json")))["jobs"][0]["key"]
+    again = run(mjnav, study, one, "--only-job", key)
+    if "1 jobs run" not in log or "0 jobs run, 1 reused" not in again:
+        fail(f"--only-job 1, then --only-job {key}:\n{log}\n{again}")
+    if os.path.exists(os.path.join(one, "tables.md")):
+        fail("--only-job wrote the study's report")
+    print("ok: --only-job runs one job (by number, then reused by key) and writes no report")
 
 
 if __name__ == "__main__":
