@@ -18,6 +18,7 @@ mjnav_add_test_executable(core_tests
   core/nav_graph_test.cpp
   core/rng_test.cpp
   core/shard_test.cpp
+  core/shell_words_test.cpp
 )
 target_link_libraries(core_tests PRIVATE mjnav::core)
 
@@ -84,5 +85,6 @@ target_link_libraries(results_tests PRIVATE mjnav::results mjnav::benchmark mjna
 mjnav_add_test_executable(study_tests
   test_main.cpp
   study/study_test.cpp
+  study/slurm_groups_test.cpp
 )
 target_link_libraries(study_tests PRIVATE mjnav::study mjnav::core)
