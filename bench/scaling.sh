@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # Scale-out figures of docs/SCALING.md on this machine: each step once as one process and once
 # split in two (two shards side by side, or two ranks), the ratio against the single process
-# measured in the same run. usage: bench/scaling.sh MJNAV WORK_DIR [HOUSES]
+# measured in the same run; last the tiny study in one process and in two shards.
+# usage: bench/scaling.sh MJNAV WORK_DIR [HOUSES]
 set -euo pipefail
 mjnav=$(realpath "$1"); work=$2; houses=${3:-8}
+tiny=$(realpath "$(dirname "$0")/../studies/tiny.json")
 rm -rf "$work"; mkdir -p "$work"; cd "$work"
 now() { date +%s.%N; }
 ratio() { python3 -c "import sys; a, b = map(float, sys.argv[1:]); print(f'{a:.1f} s vs {b:.1f} s: {a / b:.2f}x')" "$1" "$2"; }
@@ -51,3 +53,11 @@ t0=$(now); "$mjnav" bench --data data1 --split split.json "${agents[@]}" --tasks
 t2=$(now); "$mjnav" bench merge bs0 bs1 --out bm >/dev/null; t3=$(now)
 diff -r -x run_info.json b1 bm >/dev/null && same=same || same=DIFFERENT
 echo "bench (3 agents, 200 tasks per group): one process vs 2 shards + merge: $(ratio "$(echo "$t1 - $t0" | bc)" "$(echo "$t3 - $t1" | bc)") (merge $(echo "$t3 - $t2" | bc) s; $same bytes)"
+
+# A whole study (studies/tiny.json, 10 jobs) in one process, then in 2 shards sharing a folder.
+cp "$tiny" tiny.json
+t0=$(now); "$mjnav" study tiny.json --out study1 >/dev/null 2>&1; t1=$(now)
+"$mjnav" study tiny.json --out study2 --shard 1/2 >/dev/null 2>&1 &
+"$mjnav" study tiny.json --out study2 --shard 0/2 >/dev/null 2>&1; wait; t2=$(now)
+cmp -s study1/tables.md study2/tables.md && cmp -s study1/summary.json study2/summary.json && same=same || same=DIFFERENT
+echo "study tiny (10 jobs): one process vs 2 shards: $(ratio "$(echo "$t1 - $t0" | bc)" "$(echo "$t2 - $t1" | bc)") ($same tables.md and summary.json)"
