@@ -67,9 +67,11 @@ void SubmitStudy(const StudyFlags& f, const study::StudySpec& spec, const study:
   std::printf("study %s: %zu of %zu jobs to run, in %zu array jobs and a report job; scripts in %s/\n",
               spec.name.c_str(), jobs, plan.jobs.size(), groups.size(), submit.parent_path().c_str());
   for (const auto& g : groups) {
-    std::string after;
-    for (int a : g.after) after += (after.empty() ? " after " : ", ") + groups[size_t(a)].name;
-    std::printf("  %-16s %3zu %s%s\n", g.name.c_str(), g.jobs.size(), g.jobs.size() == 1 ? "job " : "jobs", after.c_str());
+    char line[128];
+    std::snprintf(line, sizeof line, "  %-16s %zu %-4s", g.name.c_str(), g.jobs.size(), g.jobs.size() == 1 ? "job" : "jobs");
+    std::string text = line;
+    for (int a : g.after) text += (a == g.after.front() ? " after " : ", ") + groups[size_t(a)].name;
+    std::printf("%s\n", text.substr(0, text.find_last_not_of(' ') + 1).c_str());
   }
   if (f.dry_run) {
     std::printf("not submitted (--dry-run); submit them with: bash %s\n", submit.c_str());

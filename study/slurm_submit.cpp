@@ -109,12 +109,15 @@ fs::path WriteSlurmScripts(const Plan& plan, const std::vector<SlurmGroup>& grou
          << "# that writes the report. Written by mjnav study --slurm, which runs it; each line prints\n"
          << "# the job id and the script.\n"
          << "set -euo pipefail\n";
-  auto sbatch = [&](const std::string& var, const std::string& name, const std::vector<std::string>& extra,
-                    const std::vector<int>& after, const std::vector<std::string>& groups_vars) {
+  // sbatch takes the last of an option given twice: ours, then --sbatch's, then --sbatch-train's.
+  auto sbatch = [&](const std::string& var, const std::string& name, const std::vector<std::string>& ours,
+                    const std::vector<std::string>& last, const std::vector<int>& after,
+                    const std::vector<std::string>& groups_vars) {
     std::vector<std::string> words = {"sbatch", "--parsable", "--job-name=mjnav-" + o.study_name + "-" + name,
                                       "--kill-on-invalid-dep=yes"};
-    words.insert(words.end(), extra.begin(), extra.end());
+    words.insert(words.end(), ours.begin(), ours.end());
     words.insert(words.end(), o.sbatch.begin(), o.sbatch.end());
+    words.insert(words.end(), last.begin(), last.end());
     std::string line = var + "=$(" + ShellCommand(words);
     if (!after.empty()) {
       line += " --dependency=afterok";
@@ -141,11 +144,10 @@ fs::path WriteSlurmScripts(const Plan& plan, const std::vector<SlurmGroup>& grou
     for (size_t t = 0; t < g.jobs.size(); ++t) s << (t ? " " : "") << plan.jobs[size_t(g.jobs[t])].key;
     s << ")\nexec " << ShellCommand(study) << " --only-job \"${keys[$SLURM_ARRAY_TASK_ID]}\" --resume\n";
     WriteScript(dir / (g.name + ".sh"), s.str());
-    std::vector<std::string> extra = {"--array=0-" + std::to_string(g.jobs.size() - 1),
-                                      "--output=" + (dir / "logs" / (g.name + "_%a.out")).string()};
-    if (kind == "train") extra.insert(extra.end(), o.sbatch_train.begin(), o.sbatch_train.end());
     vars.push_back("g" + std::to_string(k + 1));
-    sbatch(vars.back(), g.name, extra, g.after, vars);
+    sbatch(vars.back(), g.name,
+           {"--array=0-" + std::to_string(g.jobs.size() - 1), "--output=" + (dir / "logs" / (g.name + "_%a.out")).string()},
+           kind == "train" ? o.sbatch_train : std::vector<std::string>(), g.after, vars);
   }
   WriteScript(dir / "report.sh", "#!/bin/bash\n# Study " + o.study_name +
                                      ": every job is done (and reused); writes tables.md, summary.json, study.md.\n"
@@ -156,7 +158,7 @@ fs::path WriteSlurmScripts(const Plan& plan, const std::vector<SlurmGroup>& grou
   std::vector<int> last;  // the groups no other group waits for: the report waits for those
   for (size_t k = 0; k < groups.size(); ++k)
     if (!awaited[k]) last.push_back(int(k));
-  sbatch("report", "report", {"--output=" + (dir / "logs" / "report.out").string()}, last, vars);
+  sbatch("report", "report", {"--output=" + (dir / "logs" / "report.out").string()}, {}, last, vars);
   const fs::path path = dir / "submit.sh";
   WriteScript(path, submit.str());
   return path;

@@ -85,7 +85,7 @@ TEST_CASE("slurm scripts: an array per group, the training options on training j
   const fs::path submit = WriteSlurmScripts(plan, groups, o);
   const std::string text = ReadFile(submit);
   CHECK(text.find("--job-name=mjnav-t-05-train --kill-on-invalid-dep=yes --array=0-0") != std::string::npos);
-  CHECK(text.find("--gres=gpu:1 --time=1:00:00 --dependency=afterok:$g4 ") != std::string::npos);
+  CHECK(text.find("--time=1:00:00 --gres=gpu:1 --dependency=afterok:$g4 ") != std::string::npos);
   CHECK(text.find("mjnav-t-06-bench --kill-on-invalid-dep=yes --array=0-0 --output=" + (dir / "slurm/logs").string() +
                   "/06-bench_%a.out --time=1:00:00 --dependency=afterok:$g4 ") != std::string::npos);
   size_t gres = 0;
