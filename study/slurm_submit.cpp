@@ -155,10 +155,10 @@ fs::path WriteSlurmScripts(const Plan& plan, const std::vector<SlurmGroup>& grou
   std::vector<bool> awaited(groups.size(), false);
   for (const auto& g : groups)
     for (int a : g.after) awaited[size_t(a)] = true;
-  std::vector<int> last;  // the groups no other group waits for: the report waits for those
+  std::vector<int> ends;  // the groups no other group waits for: the report waits for those
   for (size_t k = 0; k < groups.size(); ++k)
-    if (!awaited[k]) last.push_back(int(k));
-  sbatch("report", "report", {"--output=" + (dir / "logs" / "report.out").string()}, {}, last, vars);
+    if (!awaited[k]) ends.push_back(int(k));
+  sbatch("report", "report", {"--output=" + (dir / "logs" / "report.out").string()}, {}, ends, vars);
   const fs::path path = dir / "submit.sh";
   WriteScript(path, submit.str());
   return path;
