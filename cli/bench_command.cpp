@@ -120,14 +120,6 @@ std::vector<benchmark::Task> MakeSuite(const std::string& suite, const benchmark
   return benchmark::CrossSceneSuite(scenes.pointers(), params);
 }
 
-/// The tasks of `shard`: every task whose position in the suite is its index modulo its count.
-std::vector<size_t> ShardTasks(const Shard& shard, size_t tasks) {
-  std::vector<size_t> mine;
-  for (size_t k = 0; k < tasks; ++k)
-    if (shard.Mine((long long)(k))) mine.push_back(k);
-  return mine;
-}
-
 void RunBench(BenchFlags f) {
   const auto started = std::chrono::steady_clock::now();
   const Shard shard = ResolveShard(f.shard, SlurmArrayEnvironment());
@@ -163,7 +155,7 @@ void RunBench(BenchFlags f) {
                              << "semantic), not the " << s.suite << " suite's target views");
     }
   }
-  const std::vector<size_t> numbers = ShardTasks(shard, tasks.size());
+  const std::vector<size_t> numbers = shard.Positions(tasks.size());
   std::vector<benchmark::Task> mine;
   for (size_t k : numbers) mine.push_back(tasks[k]);
   if (!shard.Whole())

@@ -53,8 +53,7 @@ void RunGenerate(const GenerateOptions& opt) {
   params.style = opt.style;
   params.Validate();
   const Shard shard = ResolveShard(opt.shard, SlurmArrayEnvironment());
-  int mine = 0;
-  for (int k = 0; k < opt.count; ++k) mine += shard.Mine(k);
+  const std::vector<size_t> mine = shard.Positions(size_t(opt.count));
   EnsureWritableDir(opt.out, "--out");
   auto catalog = scenes::OpenCatalog(opt.catalog);
   scenes::ModelOptions models;
@@ -64,14 +63,13 @@ void RunGenerate(const GenerateOptions& opt) {
   // Folders an interrupted run was still building: never complete, so start them again.
   if (opt.resume) RemoveStaleStaging(opt.out);
   if (!shard.Whole())
-    std::printf("generating %d of %d scenes (shard %s, from %s)\n", mine, opt.count, shard.ToString().c_str(),
-                shard.source.c_str());
-  ProgressBar bar("generating " + opt.kind, mine, "scenes");
-  for (int k = 0; k < opt.count; ++k) {
-    // Scene k's seed and name depend on k alone, so the shards of a set give the set's bytes.
-    if (!shard.Mine(k)) continue;
+    std::printf("generating %zu of %d scenes (shard %s, from %s)\n", mine.size(), opt.count,
+                shard.ToString().c_str(), shard.source.c_str());
+  ProgressBar bar("generating " + opt.kind, int64_t(mine.size()), "scenes");
+  // Scene k's seed and name depend on k alone, so the shards of a set give the set's bytes.
+  for (const size_t k : mine) {
     char name[64];
-    std::snprintf(name, sizeof name, "%s_%04d", opt.kind.c_str(), k);
+    std::snprintf(name, sizeof name, "%s_%04zu", opt.kind.c_str(), k);
     uint64_t scene_seed = ChildRng(opt.seed, static_cast<uint64_t>(k))();
     // Scene folders appear only when complete, so an existing one is done.
     if (opt.resume && std::filesystem::exists(std::filesystem::path(opt.out) / name / scenes::kSceneJson)) {

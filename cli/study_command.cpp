@@ -3,7 +3,6 @@
 // The jobs can also be split: --shard I/N between processes sharing the folder, --only-job for
 // one, --slurm submitting them as Slurm array jobs (docs/SCALING.md).
 
-#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -130,13 +129,14 @@ void RunStudy(const StudyFlags& f) {
     std::printf("study %s: job %d of %zu (%s) in %s\n", spec.name.c_str(), only + 1, plan.jobs.size(),
                 plan.jobs[size_t(only)].label.c_str(), dir.c_str());
   } else if (!shard.Whole()) {
+    const std::vector<size_t> mine = shard.Positions(plan.jobs.size());
     o.mine.assign(plan.jobs.size(), false);
-    for (size_t i = 0; i < plan.jobs.size(); ++i) o.mine[i] = shard.Mine((long long)(i));
+    for (size_t i : mine) o.mine[i] = true;
     o.wait_for_all = shard.index == 0;
     o.shard_name = "shard " + shard.ToString();
     std::printf("study %s: shard %s (from %s): %zu of %zu jobs into %s%s\n", spec.name.c_str(),
-                shard.ToString().c_str(), shard.source.c_str(), size_t(std::count(o.mine.begin(), o.mine.end(), true)),
-                plan.jobs.size(), dir.c_str(), shard.index == 0 ? "; it writes the report when every shard is done" : "");
+                shard.ToString().c_str(), shard.source.c_str(), mine.size(), plan.jobs.size(), dir.c_str(),
+                shard.index == 0 ? "; it writes the report when every shard is done" : "");
   } else {
     std::printf("study %s: %zu jobs into %s\n", spec.name.c_str(), plan.jobs.size(), dir.c_str());
   }

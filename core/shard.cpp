@@ -14,6 +14,12 @@ long long ReadCount(const Environment& env, const std::string& name) {
 
 }  // namespace
 
+std::vector<size_t> Shard::Positions(size_t n) const {
+  std::vector<size_t> mine;
+  for (size_t k = size_t(index); k < n; k += size_t(count)) mine.push_back(k);
+  return mine;
+}
+
 Shard ParseShard(const std::string& text, const std::string& flag) {
   long long i = -1, n = -1;
   char slash = 0;

@@ -4,6 +4,7 @@
 // flag is absent, taken from Slurm's array variables (docs/SCALING.md).
 
 #include <string>
+#include <vector>
 
 #include "core/environment.h"
 
@@ -15,6 +16,8 @@ struct Shard {
   std::string source = "none";  ///< where it came from: "--shard", "SLURM_ARRAY_TASK_ID" or "none"
 
   bool Mine(long long position) const { return position % count == index; }
+  /// The positions below `n` that are this shard's: I, I+N, ...
+  std::vector<size_t> Positions(size_t n) const;
   bool Whole() const { return count == 1; }
   std::string ToString() const { return std::to_string(index) + "/" + std::to_string(count); }
 };

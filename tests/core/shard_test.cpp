@@ -35,6 +35,9 @@ TEST_CASE("shard I/N takes the positions I modulo N", "[core]") {
     CHECK(owners == 1);
   }
   CHECK(ResolveShard("", {}).Whole());
+  CHECK(s.Positions(8) == std::vector<size_t>{1, 4, 7});
+  CHECK(s.Positions(1).empty());
+  CHECK(ParseShard("0/1").Positions(3) == std::vector<size_t>{0, 1, 2});
 }
 
 TEST_CASE("bad --shard values are refused naming the flag", "[core]") {
