@@ -47,6 +47,8 @@ find_package(assimp REQUIRED)
 # libzip's CMake config needs the zipcmp tools installed; its pkg-config file does not.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)
+# RE2: user-given patterns (scenes import --exclude, --objects) in linear time.
+pkg_check_modules(RE2 REQUIRED IMPORTED_TARGET re2)
 find_package(meshoptimizer REQUIRED)
 find_package(CLI11 REQUIRED)
 find_library(STB_LIBRARY stb REQUIRED)

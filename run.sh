@@ -6,7 +6,7 @@ cd "$(dirname "$0")"
 
 PACKAGES=(
   cmake ninja-build g++ ccache pkg-config
-  libmujoco-dev libqhull-dev libassimp-dev libzip-dev libmeshoptimizer-dev libeigen3-dev
+  libmujoco-dev libqhull-dev libassimp-dev libzip-dev libmeshoptimizer-dev libeigen3-dev libre2-dev
   nlohmann-json3-dev libcli11-dev catch2 libstb-dev
   libosmesa6-dev libhdf5-dev libmatio-dev libpng-dev
   python3-h5py python3-scipy python3-numpy python3-pil python3-torch
@@ -71,7 +71,8 @@ sanitize() {
     "build-asan/bin/$t"
   done
   say "Sanitizer run: the bad-input corpus ($JOBS cases at a time)"
-  /usr/bin/python3 tests/corpus/corpus.py build-asan/bin/mjnav build-asan/corpus --jobs "$JOBS"
+  # AddressSanitizer's shadow memory and quarantine take several times a release build's memory.
+  /usr/bin/python3 tests/corpus/corpus.py build-asan/bin/mjnav build-asan/corpus --jobs "$JOBS" --max-rss-mb 8192
 }
 
 # libFuzzer targets of the readers (tests/fuzz, a clang build in build-fuzz/), seeded from the

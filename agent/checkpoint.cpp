@@ -38,7 +38,8 @@ Json ReadAnyMeta(const std::filesystem::path& file) {
 }
 
 std::string AgentOf(const Json& meta) {
-  return meta["format"] == kNeoNavCheckpointFormat ? "neonav" : meta["model"]["agent"].get<std::string>();
+  // ReadCheckpointMeta checked that meta.model.agent is a string for agent checkpoints.
+  return meta.at("format") == kNeoNavCheckpointFormat ? "neonav" : meta.at("model").at("agent").get<std::string>();
 }
 
 }  // namespace

@@ -89,15 +89,24 @@ DataParallel::DataParallel(const RankInfo& ranks, const Json& config, std::chron
                                << endpoint << " (every rank must be started, with the same WORLD_SIZE)");
     }
     const std::vector<uint8_t> raw = group_->store->get(key);
-    const Json theirs = ParseJson(std::string(raw.begin(), raw.end()), "rank " + std::to_string(r) + "'s record");
-    MJNAV_CHECK(theirs.value("world", -1) == ranks_.world,
-                Where(ranks_) << ": rank " << r << " was started with a world size of " << theirs.value("world", -1)
-                              << ", this rank with " << ranks_.world << " (WORLD_SIZE or SLURM_NTASKS must agree)");
-    MJNAV_CHECK(theirs.value("software_version", "") == std::string(MJNAV_VERSION),
-                Where(ranks_) << ": rank " << r << " runs mjnav " << theirs.value("software_version", "")
-                              << ", this rank " << MJNAV_VERSION);
-    const std::string diff = FirstMemberDifference(config, theirs["config"]);
-    MJNAV_CHECK(diff.empty() && config == theirs["config"],
+    // A peer's record is read like a file: bounded, typed and named (a rank's config is a few kB).
+    const std::string source = Where(ranks_) + ": rank " + std::to_string(r) + "'s join record";
+    constexpr size_t kMaxJoinRecordBytes = 1 << 20;
+    MJNAV_CHECK(raw.size() <= kMaxJoinRecordBytes,
+                source << ": " << raw.size() << " bytes, more than the " << kMaxJoinRecordBytes << " a record may have");
+    const Json theirs = ParseJson(std::string(raw.begin(), raw.end()), source);
+    const JsonField record(theirs, source);
+    record.AllowOnly({"world", "software_version", "config"});
+    const int world = record["world"].Int(1, 1000000);
+    MJNAV_CHECK(world == ranks_.world,
+                Where(ranks_) << ": rank " << r << " was started with a world size of " << world << ", this rank with "
+                              << ranks_.world << " (WORLD_SIZE or SLURM_NTASKS must agree)");
+    const std::string version = record["software_version"].String();
+    MJNAV_CHECK(version == std::string(MJNAV_VERSION),
+                Where(ranks_) << ": rank " << r << " runs mjnav " << version << ", this rank " << MJNAV_VERSION);
+    const Json& their_config = record["config"].raw();
+    const std::string diff = FirstMemberDifference(config, their_config);
+    MJNAV_CHECK(diff.empty() && config == their_config,
                 Where(ranks_) << ": rank " << r << " trains another configuration ("
                               << (diff.empty() ? "options differ" : diff) << "); start every rank with the same flags");
   }

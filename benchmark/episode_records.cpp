@@ -21,6 +21,10 @@ EpisodeResult ReadEpisodeRecord(const JsonField& record, const std::vector<Task>
   e.task = tasks[*task_index];
   const int states = scenes[size_t(e.task.scene)]->num_states();
   const JsonField actions = record["actions"], visited = record["states"];
+  // bench's --max-steps is at most this: a longer record is refused before it is read.
+  constexpr size_t kMaxActions = 100000;
+  if (actions.Size() > kMaxActions)
+    actions.Fail(std::to_string(actions.Size()) + " actions, more than any bench takes (" + std::to_string(kMaxActions) + ")");
   for (size_t k = 0; k < actions.Size(); ++k) e.actions.push_back(actions[k].Int(0, kNumActions - 1));
   for (size_t k = 0; k < visited.Size(); ++k) e.states.push_back(visited[k].Int(0, states - 1));
   if (e.states.size() != e.actions.size() + 1 || e.states.front() != e.task.start)

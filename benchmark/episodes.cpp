@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <map>
+#include <memory>
 #include <numeric>
 #include <tuple>
 
@@ -64,7 +65,124 @@ std::vector<char> GoalRegion(const dataset::Dataset& d, const Task& t, const Epi
   return inside;
 }
 
+/// An episode's start: its first state, the distances, whether it starts inside the goal
+/// region. Returns whether it runs (false: stop off and it starts inside, so it is done).
+bool BeginEpisode(EpisodeResult& r, const Task& t, const dataset::Dataset& d, const TargetDistances& dist,
+                  const std::vector<char>& inside, const EpisodeSettings& settings) {
+  r.task = t;
+  r.states = {t.start};
+  r.geodesic_m = dist.geodesic[d.node[t.start]];
+  r.shortest_actions = dist.actions[t.start];
+  r.reached = inside[size_t(t.start)];
+  if (!settings.stop && inside[size_t(t.start)]) {
+    r.success = true;
+    if (!settings.full_budget) return false;
+  }
+  return true;
+}
+
+/// Takes `chosen` (stop, or a move that does not collide) from the episode's last state.
+/// Returns whether the episode goes on.
+bool TakeAction(EpisodeResult& r, const dataset::Dataset& d, const std::vector<char>& inside, int chosen,
+                const EpisodeSettings& settings) {
+  const int here = r.states.back();
+  r.actions.push_back(chosen);
+  if (chosen == kStop) {
+    r.stopped = true;
+    r.success = inside[size_t(here)];
+    r.states.push_back(here);
+    return false;  // the episode ends either way
+  }
+  const int next = d.next[here][chosen];
+  // Between locations, as L is: AVD's images of one location lie up to 12 cm apart, and a
+  // turn on the spot travels nothing.
+  r.path_m += (d.node_position[d.node[next]] - d.node_position[d.node[here]]).norm();
+  r.states.push_back(next);
+  if (inside[size_t(next)]) r.reached = true;
+  if (!settings.stop && inside[size_t(next)]) {
+    r.success = true;
+    if (!settings.full_budget) return false;
+  }
+  return true;
+}
+
+void CheckTask(const std::vector<const dataset::Dataset*>& scenes, const Task& t, size_t i) {
+  MJNAV_CHECK(t.scene >= 0 && t.scene < int(scenes.size()), "task " << i << ": scene " << t.scene << " out of range");
+  const dataset::Dataset& d = *scenes[size_t(t.scene)];
+  MJNAV_CHECK(t.start >= 0 && t.start < d.num_states() && t.target >= 0 && t.target < d.num_states(),
+              "task " << i << ": start " << t.start << " or target " << t.target << " is not a state of " << d.scene
+                      << " (" << d.num_states() << " states)");
+}
+
 }  // namespace
+
+/// The distances and goal regions of the tasks, computed once however many tasks share them.
+class TaskGoals {
+ public:
+  TaskGoals(const std::vector<const dataset::Dataset*>& scenes, const EpisodeSettings& settings)
+      : scenes_(scenes), settings_(settings) {}
+
+  const TargetDistances& Distances(const Task& t) {
+    auto it = distances_.find({t.scene, t.target});
+    const dataset::Dataset& d = *scenes_[size_t(t.scene)];
+    if (it == distances_.end())
+      it = distances_.emplace(std::make_pair(t.scene, t.target),
+                              TargetDistances{GeodesicTo(d, d.node[t.target]), ActionsTo(d, t.target)}).first;
+    return it->second;
+  }
+  const std::vector<char>& Region(const Task& t) {
+    const auto key = std::make_tuple(t.scene, t.goal_label, t.goal_label >= 0 ? -1 : t.target);
+    auto it = regions_.find(key);
+    if (it == regions_.end()) it = regions_.emplace(key, GoalRegion(*scenes_[size_t(t.scene)], t, settings_)).first;
+    return it->second;
+  }
+
+ private:
+  const std::vector<const dataset::Dataset*>& scenes_;
+  const EpisodeSettings& settings_;
+  std::map<std::pair<int, int>, TargetDistances> distances_;     // (scene, target)
+  std::map<std::tuple<int, int, int>, std::vector<char>> regions_;  // (scene, label, target or -1)
+};
+
+std::string ReplayDifference(const std::vector<const dataset::Dataset*>& scenes, const EpisodeResult& recorded,
+                             const EpisodeSettings& settings, TaskGoalsCache& cache) {
+  const Task& t = recorded.task;
+  CheckTask(scenes, t, 0);
+  if (!cache.goals) cache.goals = std::make_shared<TaskGoals>(scenes, settings);
+  const dataset::Dataset& d = *scenes[size_t(t.scene)];
+  const std::vector<char>& inside = cache.goals->Region(t);
+  const bool allow_stop = settings.stop && !settings.full_budget;
+  if (int(recorded.actions.size()) > settings.max_steps)
+    return std::to_string(recorded.actions.size()) + " actions, more than max_steps " + std::to_string(settings.max_steps);
+  EpisodeResult r;
+  bool going = BeginEpisode(r, t, d, cache.goals->Distances(t), inside, settings);
+  for (size_t k = 0; k < recorded.actions.size(); ++k) {
+    const int a = recorded.actions[k];
+    if (!going) return "action " + std::to_string(k) + ": the episode had ended before it";
+    const int here = r.states.back();
+    bool all_collide = true;
+    for (int m = 0; m < kStop; ++m) all_collide = all_collide && d.next[here][m] < 0;
+    if (a == kStop && !allow_stop && !all_collide)
+      return "action " + std::to_string(k) + ": stop, which this bench never takes (stop off) while a move is possible";
+    if (a != kStop && d.next[here][a] < 0)
+      return "action " + std::to_string(k) + ": action " + std::to_string(a) + " collides from state " +
+             std::to_string(here) + " (the episode would have taken another)";
+    going = TakeAction(r, d, inside, a, settings);
+  }
+  if (going && int(recorded.actions.size()) < settings.max_steps)
+    return "it ends after " + std::to_string(recorded.actions.size()) + " actions, before a stop, the goal or max_steps";
+  if (r.states != recorded.states) return "states: not those its actions lead to";
+  if (r.success != recorded.success) return std::string("success: ") + (recorded.success ? "true" : "false") + ", its actions give the other";
+  if (r.stopped != recorded.stopped) return "stopped: not what its actions give";
+  if (r.reached != recorded.reached) return "reached: not what its actions give";
+  if (r.path_m != recorded.path_m) return "path_m: " + std::to_string(recorded.path_m) + ", its actions give " + std::to_string(r.path_m);
+  if (r.geodesic_m != recorded.geodesic_m) return "geodesic_m: not the scene's geodesic distance";
+  if (r.shortest_actions != recorded.shortest_actions) return "shortest_actions: not the scene's fewest actions";
+  // A step can meet each of the six moves collide at most once before it moves or stops.
+  if (recorded.collisions > int(kStop) * int(recorded.actions.size()))
+    return "collisions: " + std::to_string(recorded.collisions) + ", more than 6 per action";
+  return "";
+}
 
 std::vector<EpisodeResult> RunEpisodes(const std::vector<const dataset::Dataset*>& scenes,
                                        const std::vector<Task>& tasks, Policy& policy,
@@ -73,45 +191,23 @@ std::vector<EpisodeResult> RunEpisodes(const std::vector<const dataset::Dataset*
   MJNAV_CHECK(numbers.empty() || numbers.size() == tasks.size(),
               "RunEpisodes: " << numbers.size() << " task numbers for " << tasks.size() << " tasks");
   std::vector<EpisodeResult> results(tasks.size());
-  std::vector<int> state(tasks.size()), prev(tasks.size(), -1);
+  std::vector<int> prev(tasks.size(), -1);
   std::vector<Rng> rngs;
   std::vector<size_t> active;
-  // Computed once however many tasks share them.
-  std::map<std::pair<int, int>, TargetDistances> distances;     // (scene, target)
-  std::map<std::tuple<int, int, int>, std::vector<char>> regions;  // (scene, label, target or -1)
+  TaskGoals goals(scenes, settings);
   std::vector<const std::vector<char>*> region_of(tasks.size());
   for (size_t i = 0; i < tasks.size(); ++i) {
     const Task& t = tasks[i];
-    MJNAV_CHECK(t.scene >= 0 && t.scene < int(scenes.size()), "task " << i << ": scene " << t.scene << " out of range");
-    const dataset::Dataset& d = *scenes[t.scene];
-    MJNAV_CHECK(t.start >= 0 && t.start < d.num_states() && t.target >= 0 && t.target < d.num_states(),
-                "task " << i << ": start " << t.start << " or target " << t.target << " is not a state of "
-                        << d.scene << " (" << d.num_states() << " states)");
-    auto dist = distances.find({t.scene, t.target});
-    if (dist == distances.end())
-      dist = distances.emplace(std::make_pair(t.scene, t.target),
-                               TargetDistances{GeodesicTo(d, d.node[t.target]), ActionsTo(d, t.target)}).first;
-    auto key = std::make_tuple(t.scene, t.goal_label, t.goal_label >= 0 ? -1 : t.target);
-    auto region = regions.find(key);
-    if (region == regions.end()) region = regions.emplace(key, GoalRegion(d, t, settings)).first;
-    region_of[i] = &region->second;
-    results[i].task = t;
-    results[i].states = {t.start};
-    results[i].geodesic_m = dist->second.geodesic[d.node[t.start]];
-    results[i].shortest_actions = dist->second.actions[t.start];
-    state[i] = t.start;
-    results[i].reached = (*region_of[i])[size_t(t.start)];
+    CheckTask(scenes, t, i);
+    region_of[i] = &goals.Region(t);
     rngs.push_back(ChildRng(settings.seed, numbers.empty() ? i : numbers[i]));
-    if (!settings.stop && (*region_of[i])[size_t(t.start)]) {
-      results[i].success = true;
-      if (!settings.full_budget) continue;
-    }
-    active.push_back(i);
+    if (BeginEpisode(results[i], t, *scenes[size_t(t.scene)], goals.Distances(t), *region_of[i], settings))
+      active.push_back(i);
   }
   for (int step = 0; step < settings.max_steps && !active.empty(); ++step) {
     std::vector<PolicyQuery> queries;
     for (size_t i : active)
-      queries.push_back({tasks[i].scene, state[i], tasks[i].target, prev[i], tasks[i].goal_label, int(i), step});
+      queries.push_back({tasks[i].scene, results[i].states.back(), tasks[i].target, prev[i], tasks[i].goal_label, int(i), step});
     std::vector<ActionProbabilities> probs = policy.Act(queries);
     MJNAV_CHECK(probs.size() == queries.size(), policy.name() << ": returned " << probs.size() << " answers for "
                                                               << queries.size() << " queries");
@@ -122,36 +218,17 @@ std::vector<EpisodeResult> RunEpisodes(const std::vector<const dataset::Dataset*
       const dataset::Dataset& d = *scenes[tasks[i].scene];
       const std::vector<char>& inside = *region_of[i];
       EpisodeResult& r = results[i];
-      int chosen = kStop, next = state[i];
+      int chosen = kStop;
       for (int a : PreferenceOrder(probs[q], policy.stochastic(), allow_stop, rngs[i])) {
         if (a == kStop) break;
-        int t = d.next[state[i]][a];
-        if (t >= 0) {
+        if (d.next[r.states.back()][a] >= 0) {
           chosen = a;
-          next = t;
           break;
         }
         ++r.collisions;  // preferred, but it collides: the next preference instead
       }
-      r.actions.push_back(chosen);
       prev[i] = chosen;
-      if (chosen == kStop) {
-        r.stopped = true;
-        r.success = inside[size_t(state[i])];
-        r.states.push_back(state[i]);
-        continue;  // the episode ends either way
-      }
-      // Between locations, as L is: AVD's images of one location lie up to 12 cm apart, and a
-      // turn on the spot travels nothing.
-      r.path_m += (d.node_position[d.node[next]] - d.node_position[d.node[state[i]]]).norm();
-      state[i] = next;
-      r.states.push_back(next);
-      if (inside[size_t(next)]) r.reached = true;
-      if (!settings.stop && inside[size_t(next)]) {
-        r.success = true;
-        if (!settings.full_budget) continue;
-      }
-      still.push_back(i);
+      if (TakeAction(r, d, inside, chosen, settings)) still.push_back(i);
     }
     active = still;
     if (progress) {

@@ -6,6 +6,7 @@
 // policy's next preferred action (collisions are counted). A semantic goal (a category label)
 // is reached within `semantic_steps` actions of any target view of an object of the category.
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -46,6 +47,22 @@ struct EpisodeResult {
   double geodesic_m = 0;     ///< shortest metres from start to the target position
   int shortest_actions = 0;  ///< fewest actions from start to the target view
 };
+
+/// What ReplayDifference computes once per target and goal region, kept between calls.
+class TaskGoals;
+struct TaskGoalsCache {
+  std::shared_ptr<TaskGoals> goals;
+};
+
+/// "" when `recorded` is what its task and actions give on `scenes` under `settings` (as
+/// RunEpisodes computes it: the states, success, stop, reached, path, geodesic and fewest
+/// actions; no action after the end, no move that collides, no stop where stop is off unless
+/// every move collides, collisions at most 6 per action), else the first difference, for a
+/// message ("success: true, its actions give the other"). `bench merge` checks every episode
+/// of a shard with it instead of trusting the record. `cache` must serve one `scenes` and
+/// `settings` only.
+std::string ReplayDifference(const std::vector<const dataset::Dataset*>& scenes, const EpisodeResult& recorded,
+                             const EpisodeSettings& settings, TaskGoalsCache& cache);
 
 /// Preference order of the 7 actions from a policy's probabilities: most probable first for a
 /// deterministic policy; for a stochastic one, a draw without replacement weighted by them.

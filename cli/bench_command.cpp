@@ -166,10 +166,7 @@ void RunBench(BenchFlags f) {
   WriteJsonFile(fs::path(f.out) / "tasks.json", tasks_json);
 
   // The full-budget episodes for the distance-threshold curve: stop off, --threshold-steps.
-  benchmark::EpisodeSettings full = s.episodes;
-  full.stop = false;
-  full.full_budget = true;
-  full.max_steps = s.threshold_steps;
+  const benchmark::EpisodeSettings full = s.FullBudgetEpisodes();
 
   std::vector<BenchAgent> agents;
   for (size_t a = 0; a < specs.size(); ++a) {

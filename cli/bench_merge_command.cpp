@@ -40,24 +40,24 @@ void CheckSameBench(const BenchShardRecord& first, const BenchShardRecord& shard
     MJNAV_FAIL(here << ": " << what << " differs from " << there << "'s (" << detail
                     << "): shards of another bench cannot be merged");
   };
-  if (a["software_version"] != b["software_version"])
-    differs("software_version", a["software_version"].dump() + " here, " + b["software_version"].dump() + " there");
-  if (a["shard"]["count"] != b["shard"]["count"])
-    differs("shard.count", "shard " + a["shard"]["index"].dump() + "/" + a["shard"]["count"].dump() + ", shard " +
-                               b["shard"]["index"].dump() + "/" + b["shard"]["count"].dump() + " there");
-  std::string diff = FirstMemberDifference(a["settings"], b["settings"]);
-  if (diff.empty()) diff = FirstMemberDifference(b["settings"], a["settings"]);
+  if (a.at("software_version") != b.at("software_version"))
+    differs("software_version", a.at("software_version").dump() + " here, " + b.at("software_version").dump() + " there");
+  if (a.at("shard").at("count") != b.at("shard").at("count"))
+    differs("shard.count", "shard " + a.at("shard").at("index").dump() + "/" + a.at("shard").at("count").dump() + ", shard " +
+                               b.at("shard").at("index").dump() + "/" + b.at("shard").at("count").dump() + " there");
+  std::string diff = FirstMemberDifference(a.at("settings"), b.at("settings"));
+  if (diff.empty()) diff = FirstMemberDifference(b.at("settings"), a.at("settings"));
   if (!diff.empty()) differs("settings", diff);
-  if (a["tasks_hash"] != b["tasks_hash"]) differs("tasks_hash", "the tasks differ");
-  if (a["scenes"] != b["scenes"]) differs("scenes", "other scenes or datasets");
-  if (a["agents"].size() != b["agents"].size())
-    differs("agents", std::to_string(a["agents"].size()) + " agents here, " + std::to_string(b["agents"].size()) +
+  if (a.at("tasks_hash") != b.at("tasks_hash")) differs("tasks_hash", "the tasks differ");
+  if (a.at("scenes") != b.at("scenes")) differs("scenes", "other scenes or datasets");
+  if (a.at("agents").size() != b.at("agents").size())
+    differs("agents", std::to_string(a.at("agents").size()) + " agents here, " + std::to_string(b.at("agents").size()) +
                           " there");
-  for (size_t k = 0; k < a["agents"].size(); ++k)
+  for (size_t k = 0; k < a.at("agents").size(); ++k)
     for (const char* key : {"label", "agent", "runs", "fingerprints"})
-      if (a["agents"][k][key] != b["agents"][k][key])
-        differs("agents[" + std::to_string(k) + "]." + key, a["agents"][k][key].dump() + " here, " +
-                                                                 b["agents"][k][key].dump() + " there");
+      if (a.at("agents").at(k).at(key) != b.at("agents").at(k).at(key))
+        differs("agents[" + std::to_string(k) + "]." + key, a.at("agents").at(k).at(key).dump() + " here, " +
+                                                                 b.at("agents").at(k).at(key).dump() + " there");
 }
 
 void RunMerge(const MergeFlags& f) {
@@ -71,7 +71,7 @@ void RunMerge(const MergeFlags& f) {
     shards.push_back(ReadBenchShard(dir));
     const BenchShardRecord& shard = shards.back();
     const JsonField root(shard.root, (shard.dir / kBenchShardFile).string());
-    if (shard.root["tasks_hash"] != ShardTasksHash(dir))
+    if (shard.root.at("tasks_hash") != ShardTasksHash(dir))
       root["tasks_hash"].Fail("does not match " + (fs::path(dir) / "tasks.json").string() +
                               " (changed after the shard ran)");
     CheckSameBench(shards.front(), shard);
@@ -93,18 +93,20 @@ void RunMerge(const MergeFlags& f) {
   const benchmark::SplitScenes scenes =
       benchmark::LoadSplitScenes(split, s.split, s.data, benchmark::ScenesOfSuite(s.suite));
   for (size_t k = 0; k < scenes.names.size(); ++k) {
-    const Json& recorded = first.root["scenes"];
-    MJNAV_CHECK(k < recorded.size() && recorded[k].value("name", "") == scenes.names[k] &&
-                    recorded[k].value("scene_hash", "") == scenes.data[k].scene_hash,
+    const Json& recorded = first.root.at("scenes");
+    MJNAV_CHECK(k < recorded.size() && recorded.at(k).at("name") == scenes.names[k] &&
+                    recorded.at(k).at("scene_hash") == scenes.data[k].scene_hash,
                 scenes.files[k].string() << ": not the dataset the shards ran on (" << first_file.string()
                                          << " records other scenes or scene hashes)");
   }
   const std::string tasks_file = (first.dir / "tasks.json").string();
   const std::vector<benchmark::Task> tasks = benchmark::ReadTasksFile(tasks_file, scenes.names, scenes.pointers());
   const bool semantic = s.suite == "semantic";
+  const benchmark::EpisodeSettings full_settings = s.FullBudgetEpisodes();
+  benchmark::TaskGoalsCache goals, full_goals;  // the replays' regions, one cache per settings
 
   std::vector<BenchAgent> agents;
-  const Json& agent_list = first.root["agents"];
+  const Json& agent_list = first.root.at("agents");
   for (size_t a = 0; a < agent_list.size(); ++a) {
     const JsonField agent = JsonField(first.root, first_file.string())["agents"][a];
     BenchAgent merged{agent["label"].String(), {agent["agent"].String(), {}, {}, {}}};
@@ -115,7 +117,8 @@ void RunMerge(const MergeFlags& f) {
         std::vector<benchmark::EpisodeResult> episodes(tasks.size());
         std::vector<char> filled(tasks.size(), 0);
         for (const BenchShardRecord& shard : shards)
-          ReadShardEpisodes(shard, a, r, full_budget, tasks, scenes, episodes, filled);
+          ReadShardEpisodes(shard, a, r, full_budget, tasks, scenes, full_budget ? full_settings : s.episodes,
+                            full_budget ? full_goals : goals, episodes, filled);
         for (size_t t = 0; t < tasks.size(); ++t)
           MJNAV_CHECK(filled[t], (by_index.at(int(t % size_t(count))) / kBenchShardFile).string()
                                      << ": agents[" << a << "]." << (full_budget ? "full_budget" : "episodes") << "["
@@ -137,7 +140,7 @@ void RunMerge(const MergeFlags& f) {
     longest = std::max(longest, shard.root.value("wall_time_s", 0.0));
     parts.push_back({{"shard", shard.shard.ToString()}, {"dir", fs::absolute(shard.dir).string()},
                      {"command", shard.root.value("command", "")}, {"wall_time_s", shard.root.value("wall_time_s", 0.0)},
-                     {"machine", shard.root.value("machine", Json::object())}});
+                     {"machine", shard.root.contains("machine") ? shard.root.at("machine") : Json::object()}});
   }
   // The wall time of the sharded bench: its longest shard, then the merge.
   Json info = BenchRunInfo(s, f.command, scenes, longest + SecondsSince(started));

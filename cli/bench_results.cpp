@@ -68,6 +68,14 @@ Json BenchSettingsJson(const BenchSettings& s) {
           {"threshold_steps", s.threshold_steps}, {"maps", s.maps}, {"seed", s.sampler.seed}};
 }
 
+benchmark::EpisodeSettings BenchSettings::FullBudgetEpisodes() const {
+  benchmark::EpisodeSettings full = episodes;
+  full.stop = false;
+  full.full_budget = true;
+  full.max_steps = threshold_steps;
+  return full;
+}
+
 BenchSettings ReadBenchSettings(const JsonField& j) {
   j.AllowOnly({"data", "split", "suite", "stop", "tasks_file", "scene_dir", "tasks_per_group", "novel_targets",
                "max_steps", "success_distance", "success_angle_deg", "semantic_steps", "threshold_steps", "maps",
@@ -82,14 +90,15 @@ BenchSettings ReadBenchSettings(const JsonField& j) {
   if (s.stop != "on" && s.stop != "off") j["stop"].Fail("expected on or off, got " + s.stop);
   s.tasks_file = j["tasks_file"].String();
   s.scene_dir = j["scene_dir"].String();
-  s.sampler.tasks_per_group = j["tasks_per_group"].Int(1);
-  s.sampler.novel_targets = j["novel_targets"].Int(5);
-  s.episodes.max_steps = j["max_steps"].Int(1);
+  // The ranges of bench's flags: a record cannot ask for more than a command line can.
+  s.sampler.tasks_per_group = j["tasks_per_group"].Int(1, 1000000);
+  s.sampler.novel_targets = j["novel_targets"].Int(5, 100000);
+  s.episodes.max_steps = j["max_steps"].Int(1, 100000);
   s.episodes.success_distance = j["success_distance"].NumberIn(0, 100);
   s.episodes.success_angle_deg = j["success_angle_deg"].NumberIn(0, 180);
-  s.sampler.semantic_steps = j["semantic_steps"].Int(0);
-  s.threshold_steps = j["threshold_steps"].Int(1);
-  s.maps = j["maps"].Int(0);
+  s.sampler.semantic_steps = j["semantic_steps"].Int(0, 1000);
+  s.threshold_steps = j["threshold_steps"].Int(1, 100000);
+  s.maps = j["maps"].Int(0, 1000);
   s.sampler.seed = j["seed"].UInt64();
   s.Resolve();
   return s;

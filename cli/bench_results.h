@@ -24,6 +24,8 @@ struct BenchSettings {
 
   /// Copies the flags that several parts read into the episode and sampler settings.
   void Resolve();
+  /// The full-budget episodes of the distance-threshold curve: stop off, threshold_steps.
+  benchmark::EpisodeSettings FullBudgetEpisodes() const;
 };
 
 /// The settings as shard.json keeps them (data and split as absolute paths, so a merge run

@@ -78,12 +78,45 @@ BenchShardRecord ReadBenchShard(const fs::path& dir) {
   record.shard.count = root["shard"]["count"].Int(1, 1000000);
   record.shard.index = root["shard"]["index"].Int(0, record.shard.count - 1);
   record.shard.source = file.string();
-  root["agents"].Size();
+  // Every member a merge compares or reads, checked here by name and type (the rest of the
+  // merge reads them with .at(), never with an unchecked operator[]).
+  root.AllowOnly({"format", "version", "software_version", "shard", "settings", "tasks_hash", "scenes", "agents",
+                  "command", "wall_time_s", "working_dir", "machine"});
+  root["software_version"].String();
+  ReadBenchSettings(root["settings"]);
+  root["tasks_hash"].String();
+  constexpr size_t kMaxCount = 10000;  // scenes, agents, runs: far more than any bench has
+  const JsonField scenes = root["scenes"], agents = root["agents"];
+  if (scenes.Size() > kMaxCount) scenes.Fail("more than " + std::to_string(kMaxCount) + " scenes");
+  for (size_t k = 0; k < scenes.Size(); ++k) {
+    scenes[k].AllowOnly({"name", "scene_hash"});
+    scenes[k]["name"].String();
+    scenes[k]["scene_hash"].String();
+  }
+  if (agents.Size() == 0 || agents.Size() > kMaxCount) agents.Fail("expected 1 to " + std::to_string(kMaxCount) + " agents");
+  for (size_t k = 0; k < agents.Size(); ++k) {
+    const JsonField agent = agents[k];
+    agent.AllowOnly({"label", "agent", "runs", "fingerprints", "episodes", "full_budget"});
+    agent["label"].String();
+    agent["agent"].String();
+    const size_t runs = agent["runs"].Size();
+    if (runs == 0 || runs > kMaxCount) agent["runs"].Fail("expected 1 to " + std::to_string(kMaxCount) + " runs");
+    for (const char* list : {"runs", "fingerprints", "episodes", "full_budget"}) {
+      if (agent[list].Size() != runs) agent[list].Fail("expected one entry per run (" + std::to_string(runs) + ")");
+      for (size_t r = 0; r < runs; ++r)
+        if (std::string(list) == "runs" || std::string(list) == "fingerprints") agent[list][r].String();
+        else agent[list][r].Size();
+    }
+  }
+  for (const char* text : {"command", "working_dir"})
+    if (root.Has(text)) root[text].String();
+  if (root.Has("wall_time_s")) root["wall_time_s"].NonNegativeNumber();
   return record;
 }
 
 void ReadShardEpisodes(const BenchShardRecord& shard, size_t a, size_t r, bool full_budget,
                        const std::vector<benchmark::Task>& tasks, const benchmark::SplitScenes& scenes,
+                       const benchmark::EpisodeSettings& settings, benchmark::TaskGoalsCache& goals,
                        std::vector<benchmark::EpisodeResult>& episodes, std::vector<char>& filled) {
   const fs::path file = shard.dir / kBenchShardFile;
   const JsonField list = JsonField(shard.root, file.string())["agents"][a][full_budget ? "full_budget" : "episodes"][r];
@@ -94,6 +127,9 @@ void ReadShardEpisodes(const BenchShardRecord& shard, size_t a, size_t r, bool f
     if (!shard.shard.Mine((long long)(task)))
       list[e]["task"].Fail("task " + std::to_string(task) + " is not one of shard " + shard.shard.ToString() + "'s");
     if (filled[task]) list[e]["task"].Fail("task " + std::to_string(task) + " appears twice");
+    const std::string difference = benchmark::ReplayDifference(pointers, episode, settings, goals);
+    if (!difference.empty())
+      list[e].Fail("the episode of task " + std::to_string(task) + " is not what its actions give: " + difference);
     filled[task] = 1;
     episodes[task] = std::move(episode);
   }

@@ -37,9 +37,14 @@ struct BenchShardRecord {
 BenchShardRecord ReadBenchShard(const std::filesystem::path& dir);
 
 /// The episodes of agent `a`, run `r` of a shard, placed at their tasks' positions in `episodes`
-/// (sized to the suite); `full_budget` selects the threshold curve's episodes.
+/// (sized to the suite); `full_budget` selects the threshold curve's episodes. Every episode is
+/// replayed from its actions on the scenes under `settings` (those of its part): a record that
+/// its actions do not give (forged successes, states off the graph's transitions, more actions
+/// than max_steps) fails naming the episode and the field. `goals` caches the replays' goal
+/// regions and distances for one `settings`.
 void ReadShardEpisodes(const BenchShardRecord& shard, size_t a, size_t r, bool full_budget,
                        const std::vector<benchmark::Task>& tasks, const benchmark::SplitScenes& scenes,
+                       const benchmark::EpisodeSettings& settings, benchmark::TaskGoalsCache& goals,
                        std::vector<benchmark::EpisodeResult>& episodes, std::vector<char>& filled);
 
 }  // namespace mjnav::cli

@@ -12,6 +12,7 @@
 
 #include "cli/commands.h"
 #include "core/error.h"
+#include "core/text_sinks.h"
 
 namespace {
 
@@ -19,17 +20,19 @@ namespace {
 void ThrowMujocoError(const char* message) { throw mjnav::Error(std::string("MuJoCo: ") + message); }
 void PrintMujocoWarning(const char* message) { std::fprintf(stderr, "MuJoCo warning: %s\n", message); }
 
-// A message on one line: library texts (torch's backtraces) can span many.
-std::string OneLine(const std::string& text) {
-  std::string line = text.substr(0, text.find('\n'));
+// A message on one line of printable text: names in it (a study's, a folder's) may hold a
+// newline or a terminal escape (PrintableText shows them as \n, \x1b); library texts (torch's
+// backtraces) span many lines, of which the first says what failed.
+std::string OneLine(const std::string& text, bool ours = false) {
+  std::string line = mjnav::PrintableText(ours ? text : text.substr(0, text.find('\n')));
   return line.size() > 2000 ? line.substr(0, 2000) + "..." : line;
 }
 
 // Prints the error and exits 1 without the libraries' teardown: by then every output was
 // closed or removed (destructors ran while the error unwound), and HDF5 1.10 crashes in its
 // teardown closing a file a failed write left open (a full disk; dataset/h5_util.h).
-[[noreturn]] void Fail(const std::string& message) {
-  std::fprintf(stderr, "mjnav: error: %s\n", OneLine(message).c_str());
+[[noreturn]] void Fail(const std::string& message, bool ours = false) {
+  std::fprintf(stderr, "mjnav: error: %s\n", OneLine(message, ours).c_str());
   std::fflush(nullptr);
   std::_Exit(1);
 }
@@ -87,7 +90,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
   } catch (const mjnav::Error& e) {
-    Fail(e.what());
+    Fail(e.what(), true);
   } catch (const std::bad_alloc&) {
     // The limits on what inputs claim (core/limits.h) should make this unreachable.
     Fail("out of memory");

@@ -18,6 +18,7 @@ struct ReportFlags {
 
 void RunReport(const ReportFlags& f) {
   std::vector<std::filesystem::path> dirs(f.dirs.begin(), f.dirs.end());
+  CheckReplaceable(f.out);
   const std::filesystem::path parent = std::filesystem::path(f.out).parent_path();
   const bool html = std::filesystem::path(f.out).extension() != ".md";
   const std::string page = html ? results::BuildHtmlReport(dirs) : results::BuildReport(dirs, f.out);

@@ -23,6 +23,7 @@ struct ExportMeshOptions {
 };
 
 void RunExportMesh(const ExportMeshOptions& opt) {
+  CheckReplaceable(opt.out);  // a link, FIFO or device named by --out: refused before any work
   scenes::ModelPtr model = scenes::LoadMjcf(fs::path(opt.scene) / scenes::kSceneXml);
   scenes::DataPtr data = scenes::MakeData(model.get());
   scenes::Mesh mesh = scenes::ModelMesh(model.get(), data.get());

@@ -31,6 +31,9 @@ std::string ScanName(const fs::path& scan) {
   return scan.filename().empty() ? scan.parent_path().filename().string() : scan.filename().string();
 }
 
+/// Target images one category of a scan may list (an AVD scan has a few thousand images).
+constexpr size_t kMaxTargetImages = 100000;
+
 /// --targets: {"SCAN": {"CATEGORY": ["IMAGE.jpg", ...]}}; every scan named must be imported.
 std::map<std::string, std::map<std::string, std::vector<std::string>>> ReadTargetImages(
     const std::string& file, const std::vector<std::string>& scans) {
@@ -49,6 +52,7 @@ std::map<std::string, std::map<std::string, std::vector<std::string>>> ReadTarge
       JsonField list = categories[c.key()];
       if (c.key().empty()) list.Fail("empty category name");
       if (list.Size() == 0) list.Fail("no images");
+      if (list.Size() > kMaxTargetImages) list.Fail("more than " + std::to_string(kMaxTargetImages) + " images");
       for (size_t i = 0; i < list.Size(); ++i) out[scan.key()][c.key()].push_back(list[i].String());
     }
   }

@@ -63,8 +63,8 @@ void SetupScenesImportCommand(CLI::App& scenes) {
   cmd->add_option("--storey", opt->params.storey, "stand on floor level N (0 = the lowest) of those detected")
       ->check(CLI::Range(0, 1000));
   cmd->add_option("--exclude", opt->params.exclude,
-                  "drop the parts whose node or material name matches this regular expression (case-insensitive),\n"
-                  "e.g. 'IfcDoor|swing' for door leaves that block every room");
+                  "drop the parts whose node or material name matches this regular expression (case-insensitive,\n"
+                  "RE2 syntax: no back-references or look-around; linear time), e.g. 'IfcDoor|swing' for door leaves");
   cmd->add_option("--objects", opt->params.objects_file,
                   "JSON [{\"match\": \"REGEX\", \"category\": \"Couch\"}, ...]: node or material names -> categories,\n"
                   "before the built-in names (IFC furniture classes, sofa, fridge, Bett, Tisch, ...)")

@@ -108,6 +108,7 @@ void RunStudy(const StudyFlags& f) {
   OutputDir out(f.out, "--out");
   out.Keep();
   const fs::path dir = fs::absolute(f.out);
+  study::CheckStudyFolder(dir, plan);
   WriteFileAtomic(dir / "study.json", ReadFile(f.file));
   Json jobs = Json::array();
   for (const auto& j : plan.jobs)
@@ -181,7 +182,8 @@ void SetupStudyCommand(CLI::App& app) {
   CLI::Option* only = cmd->add_option(
       "--only-job", f->only_job,
       "run one job of the plan, given by its number in --dry-run's list or its key; the jobs it reads must be "
-      "done (what the array tasks of --slurm run); writes no report");
+      "done (what the array tasks of --slurm run); writes no report")
+      ->check([](const std::string& k) { return k.empty() ? std::string("names no job (give a number or a key)") : ""; });
   CLI::Option* slurm = cmd->add_flag(
       "--slurm", f->slurm,
       "submit the jobs not done to Slurm instead of running them: one array job per dependency level and kind "

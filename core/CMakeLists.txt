@@ -2,6 +2,7 @@ add_library(mjnav_core
   atomic_file.cpp
   canvas.cpp
   environment.cpp
+  isolated_run.cpp
   error.cpp
   json_io.cpp
   label_layout.cpp
@@ -12,6 +13,7 @@ add_library(mjnav_core
   ranks.cpp
   shard.cpp
   shell_words.cpp
+  text_sinks.cpp
 )
 add_library(mjnav::core ALIAS mjnav_core)
 target_include_directories(mjnav_core PUBLIC ${PROJECT_SOURCE_DIR})

@@ -1,5 +1,6 @@
 #include "core/atomic_file.h"
 
+#include <fcntl.h>
 #include <signal.h>
 #include <unistd.h>
 
@@ -18,14 +19,70 @@ namespace {
 
 std::string UniqueSuffix() { return ".tmp-" + std::to_string(::getpid()); }
 
+const char* KindOfFile(fs::file_type type) {
+  switch (type) {
+    case fs::file_type::directory: return "a folder";
+    case fs::file_type::symlink: return "a symbolic link";
+    case fs::file_type::block: return "a block device";
+    case fs::file_type::character: return "a character device";
+    case fs::file_type::fifo: return "a FIFO";
+    case fs::file_type::socket: return "a socket";
+    default: return "not a regular file";
+  }
+}
+
 }  // namespace
 
+void CheckReplaceable(const fs::path& path) {
+  std::error_code ec;
+  const fs::file_status st = fs::symlink_status(path, ec);
+  if (ec || st.type() == fs::file_type::not_found || st.type() == fs::file_type::regular) return;
+  MJNAV_FAIL(path.string() << ": exists and is " << KindOfFile(st.type())
+                           << "; mjnav writes only regular files and does not replace it (remove it or choose another name)");
+}
+
+void CheckNoLinkBelow(const fs::path& root, const fs::path& path) {
+  fs::path at = root;
+  for (const fs::path& part : path.lexically_relative(root)) {
+    MJNAV_CHECK(part != "..", path.string() << ": is not inside " << root.string());
+    if (part.empty() || part == ".") continue;
+    at /= part;
+    std::error_code ec;
+    MJNAV_CHECK(!fs::is_symlink(fs::symlink_status(at, ec)),
+                at.string() << ": is a symbolic link inside " << root.string()
+                            << "; mjnav does not write or delete through links in its output (remove the link)");
+  }
+}
+
+void EnsureRealDir(const fs::path& dir) {
+  std::error_code ec;
+  const fs::file_status st = fs::symlink_status(dir, ec);
+  if (st.type() == fs::file_type::not_found) {
+    fs::create_directory(dir, ec);
+    MJNAV_CHECK(!ec, dir.string() << ": cannot create directory: " << ec.message());
+    return;
+  }
+  MJNAV_CHECK(st.type() == fs::file_type::directory,
+              dir.string() << ": exists and is " << KindOfFile(st.type())
+                           << ", expected a folder (mjnav does not write through links in its output)");
+}
+
 void WriteFileAtomic(const fs::path& path, std::string_view bytes) {
+  CheckReplaceable(path);
   fs::path temp = path;
   temp += UniqueSuffix();
   {
-    std::FILE* f = std::fopen(temp.c_str(), "wb");
-    if (f == nullptr) throw WriteError(path.string() + ": cannot write: " + std::strerror(errno));
+    // The temporary name is ours (the pid): whatever holds it is left from a dead process of
+    // that pid, or was put there; removed (a link itself, not what it points to) and created
+    // anew, never followed.
+    ::unlink(temp.c_str());
+    const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0644);
+    std::FILE* f = fd < 0 ? nullptr : ::fdopen(fd, "wb");
+    if (f == nullptr) {
+      const int error = errno;
+      if (fd >= 0) ::close(fd);
+      throw WriteError(path.string() + ": cannot write: " + std::strerror(error));
+    }
     size_t written = std::fwrite(bytes.data(), 1, bytes.size(), f);
     bool ok = written == bytes.size() && std::fflush(f) == 0;
     int error = errno;
@@ -130,6 +187,7 @@ StagingFile::~StagingFile() {
 }
 
 void StagingFile::Commit() {
+  CheckReplaceable(final_);
   std::error_code ec;
   fs::rename(staging_, final_, ec);
   MJNAV_CHECK(!ec, final_.string() << ": cannot move into place: " << ec.message());

@@ -8,8 +8,23 @@
 
 namespace mjnav {
 
-/// Writes `bytes` to `path` through a temporary file in the same folder and a rename.
+/// Writes `bytes` to `path` through a temporary file in the same folder (created anew, never
+/// through a link) and a rename; `path` must be absent or a regular file (CheckReplaceable).
 void WriteFileAtomic(const std::filesystem::path& path, std::string_view bytes);
+
+/// Fails ("PATH: exists and is a symbolic link; ...") when `path` exists and is anything but a
+/// regular file: a link, a device, a FIFO or a folder is never replaced by an output (as root,
+/// `--out /dev/full` would replace the device node). WriteFileAtomic and StagingFile check it.
+void CheckReplaceable(const std::filesystem::path& path);
+
+/// Fails when a part of `path` below `root` (which the user gave) is a symbolic link, or when
+/// `path` is not inside `root`: what mjnav writes or removes inside an output folder (a study's
+/// job folders) is never reached through a link that leads out of it.
+void CheckNoLinkBelow(const std::filesystem::path& root, const std::filesystem::path& path);
+
+/// Creates the folder `dir` (its parent must exist) or checks that it is one: a symbolic link
+/// or a file there fails.
+void EnsureRealDir(const std::filesystem::path& dir);
 
 /// Reads a whole file; the error names the file.
 std::string ReadFile(const std::filesystem::path& path);

@@ -28,6 +28,11 @@ Json ParseJson(const std::string& text, const std::string& source) {
 }
 
 Json ReadJsonFile(const std::filesystem::path& path) {
+  std::error_code ec;
+  const uintmax_t bytes = std::filesystem::file_size(path, ec);
+  MJNAV_CHECK(ec || bytes <= kMaxJsonFileBytes,
+              path.string() << ": " << bytes << " bytes, more than the " << (kMaxJsonFileBytes >> 20)
+                            << " MiB a JSON file of mjnav may have");
   return ParseJson(ReadFile(path), path.string());
 }
 
@@ -143,8 +148,9 @@ void JsonField::AllowOnly(std::initializer_list<const char*> allowed) const {
 }
 
 std::string FirstMemberDifference(const Json& here, const Json& there) {
+  if (!here.is_object()) return here == there ? "" : "(value): " + here.dump() + " here, " + there.dump() + " there";
   for (auto it = here.begin(); it != here.end(); ++it) {
-    const Json other = there.contains(it.key()) ? there[it.key()] : Json();
+    const Json other = there.is_object() && there.contains(it.key()) ? there.at(it.key()) : Json();
     if (it.value() != other) return it.key() + ": " + it.value().dump() + " here, " + other.dump() + " there";
   }
   return "";

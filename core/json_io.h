@@ -21,7 +21,12 @@ constexpr int kMaxJsonDepth = 64;
 /// range or nesting deeper than kMaxJsonDepth fails naming `source`.
 Json ParseJson(const std::string& text, const std::string& source);
 
-/// Parses a JSON file; a syntax error names the file and the byte offset.
+/// Largest JSON file read (a bench of the paper's size writes results.json of tens of MB;
+/// parsed JSON takes up to about ten times its text).
+constexpr uintmax_t kMaxJsonFileBytes = uintmax_t(256) << 20;
+
+/// Parses a JSON file; a syntax error names the file and the byte offset, a file over
+/// kMaxJsonFileBytes is refused before it is read.
 Json ReadJsonFile(const std::filesystem::path& path);
 
 /// Writes `j` pretty-printed (keys sorted, so the same value gives the same bytes), atomically.

@@ -3,14 +3,20 @@
 #include <cstring>
 #include <sstream>
 
+#include "core/error.h"
+#include "core/text_sinks.h"
+
 namespace mjnav {
 
 std::string ShellQuote(const std::string& word) {
+  // No shell word (no argv element) can hold a NUL: the shell would cut it there.
+  MJNAV_CHECK(word.find('\0') == std::string::npos,
+              "'" << PrintableText(word) << "' holds a NUL character and cannot be a shell word");
   const char* safe = "@%+=:,./_-";
   bool plain = !word.empty();
   for (char c : word)
     plain = plain && ((c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
-                      std::strchr(safe, c) != nullptr);
+                      (c != '\0' && std::strchr(safe, c) != nullptr));
   if (plain) return word;
   std::string out = "'";
   for (char c : word) out += c == '\'' ? std::string("'\\''") : std::string(1, c);

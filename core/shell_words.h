@@ -8,7 +8,8 @@
 namespace mjnav {
 
 /// `word` as one shell word: unchanged when it holds only characters the shell leaves alone
-/// (letters, digits and @%+=:,./_-), else in single quotes ('it'\''s').
+/// (letters, digits and @%+=:,./_-), else in single quotes ('it'\''s'); a newline is kept
+/// inside the quotes, where the shell reads it as part of the word. A NUL fails: no word holds one.
 std::string ShellQuote(const std::string& word);
 
 /// The words quoted and joined by spaces.

@@ -50,11 +50,12 @@ void WriteMaps(const fs::path& out, const std::vector<const dataset::Dataset*>& 
       picked.push_back(i);
     }
   const fs::path dir = out / "maps";
-  if (fs::is_directory(dir))  // maps of an earlier run into the same folder would mislead
-    for (const auto& e : fs::directory_iterator(dir))
-      if (e.path().extension() == ".svg" && e.path().filename().string().rfind("task_", 0) == 0) fs::remove(e.path());
+  std::error_code ec;
+  if (picked.empty() && !fs::exists(fs::symlink_status(dir, ec))) return;
+  EnsureRealDir(dir);  // never a link: the maps of an earlier run are removed from it
+  for (const auto& e : fs::directory_iterator(dir))  // maps of an earlier run into the same folder would mislead
+    if (e.path().extension() == ".svg" && e.path().filename().string().rfind("task_", 0) == 0) fs::remove(e.path());
   if (picked.empty()) return;
-  fs::create_directories(dir);
   for (size_t i : picked) {
     const benchmark::Task& t = tasks[i];
     std::vector<AgentPath> paths;

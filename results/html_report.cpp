@@ -62,12 +62,28 @@ std::string Base64(const std::string& bytes) {
   return out;
 }
 
-// An SVG file as an inline element (its XML declaration, if any, dropped).
-std::string InlineSvg(const fs::path& file) {
-  std::string svg = ReadFile(file);
-  const size_t start = svg.find("<svg");
-  MJNAV_CHECK(start != std::string::npos, file.string() << ": not an SVG document");
-  return svg.substr(start);
+// An SVG file as an image of the page. A folder's files are not trusted: an SVG inlined in
+// the page could run a <script> or an onload, one loaded as an <img> never runs anything.
+std::string SvgImage(const fs::path& file, const std::string& alt) {
+  const std::string svg = ReadFile(file);
+  MJNAV_CHECK(svg.find("<svg") != std::string::npos, file.string() << ": not an SVG document");
+  return "<img alt=\"" + Escape(alt) + "\" src=\"data:image/svg+xml;base64," + Base64(svg) + "\">";
+}
+
+// table.html as mjnav bench writes it (HtmlTables): tables, captions, rows, cells and notes
+// of escaped text. Anything else (a script, an attribute, an iframe) is refused, not pasted.
+std::string CheckedTableHtml(const fs::path& file) {
+  static const std::set<std::string> kTags = {"<table>", "</table>", "<caption>", "</caption>", "<thead>",
+                                              "</thead>", "<tbody>", "</tbody>", "<tr>", "</tr>", "<th>",
+                                              "</th>", "<td>", "</td>", "<p class=\"note\">", "</p>"};
+  const std::string html = ReadFile(file);
+  for (size_t at = html.find('<'); at != std::string::npos; at = html.find('<', at + 1)) {
+    const size_t end = html.find('>', at);
+    const std::string tag = html.substr(at, end == std::string::npos ? std::string::npos : end - at + 1);
+    MJNAV_CHECK(kTags.count(tag), file.string() << ": markup '" << tag.substr(0, 40)
+                                               << "' is not what mjnav bench writes (tables of text); not put in the report");
+  }
+  return html;
 }
 
 std::string Figure(const std::string& picture, const std::string& caption) {
@@ -82,6 +98,32 @@ struct BenchFolder {
   int order = 0;  // PaperOrderOf
 };
 
+// run_info.json and results.json are read for display only: a member that is missing or of
+// another type shows as empty or 0, never reads out of bounds (no operator[] on const JSON).
+const Json& Member(const Json& j, const char* key) {
+  static const Json kNull;
+  if (!j.is_object()) return kNull;
+  const auto it = j.find(key);
+  return it == j.end() ? kNull : *it;
+}
+std::string Text(const Json& j, const char* key) {
+  const Json& v = Member(j, key);
+  return v.is_string() ? v.get<std::string>() : "";
+}
+double Number(const Json& j, const char* key) {
+  const Json& v = Member(j, key);
+  return v.is_number() ? v.get<double>() : 0;
+}
+std::string Count(const Json& j, const char* key) {
+  const Json& v = Member(j, key);
+  return std::to_string(v.is_number_integer() ? v.get<int64_t>() : 0);
+}
+const Json& Items(const Json& j, const char* key) {
+  static const Json kEmpty = Json::array();
+  const Json& v = Member(j, key);
+  return v.is_array() ? v : kEmpty;
+}
+
 std::string Anchor(size_t k) { return "run" + std::to_string(k); }
 
 std::string MetaRow(const std::string& key, const std::string& value) {
@@ -93,19 +135,19 @@ std::string RunMetadata(const BenchFolder& b) {
   s += MetaRow("folder", b.dir.string());
   const Json& r = b.run_info;
   if (r.is_null()) return s + MetaRow("run_info.json", "missing (written by mjnav bench since 0.1)") + "</table>\n";
-  s += MetaRow("software", "mjnav " + r.value("software_version", std::string("?")));
-  s += MetaRow("command", r.value("command", std::string("?")));
-  s += MetaRow("task seed", std::to_string(r.value("seed", 0ull)));
-  if (r.contains("split")) s += MetaRow("split", r["split"].value("file", "") + "  (sha " + r["split"].value("hash", "") + ")");
-  if (r.contains("scenes")) {
-    std::string hashes;
-    for (const Json& sc : r["scenes"]) hashes += sc.value("name", "") + " " + sc.value("scene_hash", "") + "  ";
-    s += MetaRow("datasets (scene hash)", hashes);
-  }
-  if (r.contains("machine"))
-    s += MetaRow("machine", r["machine"].value("cpu", "") + ", " + std::to_string(r["machine"].value("cpus", 0)) + " cpus");
+  s += MetaRow("software", "mjnav " + Text(r, "software_version"));
+  s += MetaRow("command", Text(r, "command"));
+  const Json& seed = Member(r, "seed");
+  s += MetaRow("task seed", seed.is_number_unsigned() ? std::to_string(seed.get<uint64_t>()) : "?");
+  const Json& split = Member(r, "split");
+  if (split.is_object()) s += MetaRow("split", Text(split, "file") + "  (sha " + Text(split, "hash") + ")");
+  std::string hashes;
+  for (const Json& sc : Items(r, "scenes")) hashes += Text(sc, "name") + " " + Text(sc, "scene_hash") + "  ";
+  if (!hashes.empty()) s += MetaRow("datasets (scene hash)", hashes);
+  const Json& machine = Member(r, "machine");
+  if (machine.is_object()) s += MetaRow("machine", Text(machine, "cpu") + ", " + Count(machine, "cpus") + " cpus");
   char wall[64];
-  std::snprintf(wall, sizeof wall, "%.1f s", r.value("wall_time_s", 0.0));
+  std::snprintf(wall, sizeof wall, "%.1f s", Number(r, "wall_time_s"));
   s += MetaRow("wall time", wall);
   return s + "</table>\n";
 }
@@ -115,25 +157,24 @@ std::string DatasetSection(const std::vector<BenchFolder>& folders) {
   std::map<std::string, Json> scenes;  // by name: the run_info record
   fs::path first_file;
   for (const BenchFolder& b : folders) {
-    if (b.run_info.is_null() || !b.run_info.contains("scenes")) continue;
-    for (const Json& sc : b.run_info["scenes"]) {
-      const std::string name = sc.value("name", "");
-      scenes.emplace(name, sc);
-      if (first_file.empty() && sc.contains("file")) first_file = sc["file"].get<std::string>();
+    for (const Json& sc : Items(b.run_info, "scenes")) {
+      if (!sc.is_object()) continue;
+      scenes.emplace(Text(sc, "name"), sc);
+      if (first_file.empty()) first_file = Text(sc, "file");
     }
   }
   std::string s = "<section id=\"datasets\"><h2>Datasets</h2>\n";
   if (scenes.empty()) return s + "<p>No run_info.json in the folders: nothing recorded about the datasets.</p></section>\n";
   std::set<std::string> categories;
   for (const auto& [name, sc] : scenes)
-    for (const auto& [category, count] : sc["objects"].items()) categories.insert(category);
+    if (Member(sc, "objects").is_object())
+      for (const auto& [category, count] : Member(sc, "objects").items()) categories.insert(category);
   s += "<table><caption>" + std::to_string(scenes.size()) + " scenes</caption><thead><tr><th>scene</th><th>nodes</th><th>states</th>";
   for (const auto& c : categories) s += "<th>" + Escape(c) + "</th>";
   s += "</tr></thead><tbody>\n";
   for (const auto& [name, sc] : scenes) {
-    s += "<tr><th>" + Escape(name) + "</th><td>" + std::to_string(sc.value("nodes", 0)) + "</td><td>" +
-         std::to_string(sc.value("states", 0)) + "</td>";
-    for (const auto& c : categories) s += "<td>" + std::to_string(sc["objects"].value(c, 0)) + "</td>";
+    s += "<tr><th>" + Escape(name) + "</th><td>" + Count(sc, "nodes") + "</td><td>" + Count(sc, "states") + "</td>";
+    for (const auto& c : categories) s += "<td>" + Count(Member(sc, "objects"), c.c_str()) + "</td>";
     s += "</tr>\n";
   }
   s += "</tbody></table>\n<p class=\"note\">Objects: instances per category in each scene.</p>\n";
@@ -157,10 +198,10 @@ std::string DatasetSection(const std::vector<BenchFolder>& folders) {
 std::string BenchSection(const BenchFolder& b, size_t k) {
   std::string s = "<section id=\"" + Anchor(k) + "\"><h2>" + Escape(b.title) + "</h2>\n";
   s += "<details><summary>How this was run</summary>\n" + RunMetadata(b) + "</details>\n";
-  s += ReadFile(b.dir / "table.html");
+  s += CheckedTableHtml(b.dir / "table.html");
   for (const auto& [file, what] : {std::pair{"curve_steps.svg", "Success over the step budget"},
                                    std::pair{"curve_threshold.svg", "Success over the distance threshold"}})
-    if (fs::exists(b.dir / file)) s += Figure(InlineSvg(b.dir / file), what);
+    if (fs::exists(b.dir / file)) s += Figure(SvgImage(b.dir / file, what), what);
   std::vector<fs::path> maps;
   if (fs::is_directory(b.dir / "maps"))
     for (const auto& e : fs::directory_iterator(b.dir / "maps"))
@@ -170,7 +211,7 @@ std::string BenchSection(const BenchFolder& b, size_t k) {
     s += "<h3>Trajectory maps</h3><p class=\"note\">Start green, target orange, one colour per agent; the "
          "folder's maps/ holds " + std::to_string(maps.size()) + ".</p><div class=\"maps\">\n";
     for (size_t m = 0; m < maps.size() && int(m) < kMapsPerSection; ++m)
-      s += Figure(InlineSvg(maps[m]), maps[m].stem().string());
+      s += Figure(SvgImage(maps[m], maps[m].stem().string()), maps[m].stem().string());
     s += "</div>\n";
   }
   return s + "</section>\n";
@@ -181,13 +222,13 @@ std::string TrainingSection(const std::vector<BenchFolder>& folders) {
   std::vector<std::pair<std::string, fs::path>> runs;
   std::set<std::string> seen;
   for (const BenchFolder& b : folders)
-    for (const Json& a : b.results["agents"]) {
-      std::string run = a.value("run", "");
+    for (const Json& a : Items(b.results, "agents")) {
+      std::string run = Text(a, "run");
       // A relative run is relative to where bench ran (run_info.json's working_dir).
-      if (!run.empty() && fs::path(run).is_relative() && b.run_info.is_object() && b.run_info.contains("working_dir"))
-        run = (fs::path(b.run_info["working_dir"].get<std::string>()) / run).lexically_normal().string();
+      if (!run.empty() && fs::path(run).is_relative() && !Text(b.run_info, "working_dir").empty())
+        run = (fs::path(Text(b.run_info, "working_dir")) / run).lexically_normal().string();
       if (run.empty() || !seen.insert(run).second) continue;
-      runs.push_back({a.value("agent", ""), run});
+      runs.push_back({Text(a, "agent"), run});
     }
   std::string s = "<section id=\"training\"><h2>Training</h2>\n";
   int shown = 0;
@@ -195,7 +236,7 @@ std::string TrainingSection(const std::vector<BenchFolder>& folders) {
     const fs::path svg = fs::path(run) / "training_curves.svg";
     std::error_code ec;
     if (!fs::exists(svg, ec)) continue;
-    s += Figure(InlineSvg(svg), agent + ": " + run.string());
+    s += Figure(SvgImage(svg, agent), agent + ": " + run.string());
     ++shown;
   }
   if (shown == 0) s += "<p>No run of these folders wrote training curves (the actor-critic baselines do).</p>\n";
@@ -214,8 +255,8 @@ int PaperOrderOf(const fs::path& dir) {
   for (const char* file : {"results.json", "run_info.json"}) {
     if (!fs::exists(dir / file)) continue;
     const Json j = ReadJsonFile(dir / file);
-    const Json stop = j.value("stop", Json(true));
-    return PaperOrder(j.value("suite", ""), stop.is_string() ? stop.get<std::string>() == "on" : stop.get<bool>());
+    const Json& stop = Member(j, "stop");
+    return PaperOrder(Text(j, "suite"), stop.is_string() ? stop.get<std::string>() == "on" : !stop.is_boolean() || stop.get<bool>());
   }
   return 1000;
 }

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/text_sinks.h"
 #include "results/html_report.h"
 
 namespace mjnav::results {
@@ -52,12 +53,13 @@ std::string BuildReport(const std::vector<fs::path>& given, const fs::path& page
   for (const auto& dir : dirs) {
     const fs::path table = dir / "table.md";
     MJNAV_CHECK(fs::exists(table), dir.string() << ": no table.md (not a folder written by mjnav bench)");
-    md += "## " + FolderName(dir) + "\n\n";
-    md += "Folder: [" + Link(dir, page) + "](" + Link(dir, page) + ")\n\n";
+    // Folder names are the user's: escaped as Markdown text, percent-encoded as link targets.
+    md += "## " + MarkdownText(FolderName(dir)) + "\n\n";
+    md += "Folder: [" + MarkdownText(Link(dir, page)) + "](" + UrlPath(Link(dir, page)) + ")\n\n";
     md += ReadText(table) + "\n";
     for (const auto& [file, what] : {std::pair{"curve_steps.svg", "Success over the step budget"},
                                      std::pair{"curve_threshold.svg", "Success over the distance threshold"}})
-      if (fs::exists(dir / file)) md += "![" + std::string(what) + "](" + Link(dir / file, page) + ")\n\n";
+      if (fs::exists(dir / file)) md += "![" + std::string(what) + "](" + UrlPath(Link(dir / file, page)) + ")\n\n";
     std::vector<fs::path> maps;
     if (fs::is_directory(dir / "maps"))
       for (const auto& e : fs::directory_iterator(dir / "maps"))
@@ -65,7 +67,7 @@ std::string BuildReport(const std::vector<fs::path>& given, const fs::path& page
     std::sort(maps.begin(), maps.end());
     if (!maps.empty()) {
       md += "Trajectory maps (start green, target orange, one colour per agent):\n\n";
-      for (const auto& m : maps) md += "![" + m.stem().string() + "](" + Link(m, page) + ")\n";
+      for (const auto& m : maps) md += "![" + MarkdownText(m.stem().string()) + "](" + UrlPath(Link(m, page)) + ")\n";
       md += "\n";
     }
   }

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/text_sinks.h"
+
 namespace mjnav::results {
 
 std::string SeriesColour(size_t i) {
@@ -11,17 +13,7 @@ std::string SeriesColour(size_t i) {
   return colours[i % 8];
 }
 
-std::string XmlEscape(const std::string& text) {
-  std::string s;
-  for (char c : text) {
-    if (c == '&') s += "&amp;";
-    else if (c == '<') s += "&lt;";
-    else if (c == '>') s += "&gt;";
-    else if (c == '"') s += "&quot;";
-    else s += c;
-  }
-  return s;
-}
+std::string XmlEscape(const std::string& text) { return HtmlText(text); }
 
 namespace {
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/text_sinks.h"
 #include "results/svg_plot.h"
 
 namespace mjnav::results {
@@ -159,18 +160,19 @@ std::string MarkdownTables(const std::vector<TextTable>& tables) {
   std::string s;
   for (const TextTable& t : tables) {
     if (!s.empty()) s += "\n";
-    if (!t.caption.empty()) s += t.caption + "\n\n";
+    if (!t.caption.empty()) s += PrintableText(t.caption) + "\n\n";
     s += "|";
-    for (const auto& h : t.header) s += " " + (h.empty() ? std::string("agent") : h) + " |";
+    // Headers (groups) and the first column (agents) are names from the inputs: Markdown text.
+    for (const auto& h : t.header) s += " " + (h.empty() ? std::string("agent") : MarkdownText(h)) + " |";
     s += "\n|";
     for (size_t i = 0; i < t.header.size(); ++i) s += "---|";
     s += "\n";
     for (const auto& row : t.rows) {
       s += "|";
-      for (const auto& c : row) s += " " + c + " |";
+      for (size_t k = 0; k < row.size(); ++k) s += " " + (k == 0 ? MarkdownText(row[k]) : PrintableText(row[k])) + " |";
       s += "\n";
     }
-    s += "\n" + t.note + "\n";
+    s += "\n" + PrintableText(t.note) + "\n";
   }
   return s;
 }
@@ -192,23 +194,7 @@ std::string HtmlTables(const std::vector<TextTable>& tables) {
 }
 
 std::string LatexTables(const std::vector<TextTable>& tables) {
-  auto latex = [](const std::string& text) {
-    std::string out;
-    for (size_t i = 0; i < text.size(); ++i) {
-      const char c = text[i];
-      if (text.compare(i, 2, "\u00b1") == 0) {
-        out += "$\\pm$";
-        ++i;
-      } else if (c == '%' || c == '&' || c == '_' || c == '#' || c == '$' || c == '{' || c == '}') {
-        out += std::string("\\") + c;
-      } else if (c == '[' && i == 0) {
-        out += "{[}";  // a cell starting with [ would be read as an optional argument
-      } else {
-        out += c;
-      }
-    }
-    return out;
-  };
+  const auto latex = LatexText;
   std::string s = "% Written by mjnav; needs \\usepackage{booktabs}.\n";
   for (const TextTable& t : tables) {
     s += "\\begin{table}[t]\n\\centering\n\\caption{" + latex(t.caption) + "}\n\\begin{tabular}{l" +
@@ -231,11 +217,11 @@ std::string CsvTable(const std::vector<AgentScores>& agents, const std::vector<s
     for (const auto& c : Columns(groups)) {
       MeanStd sr = Metric(a, c, SuccessPercent), spl = Metric(a, c, Spl), spl_a = Metric(a, c, SplActions);
       char line[384];
-      std::snprintf(line, sizeof line, "\"%s\",\"%s\",%zu,%.2f,%.2f,%.4f,%.4f,%.4f,%.4f,%.3f,%.2f,%.4f,%.4f\n", a.agent.c_str(), c.c_str(),
+      std::snprintf(line, sizeof line, ",%zu,%.2f,%.2f,%.4f,%.4f,%.4f,%.4f,%.3f,%.2f,%.4f,%.4f\n",
                     a.runs.size(), sr.mean, sr.std, spl.mean, spl.std, spl_a.mean, spl_a.std,
                     Metric(a, c, Collisions).mean, Metric(a, c, Length).mean, Metric(a, c, StopPrecision).mean,
                     Metric(a, c, StopRecall).mean);
-      s += line;
+      s += CsvField(a.agent) + "," + CsvField(c) + line;
     }
   return s;
 }

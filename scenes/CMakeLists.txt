@@ -24,10 +24,11 @@ add_library(mjnav_scenes
   scene_spec.cpp
   surface_textures.cpp
   texture_decode.cpp
+  user_pattern.cpp
   sweethome_catalog.cpp
   zip_archive.cpp
 )
 add_library(mjnav::scenes ALIAS mjnav_scenes)
 target_link_libraries(mjnav_scenes
   PUBLIC mjnav::core mujoco::mujoco
-  PRIVATE assimp::assimp PkgConfig::LIBZIP meshoptimizer::meshoptimizer)
+  PRIVATE assimp::assimp PkgConfig::LIBZIP PkgConfig::RE2 meshoptimizer::meshoptimizer)

@@ -1,7 +1,10 @@
 #include "scenes/imported_objects.h"
 
+#include <regex>
+
 #include "core/error.h"
 #include "core/json_io.h"
+#include "core/text_sinks.h"
 #include "scenes/category.h"
 
 namespace mjnav::scenes {
@@ -15,14 +18,9 @@ std::vector<ObjectRule> ReadObjectRules(const std::filesystem::path& file) {
     JsonField r = root[i];
     r.AllowOnly({"match", "category"});
     ObjectRule rule;
-    rule.text = r["match"].String();
     rule.category = r["category"].String();
-    if (!IsCategory(rule.category)) r["category"].Fail("'" + rule.category + "' is not a category of mjnav");
-    try {
-      rule.pattern = std::regex(rule.text, std::regex::ECMAScript | std::regex::icase);
-    } catch (const std::regex_error& e) {
-      r["match"].Fail("not a regular expression: " + std::string(e.what()));
-    }
+    if (!IsCategory(rule.category)) r["category"].Fail("'" + PrintableText(rule.category) + "' is not a category of mjnav");
+    rule.pattern = UserPattern(r["match"].String(), file.string() + ": " + r["match"].path());
     rules.push_back(std::move(rule));
   }
   return rules;
@@ -38,7 +36,7 @@ std::string NodeDisplayName(const std::string& node) {
 
 PartClass ClassifyPart(const MeshPart& part, const std::vector<ObjectRule>& rules) {
   for (const auto& r : rules)
-    if (std::regex_search(part.node, r.pattern) || std::regex_search(part.material, r.pattern))
+    if (r.pattern.Search(part.node) || r.pattern.Search(part.material))
       return {true, r.category};
   // IFC's furniture and appliance classes are objects even under names of no category.
   static const std::regex kIfcObject("^Ifc(FurnishingElement|Furniture|SanitaryTerminal|ElectricAppliance|"

@@ -4,21 +4,20 @@
 // words of node names, see MapImportedName). Everything else is structure.
 
 #include <filesystem>
-#include <regex>
 #include <string>
 #include <vector>
 
 #include "scenes/mesh.h"
+#include "scenes/user_pattern.h"
 
 namespace mjnav::scenes {
 
 struct ObjectRule {
-  std::string text;      ///< the pattern as written
-  std::regex pattern;    ///< searched, case-insensitive, in node and material names
+  UserPattern pattern;   ///< searched, case-insensitive, in node and material names
   std::string category;  ///< one of Categories()
 };
 
-/// --objects FILE: [{"match": "REGEX", "category": "Couch"}, ...], first match wins. Errors
+/// --objects FILE: [{"match": "REGEX", "category": "Couch"}, ...] (RE2 syntax), first match wins. Errors
 /// name the file and the entry.
 std::vector<ObjectRule> ReadObjectRules(const std::filesystem::path& file);
 

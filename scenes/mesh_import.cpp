@@ -19,6 +19,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/isolated_run.h"
 #include "core/limits.h"
 #include "scenes/texture_decode.h"
 #include "scenes/zip_archive.h"
@@ -258,10 +259,26 @@ Mesh ConvertSceneByNode(const aiScene* scene, const std::string& name, const Mes
   return out;
 }
 
+// What a user's mesh file may cost assimp in the probe below.
+constexpr double kProbeSeconds = 600;
+constexpr size_t kProbeMemoryBytes = size_t(16) << 30;
+
 const aiScene* ReadScene(Assimp::Importer& importer, const std::string& path, const std::string& name,
-                         unsigned extra_flags) {
+                         unsigned extra_flags, bool probe_first = false) {
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
   const unsigned flags = aiProcess_Triangulate | aiProcess_SortByPType | aiProcess_JoinIdenticalVertices | extra_flags;
+  if (probe_first) {
+    // assimp dies with SIGSEGV on some malformed files (an IFC file cut inside an entity, or
+    // whose entities name ids that do not exist): the same read runs in a child process first,
+    // and its death becomes this error instead of ours.
+    const std::string problem = RunIsolated(
+        [&] {
+          importer.ReadFile(path, flags);
+          return 0;
+        },
+        kProbeSeconds, kProbeMemoryBytes);
+    MJNAV_CHECK(problem.empty(), name << ": assimp " << problem << " reading it; the file is malformed (or not a format assimp reads)");
+  }
   const aiScene* scene = importer.ReadFile(path, flags);
   if (scene == nullptr || scene->mRootNode == nullptr) {
     std::string why = importer.GetErrorString();
@@ -274,8 +291,8 @@ const aiScene* ReadScene(Assimp::Importer& importer, const std::string& path, co
 }
 
 Mesh ReadWithAssimp(Assimp::Importer& importer, const std::string& path, const std::string& name,
-                    const MeshLimits& limits, const TextureReader& read_texture) {
-  return ConvertScene(ReadScene(importer, path, name, aiProcess_PreTransformVertices), name, limits,
+                    const MeshLimits& limits, const TextureReader& read_texture, bool probe_first = false) {
+  return ConvertScene(ReadScene(importer, path, name, aiProcess_PreTransformVertices, probe_first), name, limits,
                       read_texture);
 }
 
@@ -322,7 +339,10 @@ Mesh LoadMeshFile(const std::filesystem::path& path, const MeshLimits& limits) {
     std::replace(relative.begin(), relative.end(), '\\', '/');
     const std::filesystem::path texture = folder / relative;
     std::error_code ec;
-    if (!std::filesystem::is_regular_file(texture, ec) ||
+    // A material names its texture beside the model: an absolute path, "../" or a link out
+    // of the model's folder is not read (the part keeps its material colour).
+    if (std::filesystem::path(relative).is_absolute() || !IsSameOrInside(texture, folder.empty() ? "." : folder) ||
+        !std::filesystem::is_regular_file(texture, ec) ||
         std::filesystem::file_size(texture, ec) > limits.max_file_bytes)
       return "";
     try {
@@ -331,13 +351,13 @@ Mesh LoadMeshFile(const std::filesystem::path& path, const MeshLimits& limits) {
       return "";
     }
   };
-  return ReadWithAssimp(importer, path.string(), path.string(), limits, read_texture);
+  return ReadWithAssimp(importer, path.string(), path.string(), limits, read_texture, true);
 }
 
 Mesh LoadMeshFileByNode(const std::filesystem::path& path, const MeshLimits& limits) {
   CheckMeshFile(path, limits);
   Assimp::Importer importer;
-  const aiScene* scene = ReadScene(importer, path.string(), path.string(), 0);
+  const aiScene* scene = ReadScene(importer, path.string(), path.string(), 0, true);
   return ConvertSceneByNode(scene, path.string(), limits);
 }
 

@@ -5,13 +5,13 @@
 #include <cstdio>
 #include <map>
 #include <optional>
-#include <regex>
 
 #include <Eigen/Geometry>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/limits.h"
+#include "core/text_sinks.h"
 #include "scenes/geom_names.h"
 #include "scenes/imported_objects.h"
 #include "scenes/mesh_import.h"
@@ -97,14 +97,8 @@ MeshImportResult ImportMeshScene(const fs::path& mesh_file, const MeshImportPara
   MJNAV_CHECK(std::isnan(params.floor_z) || std::abs(params.floor_z) <= kMaxSceneExtent,
               "--floor-z " << params.floor_z << ": must be within " << kMaxSceneExtent << " m");
   params.grid.Validate();
-  std::optional<std::regex> exclude;
-  if (!params.exclude.empty()) {
-    try {
-      exclude.emplace(params.exclude, std::regex::ECMAScript | std::regex::icase);
-    } catch (const std::regex_error& e) {
-      MJNAV_FAIL("--exclude " << params.exclude << ": not a regular expression: " << e.what());
-    }
-  }
+  std::optional<UserPattern> exclude;
+  if (!params.exclude.empty()) exclude.emplace(params.exclude, "--exclude");
   const std::vector<ObjectRule> rules =
       params.objects_file.empty() ? std::vector<ObjectRule>{} : ReadObjectRules(params.objects_file);
 
@@ -132,11 +126,11 @@ MeshImportResult ImportMeshScene(const fs::path& mesh_file, const MeshImportPara
   if (exclude) {
     std::vector<MeshPart> kept;
     for (MeshPart& p : mesh.parts) {
-      if (std::regex_search(p.node, *exclude) || std::regex_search(p.material, *exclude)) ++result.excluded_parts;
+      if (exclude->Search(p.node) || exclude->Search(p.material)) ++result.excluded_parts;
       else kept.push_back(std::move(p));
     }
     mesh.parts = std::move(kept);
-    MJNAV_CHECK(!mesh.parts.empty(), mesh_file.string() << ": --exclude " << params.exclude << " drops every part");
+    MJNAV_CHECK(!mesh.parts.empty(), mesh_file.string() << ": --exclude " << PrintableText(params.exclude) << " drops every part");
   }
 
   SplitMesh split = SplitObjects(std::move(mesh), rules);

@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "core/canvas.h"
+#include "core/limits.h"
 
 // Private copies: dataset/ compiles its own stb_image for its image files.
 #define STB_IMAGE_STATIC
@@ -21,6 +22,12 @@ TextureImage DecodeTexture(const std::string& bytes, int max_side) {
   TextureImage out;
   if (bytes.empty() || bytes.size() > size_t(INT_MAX)) return out;
   int w = 0, h = 0, channels = 0;
+  // The size the header claims, before anything is allocated for it: a few bytes of JPEG
+  // header can claim 18900 x 18900 pixels (1 GB decoded).
+  const auto* data = reinterpret_cast<const stbi_uc*>(bytes.data());
+  if (!stbi_info_from_memory(data, int(bytes.size()), &w, &h, &channels) || w <= 0 || h <= 0 ||
+      w > kMaxImageSide || h > kMaxImageSide)
+    return out;
   std::unique_ptr<stbi_uc, void (*)(void*)> pixels(
       stbi_load_from_memory(reinterpret_cast<const stbi_uc*>(bytes.data()), int(bytes.size()), &w,
                             &h, &channels, 3),

@@ -13,7 +13,8 @@ namespace mjnav::scenes {
 inline constexpr int kMaxTextureSide = 128;
 
 /// Decodes `bytes` and shrinks the image (keeping its aspect) so neither side exceeds
-/// `max_side`; an empty image when the bytes are not an image stb_image reads.
+/// `max_side`; an empty image when the bytes are not an image stb_image reads or when their
+/// header claims a side over kMaxImageSide (checked before decoding).
 TextureImage DecodeTexture(const std::string& bytes, int max_side = kMaxTextureSide);
 
 /// Writes the image as PNG (atomically), which MuJoCo 2.2 reads.

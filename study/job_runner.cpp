@@ -260,6 +260,7 @@ class Runner {
   void Start(int i) {
     const Job& job = plan_.jobs[size_t(i)];
     const fs::path dir = o_.study_dir / job.dir;
+    CheckNoLinkBelow(o_.study_dir, dir);  // checked at the start too; a link made since is not followed either
     bool resuming = false;
     if (fs::exists(dir)) {
       resuming = o_.resume && job.resumable;
@@ -293,7 +294,7 @@ class Runner {
       prctl(PR_SET_PDEATHSIG, SIGKILL);
       if (getppid() == 1) _exit(127);
       if (chdir(o_.study_dir.c_str()) != 0) _exit(127);
-      const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+      const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_NOFOLLOW, 0644);
       if (fd < 0) _exit(127);
       dup2(fd, STDOUT_FILENO);
       // One job at a time: its progress bars and errors on the terminal; several: all in the log.
@@ -340,6 +341,17 @@ class Runner {
 };
 
 }  // namespace
+
+void CheckStudyFolder(const fs::path& study_dir, const Plan& plan) {
+  EnsureRealDir(study_dir / "jobs");
+  for (const Job& job : plan.jobs) {
+    CheckNoLinkBelow(study_dir, study_dir / job.dir);
+    std::error_code ec;
+    const fs::file_status st = fs::symlink_status(study_dir / job.dir, ec);
+    MJNAV_CHECK(st.type() == fs::file_type::not_found || st.type() == fs::file_type::directory,
+                (study_dir / job.dir).string() << ": exists and is not a folder (a job's folder)");
+  }
+}
 
 bool JobDone(const fs::path& study_dir, const Job& job) { return !DoneRecord(study_dir, job).is_null(); }
 

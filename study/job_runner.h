@@ -40,6 +40,11 @@ struct RunSummary {
   double job_s = 0;  ///< seconds every job of the study took when it ran (job.json), summed
 };
 
+/// Creates `study_dir`/jobs/ and checks that neither it nor any job folder of the plan is a
+/// symbolic link (or a file): a study writes, and with a job run again removes, only inside
+/// its own folder, never through a link out of it.
+void CheckStudyFolder(const std::filesystem::path& study_dir, const Plan& plan);
+
 /// Whether `job` is done in `study_dir` (job.json with its key).
 bool JobDone(const std::filesystem::path& study_dir, const Job& job);
 

@@ -14,6 +14,7 @@
 #include "core/error.h"
 #include "core/json_io.h"
 #include "core/shell_words.h"
+#include "core/text_sinks.h"
 
 namespace mjnav::study {
 
@@ -98,13 +99,17 @@ std::vector<SlurmGroup> GroupForSlurm(const Plan& plan, const std::vector<bool>&
 
 fs::path WriteSlurmScripts(const Plan& plan, const std::vector<SlurmGroup>& groups, const SlurmOptions& o) {
   const fs::path dir = o.study_dir / "slurm";
-  fs::create_directories(dir / "logs");
+  EnsureRealDir(dir);
+  EnsureRealDir(dir / "logs");
   const std::vector<std::string> study = {o.executable, "study", o.study_file, "--out", o.study_dir.string()};
   std::ostringstream submit;
   size_t jobs = 0;
   for (const auto& g : groups) jobs += g.jobs.size();
+  // Names and folders reach the comments through ShellComment: a newline in them would end the
+  // comment and make the rest a command that submit.sh runs.
   submit << "#!/bin/bash\n"
-         << "# Submits the " << jobs << " jobs of study " << o.study_name << " not done in " << o.study_dir.string()
+         << ShellComment("Submits the " + std::to_string(jobs) + " jobs of study " + o.study_name + " not done in " +
+                         o.study_dir.string())
          << "\n# as " << groups.size() << " array jobs, each after the ones it reads (afterok), and a job\n"
          << "# that writes the report. Written by mjnav study --slurm, which runs it; each line prints\n"
          << "# the job id and the script.\n"
@@ -133,12 +138,13 @@ fs::path WriteSlurmScripts(const Plan& plan, const std::vector<SlurmGroup>& grou
     const std::string& kind = plan.jobs[size_t(g.jobs[0])].kind;
     std::ostringstream s;
     s << "#!/bin/bash\n"
-      << "# Study " << o.study_name << ", group " << g.name << ": " << g.jobs.size()
-      << (g.jobs.size() == 1 ? " job" : " jobs") << ", array task k runs job k below\n"
+      << ShellComment("Study " + o.study_name + ", group " + g.name + ": " + std::to_string(g.jobs.size()) +
+                      (g.jobs.size() == 1 ? " job" : " jobs") + ", array task k runs job k below")
+      << "\n"
       << "# (submit.sh submits it with --array=0-" << g.jobs.size() - 1 << ").\n";
     for (size_t t = 0; t < g.jobs.size(); ++t) {
       const Job& job = plan.jobs[size_t(g.jobs[t])];
-      s << "#   " << t << ": " << job.label << " (" << job.dir << ")\n";
+      s << ShellComment("  " + std::to_string(t) + ": " + job.label + " (" + job.dir + ")") << "\n";
     }
     s << "set -euo pipefail\nkeys=(";
     for (size_t t = 0; t < g.jobs.size(); ++t) s << (t ? " " : "") << plan.jobs[size_t(g.jobs[t])].key;
@@ -149,9 +155,10 @@ fs::path WriteSlurmScripts(const Plan& plan, const std::vector<SlurmGroup>& grou
            {"--array=0-" + std::to_string(g.jobs.size() - 1), "--output=" + (dir / "logs" / (g.name + "_%a.out")).string()},
            kind == "train" ? o.sbatch_train : std::vector<std::string>(), g.after, vars);
   }
-  WriteScript(dir / "report.sh", "#!/bin/bash\n# Study " + o.study_name +
-                                     ": every job is done (and reused); writes tables.md, summary.json, study.md.\n"
-                                     "set -euo pipefail\nexec " + ShellCommand(study) + "\n");
+  WriteScript(dir / "report.sh",
+              "#!/bin/bash\n" +
+                  ShellComment("Study " + o.study_name + ": every job is done (and reused); writes tables.md, summary.json, study.md.") +
+                  "\nset -euo pipefail\nexec " + ShellCommand(study) + "\n");
   std::vector<bool> awaited(groups.size(), false);
   for (const auto& g : groups)
     for (int a : g.after) awaited[size_t(a)] = true;

@@ -11,6 +11,7 @@
 #include "core/error.h"
 #include "core/json_io.h"
 #include "core/machine.h"
+#include "core/text_sinks.h"
 #include "results/html_report.h"
 #include "results/tables.h"
 #include "study/paper_numbers.h"
@@ -441,9 +442,12 @@ void WriteStudyReport(const StudySpec& spec, const Plan& plan, const fs::path& s
   WriteJsonFile(study_dir / "summary.json", {{"study", spec.name}, {"records", Summary(benches)}, {"claims", claims.json}});
 
   // The page: how it was run, the tables, the curves and the training curves (copied into figures/).
-  fs::create_directories(study_dir / "figures");
+  EnsureRealDir(study_dir / "figures");
   std::string page = "# Study " + spec.name + "\n\n" + (spec.description.empty() ? "" : spec.description + "\n\n");
-  page += "- Command: `" + info.command + "`\n- Machine: " + Machine() + "\n- Software: mjnav " + MJNAV_VERSION +
+  // One line of code; a command holding a backtick (a folder's name) cannot be a code span.
+  const std::string command = PrintableText(info.command);
+  page += "- Command: " + (command.find('`') == std::string::npos ? "`" + command + "`" : MarkdownText(command)) +
+          "\n- Machine: " + Machine() + "\n- Software: mjnav " + MJNAV_VERSION +
           "\n- Wall time: " + Duration(info.job_s) + " of jobs (" + std::to_string(plan.jobs.size()) + " jobs; " +
           std::to_string(info.reused) + " of them were done before this invocation, which took " +
           Duration(info.session_s) + ")\n- Every job's command and log: `jobs/*/command.txt`, `jobs/*/log.txt`\n\n";
@@ -453,8 +457,8 @@ void WriteStudyReport(const StudySpec& spec, const Plan& plan, const fs::path& s
     for (const char* curve : {"curve_steps", "curve_threshold"}) {
       const fs::path from = study_dir / b.dir / (std::string(curve) + ".svg");
       if (!fs::exists(from)) continue;
-      const std::string name = b.job.suite + "_stop_" + b.job.stop + "_" + b.job.split + "_" + curve + ".svg";
-      fs::copy_file(from, study_dir / "figures" / name, fs::copy_options::overwrite_existing);
+      const std::string name = FileNamePart(b.job.suite + "_stop_" + b.job.stop + "_" + b.job.split + "_" + curve) + ".svg";
+      WriteFileAtomic(study_dir / "figures" / name, ReadFile(from));  // never through a link there
       page += "![" + b.job.suite + ", stop " + b.job.stop + ", " + b.job.split + ": " + curve + "](figures/" + name + ")\n\n";
     }
   }
@@ -464,7 +468,7 @@ void WriteStudyReport(const StudySpec& spec, const Plan& plan, const fs::path& s
       const fs::path from = study_dir / plan.jobs[size_t(j)].dir / "run" / "training_curves.svg";
       if (!fs::exists(from)) continue;
       const std::string name = "training_" + fs::path(plan.jobs[size_t(j)].dir).filename().string() + ".svg";
-      fs::copy_file(from, study_dir / "figures" / name, fs::copy_options::overwrite_existing);
+      WriteFileAtomic(study_dir / "figures" / name, ReadFile(from));  // never through a link there
       page += "![" + plan.jobs[size_t(j)].label + "](figures/" + name + ")\n\n";
     }
   WriteFileAtomic(study_dir / "study.md", page);

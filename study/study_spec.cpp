@@ -4,6 +4,7 @@
 #include <set>
 
 #include "core/error.h"
+#include "core/text_sinks.h"
 #include "dataset/dataset_folder.h"
 
 namespace mjnav::study {
@@ -18,12 +19,23 @@ std::vector<std::string> Strings(const JsonField& f) {
   return out;
 }
 
+/// A study, split or agent name: it becomes part of folder names, Slurm job names and table
+/// rows, so only a plain name is taken (core/text_sinks.h).
+std::string PlainName(const JsonField& f) {
+  const std::string name = f.String();
+  if (!IsPlainName(name)) f.Fail("'" + PrintableText(name.substr(0, 2 * kMaxPlainNameBytes)) + "' " + PlainNameRule());
+  return name;
+}
+
 /// A flags object: every key a long flag ("--size"), every value a string, number or bool.
 Json Flags(const JsonField& f) {
   if (!f.raw().is_object()) f.Fail("must be an object of flags, e.g. {\"--size\": 64}");
   for (const auto& item : f.raw().items()) {
     JsonField v = f[item.key()];
     if (item.key().rfind("--", 0) != 0 || item.key().size() < 3) v.Fail("a flag starts with -- (\"--size\")");
+    // "--out=x" would pass the study's reserved list and set --out all the same.
+    if (item.key().find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789-") != std::string::npos)
+      v.Fail("a flag is -- and lower-case letters, digits and dashes (\"--tasks-per-group\"); its value goes on the right");
     if (!(item.value().is_string() || item.value().is_number() || item.value().is_boolean()))
       v.Fail("must be a string, a number or true/false");
   }
@@ -80,9 +92,7 @@ StudySpec ParseStudy(const Json& j, const std::string& file, const std::vector<s
   JsonField root(j, file);
   root.AllowOnly({"name", "description", "seed", "scenes", "render", "splits", "agents", "suites"});
   StudySpec s;
-  s.name = root["name"].String();
-  if (s.name.empty() || s.name.find_first_of("/\\ ") != std::string::npos)
-    root["name"].Fail("must be a non-empty name without slashes or spaces");
+  s.name = PlainName(root["name"]);
   if (root.Has("description")) s.description = root["description"].String();
   if (root.Has("seed")) s.seed = root["seed"].UInt64();
   s.scenes = ParseScenes(root["scenes"]);
@@ -99,7 +109,7 @@ StudySpec ParseStudy(const Json& j, const std::string& file, const std::vector<s
     JsonField f = splits[i];
     f.AllowOnly({"name", "train", "test", "targets_per_scene", "from"});
     SplitSpec sp;
-    sp.name = f["name"].String();
+    sp.name = PlainName(f["name"]);
     if (!names.insert(sp.name).second) f["name"].Fail("'" + sp.name + "' is the name of an earlier split");
     sp.train = f["train"].Int(1, 100000);
     if (f.Has("from")) {
@@ -131,7 +141,7 @@ StudySpec ParseStudy(const Json& j, const std::string& file, const std::vector<s
     JsonField f = agents[i];
     f.AllowOnly({"name", "agent", "seeds", "splits", "encoder", "flags"});
     AgentSpec a;
-    a.name = f["name"].String();
+    a.name = PlainName(f["name"]);
     if (a.name == "random" || a.name == "oracle" || !names.insert(a.name).second || a.name.empty())
       f["name"].Fail("'" + a.name + "' is empty, random, oracle or the name of a split or an earlier agent");
     a.agent = f["agent"].String();

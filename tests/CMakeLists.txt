@@ -19,6 +19,8 @@ mjnav_add_test_executable(core_tests
   core/rng_test.cpp
   core/shard_test.cpp
   core/shell_words_test.cpp
+  core/text_sinks_test.cpp
+  core/isolated_run_test.cpp
 )
 target_link_libraries(core_tests PRIVATE mjnav::core)
 
@@ -88,3 +90,8 @@ mjnav_add_test_executable(study_tests
   study/slurm_groups_test.cpp
 )
 target_link_libraries(study_tests PRIVATE mjnav::study mjnav::core)
+
+# No operator[] on const JSON in the code base: undefined behaviour on a missing key in a release
+# build; readers use JsonField, .at() or .find() (docs/RELIABILITY.md).
+add_test(NAME lint.json_const_index
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/lint/json_const_index.py ${PROJECT_SOURCE_DIR})

@@ -271,6 +271,45 @@ TEST_CASE("a shard's episodes are the unsharded run's, and their records read ba
   CHECK_THROWS_WITH(ReadEpisodeRecord(JsonField(bad, "shard.json"), tasks, {&d}, &index), Catch::Contains("task"));
 }
 
+TEST_CASE("a replay of an episode's actions gives its record; a forged record differs") {
+  dataset::Dataset d = Lattice();
+  auto random = MakeRandomPolicy();
+  for (bool stop : {true, false}) {
+    EpisodeSettings settings;
+    settings.seed = 5;
+    settings.stop = stop;
+    settings.max_steps = 30;
+    const std::vector<Task> tasks = AllPairs(d, 4);
+    const auto episodes = RunEpisodes({&d}, tasks, *random, settings);
+    EpisodeSettings full = settings;
+    full.stop = false;
+    full.full_budget = true;
+    const auto full_episodes = RunEpisodes({&d}, tasks, *random, full);
+    TaskGoalsCache cache, full_cache;
+    for (size_t i = 0; i < episodes.size(); ++i) {
+      CHECK(ReplayDifference({&d}, episodes[i], settings, cache) == "");
+      CHECK(ReplayDifference({&d}, full_episodes[i], full, full_cache) == "");
+    }
+    EpisodeResult forged = episodes[0];
+    forged.success = !forged.success;
+    CHECK_THAT(ReplayDifference({&d}, forged, settings, cache), Catch::StartsWith("success:"));
+    forged = episodes[0];
+    forged.path_m += 1;
+    CHECK_THAT(ReplayDifference({&d}, forged, settings, cache), Catch::StartsWith("path_m:"));
+    forged = episodes[0];
+    forged.actions.assign(31, 4);  // rotations: never collide
+    forged.states.assign(32, forged.task.start);
+    CHECK_THAT(ReplayDifference({&d}, forged, settings, cache), Catch::Contains("more than max_steps 30"));
+    forged = episodes[0];
+    forged.collisions = 1000;
+    CHECK_THAT(ReplayDifference({&d}, forged, settings, cache), Catch::StartsWith("collisions:"));
+    forged = full_episodes[0];
+    forged.actions.pop_back();
+    forged.states.pop_back();
+    CHECK_THAT(ReplayDifference({&d}, forged, full, full_cache), Catch::Contains("before a stop, the goal or max_steps"));
+  }
+}
+
 TEST_CASE("bad tasks fail naming the state") {
   dataset::Dataset d = Lattice();
   auto oracle = MakeOraclePolicy({&d});

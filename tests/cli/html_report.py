@@ -49,7 +49,10 @@ page = open("report.html", encoding="utf-8").read()
 
 # Self-contained: no URL but the SVG namespace, no file reference.
 refs = re.findall(r'(?:src|href)="([^"#][^"]*)"', page)
-assert all(r.startswith("data:image/png;base64,") for r in refs), [r[:40] for r in refs if not r.startswith("data:")]
+assert all(r.startswith(("data:image/png;base64,", "data:image/svg+xml;base64,")) for r in refs), \
+    [r[:40] for r in refs if not r.startswith("data:")]
+# The folders' SVGs are images, never inline markup: only the page's own picture check is a script.
+assert page.count("<svg") == 0 and page.count("<script") == 1, (page.count("<svg"), page.count("<script"))
 assert not re.search(r"https?://(?!www\.w3\.org/2000/svg)", page), "the page names a URL"
 # The paper's order: cross-scene stop on, stop off, then the semantic goals.
 order = [page.index(t) for t in ("<h2>Cross-scene, stop on", "<h2>Cross-scene, stop off", "<h2>Semantic goals")]
@@ -64,6 +67,21 @@ assert "Semantic goals" in page and "<th>Avg.</th>" in page
 info = json.load(open("bench_on/run_info.json"))
 assert info["command"].startswith("mjnav bench --data data --split split.json --agent random --agent oracle"), info["command"]
 assert info["scenes"] and all(s["scene_hash"] in page for s in info["scenes"])
+
+# A folder whose SVG carries a script and whose table.html carries markup (forged, or written by
+# another tool): the SVG still shows as an image that runs nothing, the table is refused.
+shutil.copytree("bench_on", "bench_evil")
+with open("bench_evil/curve_steps.svg") as f:
+    svg = f.read()
+with open("bench_evil/curve_steps.svg", "w") as f:
+    f.write(svg.replace("</svg>", '<script>document.title="pwned"</script></svg>').replace("<svg ", '<svg onload="alert(1)" ', 1))
+run("report", "bench_evil", "--out", "evil.html")
+evil = open("evil.html", encoding="utf-8").read()
+assert "pwned" not in evil and "onload" not in evil and evil.count("<script") == 1
+with open("bench_evil/table.html", "a") as f:
+    f.write('<img src=x onerror="alert(1)">\n')
+p = subprocess.run([mjnav, "report", "bench_evil", "--out", "evil2.html"], capture_output=True, text=True)
+assert p.returncode == 1 and "table.html: markup '<img src=x" in p.stderr and not os.path.exists("evil2.html"), p.stderr
 
 # Chromium: the DOM after load carries the page's own picture check.
 url = "file://" + os.path.join(work, "report.html")

@@ -1,5 +1,8 @@
 #include "core/atomic_file.h"
 
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <catch2/catch.hpp>
 
 #include "core/error.h"
@@ -63,4 +66,40 @@ TEST_CASE("an unwritable output folder is refused with the flag named", "[core]"
   REQUIRE_THROWS_WITH(EnsureWritableDir(file / "sub", "--out"),
                       Catch::StartsWith("--out " + (file / "sub").string() + ": cannot create directory"));
   fs::remove(file);
+}
+
+TEST_CASE("outputs never write through a link, a device or a FIFO", "[core]") {
+  const fs::path dir = Fresh("nofollow");
+  const fs::path outside = Fresh("nofollow_outside");
+  fs::create_directories(dir);
+  fs::create_directories(outside);
+  WriteFileAtomic(outside / "user.txt", "keep");
+  // A link as the output's name, and a link planted at the temporary name: neither is followed.
+  fs::create_symlink(outside / "user.txt", dir / "out.txt");
+  REQUIRE_THROWS_WITH(WriteFileAtomic(dir / "out.txt", "x"), Catch::Contains("out.txt: exists and is a symbolic link"));
+  fs::create_symlink(outside / "user.txt", fs::path(dir / ("fresh.txt.tmp-" + std::to_string(::getpid()))));
+  WriteFileAtomic(dir / "fresh.txt", "new");
+  CHECK(ReadFile(dir / "fresh.txt") == "new");
+  CHECK(ReadFile(outside / "user.txt") == "keep");
+  REQUIRE(::mkfifo((dir / "fifo").c_str(), 0644) == 0);
+  REQUIRE_THROWS_WITH(WriteFileAtomic(dir / "fifo", "x"), Catch::Contains("fifo: exists and is a FIFO"));
+  REQUIRE_THROWS_WITH(WriteFileAtomic("/dev/null", "x"), Catch::Contains("/dev/null: exists and is a character device"));
+  fs::create_directories(dir / "folder");
+  REQUIRE_THROWS_WITH(CheckReplaceable(dir / "folder"), Catch::Contains("exists and is a folder"));
+
+  // Folders inside an output: a link anywhere below the root is refused, the root itself may be one.
+  fs::create_directories(dir / "jobs");
+  fs::create_directory_symlink(outside, dir / "jobs" / "linked");
+  CheckNoLinkBelow(dir, dir / "jobs" / "real" / "x");
+  REQUIRE_THROWS_WITH(CheckNoLinkBelow(dir, dir / "jobs" / "linked" / "x"),
+                      Catch::Contains("linked: is a symbolic link inside"));
+  REQUIRE_THROWS_WITH(CheckNoLinkBelow(dir, dir / ".." / "elsewhere"), Catch::Contains("is not inside"));
+  EnsureRealDir(dir / "made");
+  CHECK(fs::is_directory(dir / "made"));
+  EnsureRealDir(dir / "made");
+  REQUIRE_THROWS_WITH(EnsureRealDir(dir / "jobs" / "linked"), Catch::Contains("exists and is a symbolic link"));
+  REQUIRE_THROWS_WITH(EnsureRealDir(dir / "fresh.txt"), Catch::Contains("expected a folder"));
+  CHECK(ReadFile(outside / "user.txt") == "keep");
+  fs::remove_all(dir);
+  fs::remove_all(outside);
 }

@@ -27,9 +27,12 @@ import json
 import os
 import shutil
 import signal
+import stat
 import struct
 import subprocess
 import sys
+import tempfile
+import threading
 import time
 import zipfile
 import zlib
@@ -39,6 +42,7 @@ import numpy as np
 import scipy.io
 
 TIMEOUT_S = 30
+MAX_RSS_MB = 2048  # no case may take more memory than this (--max-rss-mb; the sanitizer build sets more)
 ERROR_PREFIX = "mjnav: error:"
 
 
@@ -64,7 +68,7 @@ def case(name, args, expect=(), setup=None, control=False):
 # ---------------------------------------------------------------- fixtures
 
 FIX = None  # the fixtures folder, set in main()
-FIXTURES_DONE = "done.v6"
+FIXTURES_DONE = "done.v7"
 # A baseline run of a few updates (the fixture ac_run and its --resume cases).
 AC_SHORT = ["--bc-updates", "2", "--updates", "2", "--chunk", "1", "--envs", "2"]  # a new name when the fixtures change, so old folders are rebuilt
 
@@ -92,6 +96,9 @@ def build_fixtures(mjnav, fix):
                       "--epochs1", "1", "--epochs2", "1", "--optimizer", "adam", "--out", "run"], fix)
     run_mjnav(mjnav, ["train", "--agent", "td-a3c", "--data", "data", "--split", "split.json", "--encoder", "run",
                       "--schedule", "cpu"] + AC_SHORT + ["--out", "ac_run"], fix)
+    for k in range(2):  # the two shards of one bench, for bench merge
+        run_mjnav(mjnav, ["bench", "--data", "data", "--split", "split.json", "--agent", "random",
+                          "--tasks-per-group", "3", "--shard", "%d/2" % k, "--out", "shard%d" % k], fix)
     run_mjnav(mjnav, ["export", "data/house_0000.h5", "--format", "avd", "--out", "avd"], fix)
     write(os.path.join(fix, "room.obj"), room_obj(4, 3))
     # A one-room scan, small enough (tens of kB of annotations) for the AVD fuzz target.
@@ -1008,6 +1015,118 @@ def misc_cases():
          setup=lambda w: (copy("data", w), copy("split.json", w), write(os.path.join(w, "file"), "x")))
 
 
+IFC_HOUSE = "/usr/share/assimp/models/IFC/AC14-FZK-Haus.ifc"  # assimp-testmodels
+STUDY = {"name": "s", "scenes": {"generate": {"--count": 2, "--catalog": "primitives"}},
+         "splits": [{"name": "main", "train": 1, "test": 1}], "agents": [],
+         "suites": [{"suite": "cross-scene", "agents": ["random"]}]}
+
+
+def study_file(edit=None):
+    def setup(w):
+        doc = json.loads(json.dumps(STUDY))
+        if edit:
+            edit(doc)
+        write(os.path.join(w, "s.json"), json.dumps(doc))
+    return setup
+
+
+def shard_edit(fn):
+    """The two bench shard fixtures, shard 0's shard.json changed by fn(doc)."""
+    def setup(w):
+        copy("shard0", w)
+        copy("shard1", w)
+        p = os.path.join(w, "shard0", "shard.json")
+        doc = json.load(open(p))
+        fn(doc)
+        write(p, json.dumps(doc))
+    return setup
+
+
+def security_cases():
+    """Issue 25: names that reach a shell, links out of --out, user patterns, forged shards, markup
+    in the report, counts that would take gigabytes."""
+    study = ["study", "{W}/s.json", "--out", "{W}/out"]
+    case("study_name_newline", study + ["--dry-run"], ["s.json", "name", "must be 1 to 64"],
+         setup=study_file(lambda d: d.update(name="s\ntouch pwned")))
+    case("study_split_name_slash", study + ["--dry-run"], ["s.json", "splits[0].name"],
+         setup=study_file(lambda d: d["splits"][0].update(name="../main")))
+    case("study_suite_agent_quote", study + ["--dry-run"], ["s.json", "suites[0].agents[0]"],
+         setup=study_file(lambda d: d["suites"][0].update(agents=["ran'dom"])))
+    case("study_flag_with_value", study + ["--dry-run"], ["s.json", "render.--out=elsewhere"],
+         setup=study_file(lambda d: d.update(render={"--out=elsewhere": "x"})))
+    case("study_only_job_empty", study + ["--only-job", ""], ["--only-job"], setup=study_file())
+    def jobs_link(w):
+        study_file()(w)
+        os.makedirs(os.path.join(w, "out"))
+        os.makedirs(os.path.join(w, "outside"))
+        write(os.path.join(w, "outside", "user.txt"), "keep")
+        os.symlink(os.path.join(w, "outside"), os.path.join(w, "out", "jobs"))
+    case("study_jobs_folder_is_a_link", study + ["--resume"], ["out/jobs", "symbolic link"], setup=jobs_link)
+
+    mesh = ["scenes", "export-mesh", "{W}/scenes/house_0000", "--out"]
+    def fifo(w):
+        copy("scenes", w)
+        os.mkfifo(os.path.join(w, "pipe.glb"))
+    case("export_mesh_to_fifo", mesh + ["{W}/pipe.glb"], ["pipe.glb", "FIFO"], setup=fifo)
+    def link(w):
+        copy("scenes", w)
+        write(os.path.join(w, "user.glb"), "keep")
+        os.symlink(os.path.join(w, "user.glb"), os.path.join(w, "out.glb"))
+    case("export_mesh_to_link", mesh + ["{W}/out.glb"], ["out.glb", "symbolic link"], setup=link)
+    case("export_mesh_to_device", mesh + ["/dev/null"], ["/dev/null", "character device"],
+         setup=lambda w: copy("scenes", w))
+
+    imp = ["scenes", "import", "{W}/room.obj", "--out", "{W}/out/room"]
+    case("import_exclude_backreference", imp + ["--exclude", "(a)\\1"], ["--exclude", "RE2"],
+         setup=lambda w: copy("room.obj", w))
+    case("import_exclude_too_long", imp + ["--exclude", "a" * 1001], ["--exclude", "1001 bytes"],
+         setup=lambda w: copy("room.obj", w))
+    case("import_objects_backreference", imp + ["--objects", "{W}/rules.json"], ["rules.json", "[0].match", "RE2"],
+         setup=lambda w: (copy("room.obj", w), write(os.path.join(w, "rules.json"),
+                                                     json.dumps([{"match": "(x)\\1", "category": "Couch"}]))))
+
+    # assimp 5.2 dies with SIGSEGV on an IFC polyloop that names a point the file does not have.
+    def ifc_missing_id(w):
+        lines = open(IFC_HOUSE, "rb").read().split(b"\n")
+        k = next(i for i, l in enumerate(lines) if b"IFCPOLYLOOP(" in l)
+        head, tail = lines[k].split(b"=", 1)
+        lines[k] = head + b"=" + tail.replace(b"((#", b"((#9999999,#", 1)
+        write(os.path.join(w, "house.ifc"), b"\n".join(lines))
+    if os.path.exists(IFC_HOUSE):
+        case("import_ifc_assimp_crash", ["scenes", "import", "{W}/house.ifc", "--out", "{W}/out/house"],
+             ["house.ifc", "assimp crashed (signal SIGSEGV)"], setup=ifc_missing_id)
+
+    targets = {"Home_001_1": {"Couch": ["000110000010101.jpg"] * 100001}}
+    case("import_avd_targets_too_many", ["scenes", "import-avd", "{W}/avd/Home_001_1", "--out", "{W}/out",
+                                         "--targets", "{W}/targets.json"], ["targets.json", "more than 100000 images"],
+         setup=lambda w: (copy("avd", w), write(os.path.join(w, "targets.json"), json.dumps(targets))))
+
+    def table_script(w):
+        copy("bench", w)
+        with open(os.path.join(w, "bench", "table.html"), "a") as f:
+            f.write("<script>alert(1)</script>\n")
+    case("report_table_with_script", ["report", "{W}/bench", "--out", "{W}/out/report.html"],
+         ["table.html", "<script>"], setup=table_script)
+
+    merge = ["bench", "merge", "{W}/shard0", "{W}/shard1", "--out", "{W}/out"]
+    def first(doc):
+        return doc["agents"][0]["episodes"][0][0]
+    case("merge_forged_success", merge, ["shard.json", "agents[0].episodes[0][0]", "success"],
+         setup=shard_edit(lambda d: first(d).update(success=not first(d)["success"])))
+    case("merge_forged_path", merge, ["agents[0].episodes[0][0]", "path_m"],
+         setup=shard_edit(lambda d: first(d).update(path_m=first(d)["path_m"] + 0.5)))
+    case("merge_forged_states", merge, ["agents[0].episodes[0][0]", "not those its actions lead to"],
+         setup=shard_edit(lambda d: first(d)["states"].__setitem__(-1, 0 if first(d)["states"][-1] else 1)))
+    case("merge_long_episode", merge, ["agents[0].episodes[0][0].actions", "more than any bench takes"],
+         setup=shard_edit(lambda d: first(d).update(actions=[4] * 3000000, states=[0] * 3000001)))
+    case("merge_max_steps_huge", merge, ["shard.json", "settings.max_steps"],
+         setup=shard_edit(lambda d: d["settings"].update(max_steps=2147483647)))
+    case("merge_missing_settings", merge, ["shard.json", "settings", "missing"],
+         setup=shard_edit(lambda d: d.pop("settings")))
+    case("merge_agent_runs_mismatch", merge, ["shard.json", "agents[0].fingerprints"],
+         setup=shard_edit(lambda d: d["agents"][0].update(fingerprints=[])))
+
+
 def control_cases():
     case("ok_scenes_info", ["scenes", "info", "{W}/scenes/house_0000"], setup=lambda w: copy("scenes", w), control=True)
     case("ok_dataset_info", ["dataset", "info", "{W}/data/house_0000.h5"], setup=lambda w: copy("data", w), control=True)
@@ -1026,6 +1145,12 @@ def control_cases():
          setup=lambda w: copy("avd", w), control=True)
     case("ok_scenes_import", ["scenes", "import", "{W}/room.obj", "--out", "{W}/out/room"],
          setup=lambda w: copy("room.obj", w), control=True)
+    # (a+)+$ against a long name: exponential in std::regex, linear in RE2.
+    case("ok_import_exclude_backtracking", ["scenes", "import", "{W}/room.obj", "--out", "{W}/out/room",
+                                            "--exclude", "(a+)+$"], control=True,
+         setup=lambda w: write(os.path.join(w, "room.obj"), "o " + "a" * 60 + "b\n" + room_obj(4, 3)))
+    case("ok_merge_shards", ["bench", "merge", "{W}/shard0", "{W}/shard1", "--out", "{W}/out"], control=True,
+         setup=lambda w: (copy("shard0", w), copy("shard1", w)))
     case("ok_bench_tasks", ["bench", "--data", "{W}/data", "--split", "{W}/split.json", "--agent", "random",
                             "--tasks", "{W}/bench/tasks.json", "--out", "{W}/out"], control=True,
          setup=lambda w: (copy("data", w), copy("split.json", w), copy("bench", w)))
@@ -1053,7 +1178,10 @@ def snapshot(root):
         for f in files:
             p = os.path.join(base, f)
             if os.path.islink(p):
-                out[os.path.relpath(p, root)] = "link"
+                out[os.path.relpath(p, root)] = "link " + os.readlink(p)
+                continue
+            if not stat.S_ISREG(os.lstat(p).st_mode):
+                out[os.path.relpath(p, root)] = "special %o" % stat.S_IFMT(os.lstat(p).st_mode)
                 continue
             h = hashlib.sha1()
             with open(p, "rb") as fh:
@@ -1061,6 +1189,20 @@ def snapshot(root):
                     h.update(block)
             out[os.path.relpath(p, root)] = h.hexdigest()
     return out
+
+
+def run_measured(args, cwd, env):
+    """Runs args; returns (exit code, negative for a signal; stderr; timed out; peak RSS in MB)."""
+    with tempfile.TemporaryFile() as out, tempfile.TemporaryFile() as err:
+        p = subprocess.Popen(args, cwd=cwd, stdout=out, stderr=err, env=env)
+        killed = []
+        timer = threading.Timer(TIMEOUT_S, lambda: (killed.append(1), p.kill()))
+        timer.start()
+        _, status, usage = os.wait4(p.pid, 0)
+        timer.cancel()
+        p.returncode = os.waitstatus_to_exitcode(status)
+        err.seek(0)
+        return p.returncode, err.read().decode(errors="replace"), bool(killed), usage.ru_maxrss // 1024
 
 
 def run_case(mjnav, c, cases_dir):
@@ -1072,21 +1214,19 @@ def run_case(mjnav, c, cases_dir):
     before = snapshot(w)
     args = [a.replace("{W}", w) for a in c.args]
     env = dict(os.environ, MJNAV_CACHE_DIR=os.path.join(cases_dir, "..", "cache"))
-    t0 = time.time()
-    try:
-        r = subprocess.run([mjnav] + args, cwd=w, capture_output=True, timeout=TIMEOUT_S, env=env)
-    except subprocess.TimeoutExpired:
+    returncode, stderr, timed_out, rss_mb = run_measured([mjnav] + args, w, env)
+    if timed_out:
         return "hang: no exit within %d s" % TIMEOUT_S
-    seconds = time.time() - t0
-    stderr = r.stderr.decode(errors="replace")
-    if r.returncode < 0:
-        return "crash: signal %s\n%s" % (signal.Signals(-r.returncode).name, stderr[-1500:])
+    if rss_mb > MAX_RSS_MB:
+        return "memory: %d MB at its peak, over the corpus limit of %d MB" % (rss_mb, MAX_RSS_MB)
+    if returncode < 0:
+        return "crash: signal %s\n%s" % (signal.Signals(-returncode).name, stderr[-1500:])
     if "ERROR: AddressSanitizer" in stderr or "runtime error:" in stderr or "LeakSanitizer" in stderr:
         return "sanitizer finding:\n%s" % stderr[-3000:]
     if c.control:
-        return None if r.returncode == 0 else "control failed (exit %d):\n%s" % (r.returncode, stderr[-1500:])
+        return None if returncode == 0 else "control failed (exit %d):\n%s" % (returncode, stderr[-1500:])
     problems = []
-    if r.returncode == 0:
+    if returncode == 0:
         problems.append("exit 0 on bad input")
     lines = [l for l in stderr.replace("\r", "\n").split("\n") if l.strip()]
     errors = [l for l in lines if l.startswith(ERROR_PREFIX)]
@@ -1184,9 +1324,12 @@ def main():
     parser.add_argument("--list", action="store_true")
     parser.add_argument("--seeds", default="", help="write fuzz seeds into this folder instead of running")
     parser.add_argument("--jobs", type=int, default=1, help="cases run at a time")
+    parser.add_argument("--max-rss-mb", type=int, default=MAX_RSS_MB, help="peak memory a case may take")
     a = parser.parse_args()
+    globals()["MAX_RSS_MB"] = a.max_rss_mb
     for make in [cli_cases, scene_json_cases, navgraph_cases, catalog_cases, sh3f_cases, mesh_import_cases,
-                 hdf5_cases, avd_cases, split_cases, tasks_cases, checkpoint_cases, misc_cases, control_cases]:
+                 hdf5_cases, avd_cases, split_cases, tasks_cases, checkpoint_cases, misc_cases, security_cases,
+                 control_cases]:
         first = len(CASES)
         make()
         for c in CASES[first:]:

@@ -1,5 +1,6 @@
 // Tables in the paper's layout, in every format the bench writes.
 
+#include <algorithm>
 #include <cmath>
 
 #include <catch2/catch.hpp>
@@ -29,7 +30,7 @@ TEST_CASE("a run's table reads as the paper prints it: SR / SPL in percent, Rand
   CHECK(tables[0].rows[1][0] == "NeoNav (cpu) (2 seeds)");
   CHECK(tables[0].rows[1][3] == "40.0 \u00b1 14.1 / 15.0 \u00b1 7.1");
   const std::string md = MarkdownTables(tables);
-  CHECK(md.find("| agent | Table | [2,3] | Avg. |") != std::string::npos);
+  CHECK(md.find("| agent | Table | \\[2,3\\] | Avg. |") != std::string::npos);  // Markdown text: no link
   CHECK(md.find("| Random Walk | 19.9 / 5.9 |") != std::string::npos);
   CHECK(md.find("mean \u00b1 standard deviation over training seeds") != std::string::npos);
 
@@ -39,6 +40,18 @@ TEST_CASE("a run's table reads as the paper prints it: SR / SPL in percent, Rand
   CHECK(tex.find(" & {[}2,3] & Avg. \\\\") != std::string::npos);
   CHECK(tex.find("(\\%, metric lengths)") != std::string::npos);
   CHECK(tex.find("\\begin{tabular}{lccc}") != std::string::npos);
+
+  // Names from the inputs (an agent's mjnav_name, a group) reach every format as plain text.
+  std::vector<AgentScores> hostile = {{"\\input{/etc/passwd}\n| x | [y](javascript:z) \"q\",=1", {Run(0.5, 0.25)}}};
+  auto bad = PaperTables(hostile, {"Table"}, "x", false);
+  const std::string bad_tex = LatexTables(bad);
+  CHECK(bad_tex.find("\\input") == std::string::npos);
+  CHECK(bad_tex.find("\\textbackslash{}input\\{/etc/passwd\\}\\textbackslash{}n") != std::string::npos);
+  const std::string bad_md = MarkdownTables(bad);
+  CHECK(bad_md.find("| \\\\input{/etc/passwd}\\\\n\\| x \\| \\[y\\](javascript:z) \"q\",=1 |") != std::string::npos);
+  const std::string csv = CsvTable(hostile, {"Table"});
+  CHECK(csv.find("\n\"\\input{/etc/passwd}\\n| x | [y](javascript:z) \"\"q\"\",=1\",\"Table\",1,") != std::string::npos);
+  CHECK(std::count(csv.begin(), csv.end(), '\n') == 3);  // the header and two groups, one line each
 
   agents[0].agent = "a <b> & c";
   const std::string html = HtmlTables(PaperTables(agents, {"Table"}, "x", false));

@@ -140,7 +140,7 @@ TEST_CASE("a door leaf blocks a room: the report names it, --exclude drops it", 
   CHECK(open.excluded_parts == 1);
   CHECK(open.graph.num_nodes() > closed.graph.num_nodes());  // both halves, joined by the doorway
   params.exclude = "(";
-  CHECK_THROWS_WITH(ImportMeshScene(dir / "room.obj", params, dir / "bad"), Catch::Contains("--exclude (: not a regular expression"));
+  CHECK_THROWS_WITH(ImportMeshScene(dir / "room.obj", params, dir / "bad"), Catch::Contains("--exclude: not a regular expression (RE2 syntax): missing )"));
   std::filesystem::remove_all(dir);
 }
 

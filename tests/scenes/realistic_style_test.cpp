@@ -128,3 +128,30 @@ TEST_CASE("a model's texture and texture coordinates are kept, the image shrunk 
   CHECK(DecodeTexture("").empty());
   fs::remove_all(dir);
 }
+
+TEST_CASE("textures: a header's claimed size is checked before decoding; files outside the model's folder are not read",
+          "[scenes]") {
+  auto dir = testing::FreshDir("texture_limits");
+  // A PNG signature and an IHDR chunk claiming 18900 x 18900 pixels: 1 GB if decoded.
+  std::string png = "\x89PNG\r\n\x1a\n";
+  png += std::string("\0\0\0\x0dIHDR", 8);
+  for (uint32_t side : {18900u, 18900u})
+    for (int shift : {24, 16, 8, 0}) png += char((side >> shift) & 0xff);
+  png += std::string("\x08\x02\0\0\0", 5) + std::string(4, '\0');
+  CHECK(DecodeTexture(png).empty());
+  // The same texture beside the model is read; named by "../" or by an absolute path, not.
+  Canvas image(40, 40);
+  image.WritePng(dir / "outside.png");
+  fs::create_directories(dir / "model");
+  fs::copy_file(dir / "outside.png", dir / "model" / "inside.png");
+  const std::string obj = "mtllib box.mtl\nv 0 0 0\nv 1 0 0\nv 1 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nusemtl m\nf 1/1 2/2 3/3\n";
+  WriteFileAtomic(dir / "model" / "box.obj", obj);
+  for (const auto& [texture, read] : {std::pair<std::string, bool>{"inside.png", true}, {"../outside.png", false},
+                                      {(dir / "outside.png").string(), false}}) {
+    WriteFileAtomic(dir / "model" / "box.mtl", "newmtl m\nKd 1 1 1\nmap_Kd " + texture + "\n");
+    const Mesh mesh = LoadMeshFile(dir / "model" / "box.obj");
+    REQUIRE(mesh.parts.size() == 1);
+    CHECK(mesh.parts[0].texture.empty() == !read);
+  }
+  fs::remove_all(dir);
+}

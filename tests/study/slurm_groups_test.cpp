@@ -2,11 +2,13 @@
 // the groups it reads directly) and the scripts submit.sh runs.
 
 #include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 
 #include <catch2/catch.hpp>
 
 #include "core/atomic_file.h"
+#include "core/shell_words.h"
 #include "study/slurm_submit.h"
 #include "study/study_plan.h"
 
@@ -73,6 +75,7 @@ TEST_CASE("slurm scripts: an array per group, the training options on training j
   namespace fs = std::filesystem;
   const fs::path dir = fs::temp_directory_path() / "mjnav_slurm_scripts_test";
   fs::remove_all(dir);
+  fs::create_directories(dir);
   const Plan plan = Chain();
   const auto groups = GroupForSlurm(plan, std::vector<bool>(plan.jobs.size(), false));
   SlurmOptions o;
@@ -98,5 +101,39 @@ TEST_CASE("slurm scripts: an array per group, the training options on training j
                    " --only-job \"${keys[$SLURM_ARRAY_TASK_ID]}\" --resume") != std::string::npos);
   CHECK(fs::exists(dir / "slurm" / "report.sh"));
   CHECK((fs::status(submit).permissions() & fs::perms::owner_exec) != fs::perms::none);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("slurm scripts: a newline in a name or a folder stays inside a comment or a quoted word") {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "mjnav_slurm_newline\ntouch pwned_dir";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  Plan plan = Chain();
+  plan.jobs[0].label = "generate\ntouch pwned_label";
+  const auto groups = GroupForSlurm(plan, std::vector<bool>(plan.jobs.size(), false));
+  SlurmOptions o;
+  o.study_dir = dir;
+  o.study_file = "/studies/s.json";
+  o.executable = "/bin/mjnav";
+  o.study_name = "t\ntouch pwned_name";  // the study file refuses such a name; the scripts hold anyway
+  WriteSlurmScripts(plan, groups, o);
+  // Run every script as Slurm would (sbatch a stub that prints a job id): a name that broke out
+  // of its comment or its quotes would create pwned_* in the working folder.
+  const fs::path bin = dir / "bin", work = dir / "work";
+  fs::create_directories(bin);
+  fs::create_directories(work);
+  WriteFileAtomic(bin / "sbatch", "#!/bin/sh\necho 1\n");
+  fs::permissions(bin / "sbatch", fs::perms::owner_all);
+  int scripts = 0;
+  for (const auto& e : fs::directory_iterator(dir / "slurm")) {
+    if (e.path().extension() != ".sh") continue;
+    ++scripts;
+    const std::string command = "cd " + ShellQuote(work.string()) + " && PATH=" + ShellQuote(bin.string()) +
+                                ":/usr/bin:/bin bash " + ShellQuote(e.path().string()) + " >/dev/null 2>&1";
+    (void)std::system(command.c_str());
+  }
+  CHECK(scripts == int(groups.size()) + 2);  // the groups, report.sh and submit.sh
+  CHECK(fs::is_empty(work));
   fs::remove_all(dir);
 }

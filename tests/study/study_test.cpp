@@ -97,6 +97,15 @@ TEST_CASE("bad study files are refused naming the field") {
   j["agents"][0]["flags"] = {{"--out", "x"}};
   refused(j, "agents[0].flags.--out: is set by the study");
   j = Tiny();
+  j["name"] = "tiny\ntouch x";
+  refused(j, "t.json: name: 'tiny\\ntouch x' must be 1 to 64 letters, digits");
+  j = Tiny();
+  j["splits"][0]["name"] = "../main";
+  refused(j, "splits[0].name: '../main' must be 1 to 64 letters");
+  j = Tiny();
+  j["agents"][0]["name"] = "neo$(id)";
+  refused(j, "agents[0].name: 'neo$(id)' must be");
+  j = Tiny();
   j["suites"][0]["suite"] = "cross-galaxy";
   refused(j, "suites[0].suite: unknown suite 'cross-galaxy'");
 }
