@@ -26,6 +26,8 @@ add_library(mjnav_agent
   training_envs.cpp
   training_log.cpp
   torchscript_policy.cpp
+  torchscript_process.cpp
+  torchscript_wire.cpp
   training_samples.cpp
   view_features.cpp
 )
@@ -41,6 +43,7 @@ find_path(MJNAV_C10D_GLOO_HEADER torch/csrc/distributed/c10d/ProcessGroupGloo.hp
 find_path(MJNAV_GLOO_HEADER gloo/algorithm.h HINTS ${TORCH_INCLUDE_DIRS})
 if(MJNAV_C10D_GLOO_HEADER AND MJNAV_GLOO_HEADER)
   set_source_files_properties(data_parallel.cpp PROPERTIES COMPILE_DEFINITIONS "MJNAV_HAVE_GLOO;USE_C10D_GLOO")
+  target_sources(mjnav_agent PRIVATE rank_store_c10d.cpp)
   message(STATUS "mjnav: data-parallel training with c10d Gloo")
 else()
   message(STATUS "mjnav: no c10d Gloo headers (libgloo-dev): training runs on one rank only")

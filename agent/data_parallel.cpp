@@ -8,7 +8,10 @@
 #ifdef MJNAV_HAVE_GLOO
 #include <torch/csrc/distributed/c10d/PrefixStore.hpp>
 #include <torch/csrc/distributed/c10d/ProcessGroupGloo.hpp>
-#include <torch/csrc/distributed/c10d/TCPStore.hpp>
+
+#include "agent/rank_store_c10d.h"
+#include "core/rank_store.h"
+#include "core/ranks.h"
 #endif
 
 namespace mjnav::agent {
@@ -57,26 +60,30 @@ DataParallel::DataParallel(const RankInfo& ranks, const Json& config, std::chron
   if (!ranks_.Distributed()) return;
   group_ = std::make_unique<Group>();
   const std::string endpoint = ranks_.master_addr + ":" + std::to_string(ranks_.master_port);
-  c10d::TCPStoreOptions options;
-  options.port = uint16_t(ranks_.master_port);
-  options.isServer = ranks_.rank == 0;
-  options.numWorkers = ranks_.world;
-  options.waitWorkers = false;  // the handshake below waits, and says who is missing
-  options.timeout = timeout_;
+  // Our store, not c10d's TCPStore: served on MASTER_ADDR's interface only, the shared secret
+  // before anything else, bounded records and a deadline on every wait (core/rank_store.h).
+  const auto secret = RankSecretSource(RankSecretEnvironment(), ranks_.rank == 0);
+  std::unique_ptr<RankStoreServer> server;
+  if (ranks_.rank == 0) {
+    try {
+      server = std::make_unique<RankStoreServer>(ranks_.master_addr, ranks_.master_port, secret());
+    } catch (const Error& e) {
+      MJNAV_FAIL(Where(ranks_) << ": " << e.what() << "; is the port in use? Choose another with MASTER_PORT");
+    }
+  }
+  std::unique_ptr<RankStoreClient> client;
   try {
-    group_->store = c10::make_intrusive<c10d::TCPStore>(ranks_.master_addr, options);
-  } catch (const std::exception& e) {
-    std::string why = e.what();
-    why = why.substr(0, why.find('\n'));
-    if (ranks_.rank == 0)
-      MJNAV_FAIL(Where(ranks_) << ": cannot serve the group's store on port " << ranks_.master_port << " ("
-                               << why << "); is the port in use? Choose another with MASTER_PORT");
+    client = std::make_unique<RankStoreClient>(ranks_.master_addr, ranks_.master_port, secret, timeout_);
+  } catch (const Error& e) {
+    const std::string why = e.what();
+    if (why.find("secret") != std::string::npos) MJNAV_FAIL(Where(ranks_) << ": " << why);
     MJNAV_FAIL(Where(ranks_) << ": no rank 0 answered at MASTER_ADDR:MASTER_PORT = " << endpoint << " within "
                              << timeout_.count() << " s (" << why << "); start rank 0 there, or fix MASTER_ADDR");
   }
+  group_->store = c10::make_intrusive<RankStoreC10d>(std::move(server), std::move(client));
   // Every rank says what it runs; each checks the others against itself before any collective.
-  const Json mine = {{"world", ranks_.world}, {"software_version", MJNAV_VERSION}, {"config", config}};
-  group_->store->set("mjnav/join/" + std::to_string(ranks_.rank), Bytes(mine.dump()));
+  const JoinRecord mine{ranks_.world, MJNAV_VERSION, config.dump()};
+  group_->store->set("mjnav/join/" + std::to_string(ranks_.rank), Bytes(JoinRecordText(mine)));
   for (int r = 0; r < ranks_.world; ++r) {
     const std::string key = "mjnav/join/" + std::to_string(r);
     try {
@@ -89,22 +96,16 @@ DataParallel::DataParallel(const RankInfo& ranks, const Json& config, std::chron
                                << endpoint << " (every rank must be started, with the same WORLD_SIZE)");
     }
     const std::vector<uint8_t> raw = group_->store->get(key);
-    // A peer's record is read like a file: bounded, typed and named (a rank's config is a few kB).
-    const std::string source = Where(ranks_) + ": rank " + std::to_string(r) + "'s join record";
-    constexpr size_t kMaxJoinRecordBytes = 1 << 20;
-    MJNAV_CHECK(raw.size() <= kMaxJoinRecordBytes,
-                source << ": " << raw.size() << " bytes, more than the " << kMaxJoinRecordBytes << " a record may have");
-    const Json theirs = ParseJson(std::string(raw.begin(), raw.end()), source);
-    const JsonField record(theirs, source);
-    record.AllowOnly({"world", "software_version", "config"});
-    const int world = record["world"].Int(1, 1000000);
-    MJNAV_CHECK(world == ranks_.world,
-                Where(ranks_) << ": rank " << r << " was started with a world size of " << world << ", this rank with "
-                              << ranks_.world << " (WORLD_SIZE or SLURM_NTASKS must agree)");
-    const std::string version = record["software_version"].String();
-    MJNAV_CHECK(version == std::string(MJNAV_VERSION),
-                Where(ranks_) << ": rank " << r << " runs mjnav " << version << ", this rank " << MJNAV_VERSION);
-    const Json& their_config = record["config"].raw();
+    // A peer's record is read like a file: bounded, typed and named.
+    const JoinRecord theirs = ReadJoinRecord(std::string(raw.begin(), raw.end()),
+                                             Where(ranks_) + ": rank " + std::to_string(r) + "'s join record");
+    MJNAV_CHECK(theirs.world == ranks_.world,
+                Where(ranks_) << ": rank " << r << " was started with a world size of " << theirs.world
+                              << ", this rank with " << ranks_.world << " (WORLD_SIZE or SLURM_NTASKS must agree)");
+    MJNAV_CHECK(theirs.software_version == std::string(MJNAV_VERSION),
+                Where(ranks_) << ": rank " << r << " runs mjnav " << theirs.software_version << ", this rank "
+                              << MJNAV_VERSION);
+    const Json their_config = ParseJson(theirs.config, "rank " + std::to_string(r) + "'s configuration");
     const std::string diff = FirstMemberDifference(config, their_config);
     MJNAV_CHECK(diff.empty() && config == their_config,
                 Where(ranks_) << ": rank " << r << " trains another configuration ("

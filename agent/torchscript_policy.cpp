@@ -1,10 +1,17 @@
 #include "agent/torchscript_policy.h"
 
+#include <sys/resource.h>
+
+#include <cstdio>
+
 #include <torch/script.h>
 
+#include "agent/torchscript_wire.h"
 #include "agent/training_samples.h"
 #include "benchmark/task_sampler.h"
 #include "core/error.h"
+#include "core/json_io.h"
+#include "core/sanitizers.h"
 #include "dataset/native_format.h"
 
 namespace mjnav::agent {
@@ -28,9 +35,19 @@ torch::Tensor RawViews(const dataset::Dataset& d, const std::string& modality, c
   return torch::cat(parts, 1).contiguous();
 }
 
-class TorchScriptPolicy : public benchmark::Policy {
+/// The last line of a TorchScript error that says what went wrong, after its tracebacks.
+std::string LastLine(const std::string& text) {
+  size_t end = text.find_last_not_of("\n ");
+  if (end == std::string::npos) return text;
+  const size_t start = text.rfind('\n', end);
+  return text.substr(start == std::string::npos ? 0 : start + 1, end + 1 - (start == std::string::npos ? 0 : start + 1));
+}
+
+/// The module in this process: what `mjnav torchscript-serve` runs (bench talks to it through
+/// agent/torchscript_process.cpp).
+class TorchScriptModel : public benchmark::Policy {
  public:
-  TorchScriptPolicy(const std::filesystem::path& file, const std::vector<std::filesystem::path>& files,
+  TorchScriptModel(const std::filesystem::path& file, const std::vector<std::filesystem::path>& files,
                     const std::string& device)
       : file_(file.string()), device_(device == "cuda" ? torch::kCUDA : torch::kCPU) {
     MJNAV_CHECK(std::filesystem::is_regular_file(file), file_ << ": no such file (a TorchScript module, torch.jit.save)");
@@ -63,12 +80,9 @@ class TorchScriptPolicy : public benchmark::Policy {
     }
     if (images.empty()) return;
     images_ = torch::cat(images, 0).to(device_);
-    // One decision on the first scene before any episode runs, so that a module breaking the
-    // contract fails here, before bench writes anything.
-    benchmark::PolicyQuery probe;
-    probe.goal_label = goal_ == "label" ? 0 : -1;
-    Act({probe});
   }
+
+  std::string goal() const { return goal_; }
 
   std::string name() const override { return name_; }
   bool stochastic() const override { return stochastic_; }
@@ -110,8 +124,12 @@ class TorchScriptPolicy : public benchmark::Policy {
       c10::IValue result = module_.forward({views, goal, torch::tensor(prev, torch::kLong).to(device_)});
       MJNAV_CHECK(result.isTensor(), file_ << ": forward returned a " << result.tagKind() << ", not a tensor of logits");
       logits = result.toTensor();
+    } catch (const Error&) {
+      throw;
     } catch (const c10::Error& e) {
-      MJNAV_FAIL(file_ << ": forward failed on the documented inputs (" << e.what_without_backtrace() << ")");
+      MJNAV_FAIL(file_ << ": forward failed on the documented inputs (" << LastLine(e.what_without_backtrace()) << ")");
+    } catch (const std::exception& e) {  // TorchScript's own (a `raise`, an index out of range)
+      MJNAV_FAIL(file_ << ": forward failed on the documented inputs (" << LastLine(e.what()) << ")");
     }
     MJNAV_CHECK(logits.dim() == 2 && logits.size(0) == b && logits.size(1) == kNumActions,
                 file_ << ": forward returned " << logits.sizes() << ", expected [" << b << ", 7] action logits");
@@ -158,10 +176,55 @@ class TorchScriptPolicy : public benchmark::Policy {
 
 }  // namespace
 
-std::unique_ptr<benchmark::Policy> LoadTorchScriptPolicy(const std::filesystem::path& module_file,
-                                                         const std::vector<std::filesystem::path>& dataset_files,
-                                                         const std::string& device) {
-  return std::make_unique<TorchScriptPolicy>(module_file, dataset_files, device);
+int ServeTorchScript(const std::filesystem::path& module_file, const std::vector<std::filesystem::path>& dataset_files,
+                     const std::string& device, double memory_gb) {
+  using namespace wire;
+  // The module may allocate without bound (or be a zip that inflates to gigabytes): capped here.
+  if (!kUnderAddressSanitizer) {
+    const rlimit cap = {rlim_t(memory_gb * double(1ull << 30)), rlim_t(memory_gb * double(1ull << 30))};
+    ::setrlimit(RLIMIT_AS, &cap);
+  }
+  const auto fail = [](const std::string& text) {
+    WriteFrame(kAnswerFd, kFailed, text.substr(0, kMaxErrorBytes));
+    return 1;
+  };
+  const auto out_of_memory = [&](const std::string& what) {
+    char gb[32];
+    std::snprintf(gb, sizeof gb, "%g", memory_gb);
+    return fail(module_file.string() + ": " + what + " needs more than the " + gb +
+                " GB the agent may take (--agent-memory-gb)");
+  };
+  std::unique_ptr<TorchScriptModel> model;
+  try {
+    model = std::make_unique<TorchScriptModel>(module_file, dataset_files, device);
+  } catch (const std::bad_alloc&) {
+    return out_of_memory("loading it");
+  } catch (const std::exception& e) {
+    const std::string why = e.what();
+    if (why.find("alloc") != std::string::npos && why.find("memory") != std::string::npos) return out_of_memory("loading it");
+    return fail(why);
+  }
+  const Json ready = {{"name", model->name()}, {"stochastic", model->stochastic()}, {"goal", model->goal()}};
+  if (!WriteFrame(kAnswerFd, kDone, ready.dump())) return 1;
+  constexpr size_t kMaxQueries = 1 << 20;
+  while (true) {
+    uint8_t status = 0;
+    std::string body, why;
+    if (!ReadFrame(kQueryFd, kMaxQueries * 28, nullptr, status, body, why)) return why == "closed" ? 0 : 1;
+    std::vector<benchmark::PolicyQuery> queries;
+    if (!DecodeQueries(body, queries)) return fail(module_file.string() + ": a malformed query");
+    std::vector<benchmark::ActionProbabilities> answers;
+    try {
+      answers = model->Act(queries);
+    } catch (const std::bad_alloc&) {
+      return out_of_memory("a call");
+    } catch (const std::exception& e) {
+      const std::string text = e.what();
+      if (text.find("alloc") != std::string::npos && text.find("memory") != std::string::npos) return out_of_memory("a call");
+      return fail(text);
+    }
+    if (!WriteFrame(kAnswerFd, kDone, EncodeAnswers(answers))) return 1;
+  }
 }
 
 }  // namespace mjnav::agent

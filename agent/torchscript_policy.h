@@ -26,11 +26,29 @@
 
 namespace mjnav::agent {
 
-/// Loads `module_file` with torch::jit::load and the views of `dataset_files` (scene i = file
-/// i); fails naming the file when it is not a TorchScript module, an attribute has the wrong
-/// type or value, or a dataset lacks the modality or cannot feed K views.
+/// What a TorchScript agent may cost: it is the user's code, so it runs in its own process
+/// (`mjnav torchscript-serve`, started from `executable`), which dies, not bench, when the
+/// module crashes, and is killed when one call (loading included) runs past `call_seconds` or
+/// needs more than `memory_gb` of memory (an address-space cap, not applied under
+/// AddressSanitizer).
+struct TorchScriptLimits {
+  std::string executable;     ///< the mjnav binary (/proc/self/exe)
+  double call_seconds = 60;   ///< bench --agent-timeout
+  double memory_gb = 8;       ///< bench --agent-memory-gb
+};
+
+/// Starts the agent's process, which loads `module_file` with torch::jit::load and the views of
+/// `dataset_files` (scene i = file i) and answers one decision before this returns; fails
+/// naming the file when it is not a TorchScript module, an attribute has the wrong type or
+/// value, a dataset lacks the modality or cannot feed K views, or a limit is passed.
 std::unique_ptr<benchmark::Policy> LoadTorchScriptPolicy(const std::filesystem::path& module_file,
                                                          const std::vector<std::filesystem::path>& dataset_files,
-                                                         const std::string& device = "cpu");
+                                                         const std::string& device, const TorchScriptLimits& limits);
+
+/// The agent's process (`mjnav torchscript-serve`): caps its memory, loads the module and the
+/// datasets, then answers the queries that arrive on file descriptor 3 on descriptor 4 until
+/// 3 is closed. Returns the exit status.
+int ServeTorchScript(const std::filesystem::path& module_file, const std::vector<std::filesystem::path>& dataset_files,
+                     const std::string& device, double memory_gb);
 
 }  // namespace mjnav::agent

@@ -23,6 +23,7 @@ add_executable(mjnav
   scenes_map_command.cpp
   split_command.cpp
   study_command.cpp
+  torchscript_serve_command.cpp
   train_command.cpp
   validators.cpp
 )

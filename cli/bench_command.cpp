@@ -40,6 +40,7 @@ struct BenchFlags {
   std::string command;  // as given, for run_info.json
   bool suite_given = false;
   std::vector<std::string> agents;
+  agent::TorchScriptLimits torchscript;  // not a setting of the results: shards may differ in it
 };
 
 /// An agent as given to --agent: random, oracle, or NeoNav runs (one per training seed).
@@ -89,7 +90,8 @@ std::vector<AgentSpec> ParseAgents(const std::vector<std::string>& agents) {
 }
 
 std::unique_ptr<benchmark::Policy> MakePolicy(const AgentSpec& spec, const std::string& run,
-                                              const benchmark::SplitScenes& scenes) {
+                                              const benchmark::SplitScenes& scenes,
+                                              const agent::TorchScriptLimits& torchscript) {
   if (spec.kind == "random") return benchmark::MakeRandomPolicy();
   if (spec.kind == "oracle") return benchmark::MakeOraclePolicy(scenes.pointers());
   if (spec.kind == "neonav" || spec.kind == "neonav-semantic") {
@@ -99,7 +101,7 @@ std::unique_ptr<benchmark::Policy> MakePolicy(const AgentSpec& spec, const std::
                            << (policy->semantic_goals() ? "neonav-semantic" : "neonav") << ":RUN)");
     return policy;
   }
-  if (spec.kind == "torchscript") return agent::LoadTorchScriptPolicy(run, scenes.files);
+  if (spec.kind == "torchscript") return agent::LoadTorchScriptPolicy(run, scenes.files, "cpu", torchscript);
   return agent::LoadBaselinePolicy(run, scenes.files, spec.kind);
 }
 
@@ -145,7 +147,7 @@ void RunBench(BenchFlags f) {
   for (const auto& spec : specs) {
     policies.emplace_back();
     for (const auto& run : spec.runs.empty() ? std::vector<std::string>{""} : spec.runs) {
-      policies.back().push_back(MakePolicy(spec, run, scenes));
+      policies.back().push_back(MakePolicy(spec, run, scenes, f.torchscript));
       const benchmark::Policy& policy = *policies.back().back();
       MJNAV_CHECK(!semantic || policy.semantic_goals(),
                   "--agent " << spec.label << ": " << policy.name()
@@ -269,6 +271,15 @@ void SetupBenchCommand(CLI::App& app) {
                   "I/N: run only the tasks whose position in the suite is I modulo N (0-based) and write "
                   "shard.json for `mjnav bench merge`; in a Slurm array job it defaults to the task's place in "
                   "the array (SLURM_ARRAY_TASK_ID); 0/1 runs everything");
+  cmd->add_option("--agent-timeout", f->torchscript.call_seconds,
+                  "seconds one decision of a torchscript: agent may take (loading: at least 600); it runs in its "
+                  "own process, stopped when it takes longer")
+      ->check(FiniteRange(0.1, 86400.0))
+      ->capture_default_str();
+  cmd->add_option("--agent-memory-gb", f->torchscript.memory_gb,
+                  "memory (GiB of address space) a torchscript: agent's process may take")
+      ->check(FiniteRange(0.5, 4096.0))
+      ->capture_default_str();
   required.push_back(cmd->add_option("--out", f->out, "results folder (required)"));
   SetupBenchMergeCommand(*cmd);
   cmd->callback([f, cmd, required] {
@@ -277,6 +288,7 @@ void SetupBenchCommand(CLI::App& app) {
       if (option->count() == 0) throw CLI::RequiredError(option->get_name());
     f->command = CommandLineOf(*cmd);
     f->suite_given = cmd->count("--suite") > 0;
+    f->torchscript.executable = fs::read_symlink("/proc/self/exe").string();
     RunBench(*f);
   });
 }

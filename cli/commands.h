@@ -27,5 +27,6 @@ void SetupExportTasksCommand(CLI::App& app);
 void SetupScenesImportAvdCommand(CLI::App& scenes);
 void SetupBenchRenderCommand(CLI::App& app);
 void SetupStudyCommand(CLI::App& app);
+void SetupTorchScriptServeCommand(CLI::App& app);
 
 }  // namespace mjnav::cli

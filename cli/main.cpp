@@ -79,6 +79,7 @@ int main(int argc, char** argv) {
   mjnav::cli::SetupBenchRenderCommand(app);
   mjnav::cli::SetupBenchTrainCommand(app);
   mjnav::cli::SetupBenchEnvCommand(app);
+  mjnav::cli::SetupTorchScriptServeCommand(app);
 
   // Flag errors read like every other error: one line, "mjnav: error: ...".
   app.failure_message([](const CLI::App*, const CLI::Error& e) {

@@ -10,6 +10,7 @@ add_library(mjnav_core
   nav_graph.cpp
   path_name.cpp
   progress.cpp
+  rank_store.cpp
   ranks.cpp
   shard.cpp
   shell_words.cpp
@@ -17,5 +18,6 @@ add_library(mjnav_core
 )
 add_library(mjnav::core ALIAS mjnav_core)
 target_include_directories(mjnav_core PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(mjnav_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE ${STB_LIBRARY})
+find_package(Threads REQUIRED)
+target_link_libraries(mjnav_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE ${STB_LIBRARY} Threads::Threads)
 target_compile_definitions(mjnav_core PUBLIC MJNAV_VERSION="${PROJECT_VERSION}")

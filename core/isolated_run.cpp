@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -14,14 +15,8 @@
 #include <thread>
 
 #include "core/error.h"
+#include "core/sanitizers.h"
 
-#if defined(__SANITIZE_ADDRESS__)
-#define MJNAV_UNDER_ASAN 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define MJNAV_UNDER_ASAN 1
-#endif
-#endif
 
 namespace mjnav {
 
@@ -34,6 +29,7 @@ std::string RunIsolated(const std::function<int()>& work, double seconds, size_t
   const pid_t pid = ::fork();
   MJNAV_CHECK(pid >= 0, "fork failed: " << std::strerror(errno));
   if (pid == 0) {
+    ::prctl(PR_SET_PDEATHSIG, SIGKILL);  // it dies with this process, even by kill -9
     // What the work prints is not wanted (under AddressSanitizer a library's crash would print
     // a report here); its end is what the parent reports.
     const int null = ::open("/dev/null", O_WRONLY);
@@ -42,12 +38,10 @@ std::string RunIsolated(const std::function<int()>& work, double seconds, size_t
       ::dup2(null, STDERR_FILENO);
       ::close(null);
     }
-#ifndef MJNAV_UNDER_ASAN
-    if (memory_bytes > 0) {
+    if (memory_bytes > 0 && !kUnderAddressSanitizer) {
       const rlimit cap = {rlim_t(memory_bytes), rlim_t(memory_bytes)};
       ::setrlimit(RLIMIT_AS, &cap);
     }
-#endif
     int status = 1;
     try {
       status = work();

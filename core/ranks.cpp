@@ -1,6 +1,16 @@
 #include "core/ranks.h"
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <random>
+
+#include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/json_io.h"
+#include "core/rank_store.h"
 
 namespace mjnav {
 
@@ -66,6 +76,85 @@ RankInfo ResolveRanks(const Environment& env) {
   }
   if (env.count("MASTER_PORT")) info.master_port = int(EnvironmentNumber(env, "MASTER_PORT", 1, 65535));
   return info;
+}
+
+Environment RankSecretEnvironment() {
+  return ReadEnvironment({"MJNAV_DIST_SECRET", "MJNAV_DIST_SECRET_FILE", "XDG_CONFIG_HOME", "HOME"});
+}
+
+std::function<std::string()> RankSecretSource(const Environment& env, bool leader) {
+  namespace fs = std::filesystem;
+  if (env.count("MJNAV_DIST_SECRET")) {
+    const std::string secret = env.at("MJNAV_DIST_SECRET");
+    MJNAV_CHECK(secret.size() >= kMinRankSecretBytes,
+                "MJNAV_DIST_SECRET: " << secret.size() << " characters; the ranks' secret needs at least " << kMinRankSecretBytes);
+    return [secret] { return secret; };
+  }
+  const bool given = env.count("MJNAV_DIST_SECRET_FILE") > 0;
+  fs::path file;
+  if (given) {
+    file = env.at("MJNAV_DIST_SECRET_FILE");
+    std::error_code ec;
+    MJNAV_CHECK(fs::is_regular_file(file, ec), "MJNAV_DIST_SECRET_FILE " << file.string() << ": no such file");
+  } else {
+    const fs::path config = env.count("XDG_CONFIG_HOME") && !env.at("XDG_CONFIG_HOME").empty()
+                                ? fs::path(env.at("XDG_CONFIG_HOME"))
+                                : env.count("HOME") ? fs::path(env.at("HOME")) / ".config" : fs::temp_directory_path();
+    file = config / "mjnav" / "ranks.secret";
+    std::error_code ec;
+    if (leader && !fs::exists(file, ec)) {
+      fs::create_directories(file.parent_path(), ec);
+      MJNAV_CHECK(!ec, file.parent_path().string() << ": cannot create directory for the ranks' secret: " << ec.message());
+      std::random_device device;  // the operating system's entropy, not the run's seed
+      std::string secret;
+      for (int k = 0; k < 32; ++k) {
+        char hex[3];
+        std::snprintf(hex, sizeof hex, "%02x", unsigned(device() & 0xff));
+        secret += hex;
+      }
+      // Readable by its owner only from its creation; renamed into place whole.
+      const fs::path temp = file.string() + ".tmp-" + std::to_string(::getpid());
+      ::unlink(temp.c_str());
+      const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0600);
+      const std::string text = secret + "\n";
+      const bool written = fd >= 0 && ::write(fd, text.data(), text.size()) == ssize_t(text.size());
+      if (fd >= 0) ::close(fd);
+      if (written) fs::rename(temp, file, ec);
+      if (!written || ec) ::unlink(temp.c_str());
+      MJNAV_CHECK(written && !ec, file.string() << ": cannot write the ranks' secret");
+    }
+  }
+  return [file, given] {
+    std::error_code ec;
+    if (!fs::is_regular_file(file, ec) || fs::file_size(file, ec) > 1024) return std::string();
+    std::string secret = ReadFile(file);
+    while (!secret.empty() && (secret.back() == '\n' || secret.back() == '\r')) secret.pop_back();
+    MJNAV_CHECK(!given || secret.size() >= kMinRankSecretBytes,
+                "MJNAV_DIST_SECRET_FILE " << file.string() << ": " << secret.size() << " characters; at least "
+                                          << kMinRankSecretBytes << " are needed");
+    return secret;
+  };
+}
+
+std::string JoinRecordText(const JoinRecord& record) {
+  return Json({{"world", record.world}, {"software_version", record.software_version},
+               {"config", ParseJson(record.config, "the run's configuration")}})
+      .dump();
+}
+
+JoinRecord ReadJoinRecord(const std::string& raw, const std::string& source) {
+  constexpr size_t kMaxJoinRecordBytes = 1 << 20;  // a run's options are a few kB
+  MJNAV_CHECK(raw.size() <= kMaxJoinRecordBytes,
+              source << ": " << raw.size() << " bytes, more than the " << kMaxJoinRecordBytes << " a record may have");
+  const Json j = ParseJson(raw, source);
+  const JsonField record(j, source);
+  record.AllowOnly({"world", "software_version", "config"});
+  JoinRecord r;
+  r.world = record["world"].Int(1, 1000000);
+  r.software_version = record["software_version"].String();
+  if (!record["config"].raw().is_object()) record["config"].Fail("must be an object (the run's options)");
+  r.config = record["config"].raw().dump();
+  return r;
 }
 
 }  // namespace mjnav

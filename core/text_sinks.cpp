@@ -115,8 +115,8 @@ std::string MarkdownText(const std::string& text) {
     if (c == '<') out += "&lt;";
     else if (c == '>') out += "&gt;";
     else if (c == '&') out += "&amp;";
-    else if (std::strchr("\\`*_[]|~", c) != nullptr || (i == 0 && std::strchr("#+-!=", c) != nullptr))
-      out += std::string("\\") + c;  // [ ] make links, | a column, #+-= at a line's start a heading or a list
+    else if (std::strchr("\\`[]|", c) != nullptr || (i == 0 && std::strchr("#+-!=*", c) != nullptr))
+      out += std::string("\\") + c;  // [ ] make links, | a column, #+-=* at a line's start a heading or a list
     else out += c;
   }
   return out;

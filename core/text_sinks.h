@@ -30,9 +30,10 @@ std::string LatexText(const std::string& text);
 /// by an apostrophe.
 std::string CsvField(const std::string& text);
 
-/// Text for Markdown (table cells, headings, lists): PrintableText, then Markdown's
-/// punctuation and HTML's `<`, `>` and `&` escaped, so no name makes a link, a table column,
-/// emphasis or raw HTML.
+/// Text for Markdown (table cells, headings, lists): PrintableText, then what makes structure
+/// escaped (`[`, `]`, `|`, backslash, backtick, a heading or list mark at the start) and HTML's
+/// `<`, `>` and `&` as entities, so no name makes a link, an image, a table column, code or raw
+/// HTML. Emphasis marks inside a name (`house_0000`) are left as they are.
 std::string MarkdownText(const std::string& text);
 
 /// Text for HTML or XML content and attribute values: PrintableText (XML forbids most control

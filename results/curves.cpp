@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "benchmark/scene_graph.h"
+#include "core/text_sinks.h"
 
 namespace mjnav::results {
 
@@ -54,8 +55,8 @@ std::string CurvesCsv(const std::vector<Curve>& curves, const std::string& x_nam
   for (const auto& c : curves)
     for (size_t i = 0; i < c.x.size(); ++i) {
       char line[256];
-      std::snprintf(line, sizeof line, "\"%s\",%g,%.2f,%.2f\n", c.agent.c_str(), c.x[i], c.mean[i], c.std[i]);
-      s += line;
+      std::snprintf(line, sizeof line, ",%g,%.2f,%.2f\n", c.x[i], c.mean[i], c.std[i]);
+      s += CsvField(c.agent) + line;  // the agent's name from its run or module: one quoted field
     }
   return s;
 }

@@ -21,6 +21,7 @@ mjnav_add_test_executable(core_tests
   core/shell_words_test.cpp
   core/text_sinks_test.cpp
   core/isolated_run_test.cpp
+  core/rank_store_test.cpp
 )
 target_link_libraries(core_tests PRIVATE mjnav::core)
 

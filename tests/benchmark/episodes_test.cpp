@@ -271,7 +271,7 @@ TEST_CASE("a shard's episodes are the unsharded run's, and their records read ba
   CHECK_THROWS_WITH(ReadEpisodeRecord(JsonField(bad, "shard.json"), tasks, {&d}, &index), Catch::Contains("task"));
 }
 
-TEST_CASE("a replay of an episode's actions gives its record; a forged record differs") {
+TEST_CASE("a replay of an episode's actions gives its record, a forged record differs") {
   dataset::Dataset d = Lattice();
   auto random = MakeRandomPolicy();
   for (bool stop : {true, false}) {

@@ -8,6 +8,9 @@ MASTER_ADDR and MASTER_PORT on this machine (c10d ProcessGroupGloo over loopback
 - Stage 1 (batch norm over each rank's rows, as torch DDP) and TD-A3C train on 2 ranks, in step.
 - A rank killed with SIGKILL mid-training: the other exits 1 with one line, promptly; --resume on
   both ranks continues from the last checkpoint and ends with the uninterrupted run's weights.
+- The ranks' store listens on MASTER_ADDR's interface only (loopback here); hostile peers (4.5 GB
+  announced, half a record, a wrong secret, silence) do not keep 2 ranks from training; a rank
+  with another MJNAV_DIST_SECRET is refused naming the secret.
 - Refused with one line, nothing written: an unreachable rank 0, mismatched world sizes,
   ranks with other flags, RANK past WORLD_SIZE, RANK without WORLD_SIZE, --resume with another
   number of ranks.
@@ -74,6 +77,53 @@ def close_logs(a, b):
         for x, y in zip(ra.split(",")[3:8], rb.split(",")[3:8]):  # loss, recon, kl, ce, pixel
             if abs(float(x) - float(y)) > 1e-4 * max(1.0, abs(float(x))):
                 fail(f"log rows differ beyond float tolerance: {ra} vs {rb}")
+
+
+def listening(port):
+    """The local addresses listening on `port` (IPv4 and IPv6), from /proc/net/tcp*."""
+    found = []
+    for table in ("/proc/net/tcp", "/proc/net/tcp6"):
+        for line in open(table).read().splitlines()[1:]:
+            local, state = line.split()[1], line.split()[3]
+            host, hex_port = local.rsplit(":", 1)
+            if state == "0A" and int(hex_port, 16) == port:
+                found.append(host)
+    return found
+
+
+def check_store(mjnav, fx, W):
+    """The ranks' store (issue 25): rank 0 listens on MASTER_ADDR's interface only; peers without
+    the secret, announcing 4.5 GB or sending half a record neither join nor hold the ranks; a rank
+    with another secret is refused by name."""
+    port = free_port()
+    run = W("store")
+    rank0 = start_ranks(mjnav, fx.stage2_args(run, "--dist-timeout", "60"), 1, port=port, worlds=[2])[0]
+    deadline = time.time() + 60
+    while not listening(port) and time.time() < deadline and rank0.poll() is None:
+        time.sleep(0.1)
+    hosts = listening(port)
+    if hosts != ["0100007F"]:
+        fail(f"rank 0 with MASTER_ADDR=127.0.0.1 listens on {hosts}, expected loopback only (0100007F)")
+    peers = []
+    for payload in (b"\xff\xff\xff\xf0\x01", b"\x00\x00\x00\x20\x01abc", b"\x00\x00\x00\x06\x01\x00\x00\x00\x01x", b""):
+        c = socket.create_connection(("127.0.0.1", port))
+        c.sendall(payload)
+        peers.append(c)
+    env = rank_env(1, 2, port)
+    rank1 = subprocess.Popen([mjnav] + fx.stage2_args(run, "--dist-timeout", "60"), env=env,
+                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    all_ok(finish([rank0, rank1]), "2 ranks beside hostile peers of the store")
+    for c in peers:
+        c.close()
+    print("ok: the store listens on 127.0.0.1 only; 4 hostile peers (4.5 GB announced, half a record, a wrong "
+          "secret, silence) did not keep 2 ranks from training")
+    bad = W("bad_secret")
+    port = free_port()
+    procs = start_ranks(mjnav, fx.stage2_args(bad, "--dist-timeout", "5"), 1, port=port, worlds=[2])
+    other = dict(rank_env(1, 2, port), MJNAV_DIST_SECRET="another secret, long enough")
+    procs.append(subprocess.Popen([mjnav] + fx.stage2_args(bad, "--dist-timeout", "5"), env=other,
+                                  stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True))
+    check_refused("other_secret", finish(procs), "refused this rank's secret", bad)
 
 
 def main():
@@ -154,6 +204,7 @@ def main():
             ("bad_port", dict(rank_env(0, 2, port), MASTER_PORT="70000"), "MASTER_PORT=70000")]:
         p = subprocess.run([mjnav] + fx.stage2_args(bad), env=env, capture_output=True, text=True, timeout=60)
         check_refused(name, [(p.returncode, p.stdout, p.stderr)], pattern, bad)
+    check_store(mjnav, fx, W)
     alone = {k: v for k, v in os.environ.items() if not k.startswith("SLURM_")}
     p = subprocess.run([mjnav] + long + ["--resume"], env=alone, capture_output=True, text=True, timeout=120)
     check_refused("resume_other_world", [(p.returncode, p.stdout, p.stderr)], "world_size", None)

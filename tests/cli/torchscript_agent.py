@@ -5,7 +5,8 @@
 python3-torch, the same 1.13 as libtorch-dev): the inputs follow the documented contract (checked
 by a module whose first action depends on the front and target views' depth, read here with h5py,
 and whose later ones depend on the previous action), the README's example runs as printed, and
-bad modules fail with one clear line."""
+bad modules fail with one clear line, among them one that never returns and one that allocates
+16 GiB (the agent runs in its own process, under --agent-timeout and --agent-memory-gb)."""
 import json
 import os
 import shutil
@@ -126,6 +127,30 @@ class Labels(torch.nn.Module):
         return torch.zeros(views.shape[0], 7)
 
 
+class Forever(torch.nn.Module):
+    def forward(self, views, goal, prev_action):
+        x = torch.zeros(1)
+        while bool(x[0] > -1.0):
+            x = x + 1.0
+        return torch.zeros(views.shape[0], 7)
+
+
+class Greedy(torch.nn.Module):
+    def forward(self, views, goal, prev_action):
+        big = torch.ones(1 << 20, 1 << 12)  # 16 GiB
+        return big[: views.shape[0], :7]
+
+
+class Raises(torch.nn.Module):
+    def forward(self, views, goal, prev_action):
+        return torch.zeros(views.shape[0], 7)[torch.tensor([1 << 40])]  # an index out of range
+
+
+# The module runs in its own process: a call that never returns, an allocation without bound and
+# an error are each one line naming the module and the limit, and bench goes on no longer.
+refused("forever", Forever(), "did not end within 3 s (--agent-timeout)", "--agent-timeout", "3")
+refused("greedy", Greedy(), "GB the agent may take (--agent-memory-gb)", "--agent-memory-gb", "2")
+refused("raises", Raises(), "forward failed on the documented inputs")
 refused("not_torchscript", b"not a module", "not a TorchScript module")
 refused("five_views", FiveViews(), "cannot feed a model of 5 views")
 refused("text_views", TextViews(), "mjnav_views: not an integer")

@@ -28,7 +28,7 @@ TEST_CASE("text sinks: printable text is one line without control characters, va
   for (char c : out) CHECK((unsigned char)c >= 0x20);
 }
 
-TEST_CASE("text sinks: a shell comment cannot end early; a shell word holds any byte but NUL") {
+TEST_CASE("text sinks: a shell comment cannot end early, a shell word holds any byte but NUL") {
   const std::string comment = ShellComment("study x\nrm -rf ~");
   CHECK(comment == "# study x\\nrm -rf ~");
   CHECK(comment.find('\n') == std::string::npos);
@@ -63,7 +63,8 @@ TEST_CASE("text sinks: Markdown text makes no link, column, emphasis or HTML") {
   CHECK(MarkdownText("[x](javascript:alert(1))") == "\\[x\\](javascript:alert(1))");
   CHECK(MarkdownText("a|b") == "a\\|b");
   CHECK(MarkdownText("<script>") == "&lt;script&gt;");
-  CHECK(MarkdownText("*bold* _it_ `code`") == "\\*bold\\* \\_it\\_ \\`code\\`");
+  CHECK(MarkdownText("house_0000 `code`") == "house_0000 \\`code\\`");
+  CHECK(MarkdownText("* item") == "\\* item");
   CHECK(MarkdownText("# title") == "\\# title");
   CHECK(MarkdownText("a\nb") == "a\\\\nb");
 }

@@ -1261,6 +1261,9 @@ SEED_READERS = {
     "tasks_json": (["tasks_cases"], "tasks.json", ["bench/tasks.json"]),
     "avd_annotations": (["avd_cases"], "annotations.json", ["avd_small/Home_001_1/annotations.json"]),
     "java_properties": (["sh3f_cases"], ".sh3f", []),
+    "study_json": (["security_cases"], "s.json", []),
+    "texture": ([], ".png", []),
+    "join_record": ([], "", []),
 }
 MAX_SEED_BYTES = 1 << 16  # the fuzzers' -max_len
 
@@ -1282,6 +1285,15 @@ def write_seeds(out):
         seeds = set()
         for rel in fixtures:
             seeds.update(seed_bytes(os.path.join(FIX, rel), name))
+        if reader == "study_json":
+            studies = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "studies")
+            for f in sorted(os.listdir(studies)):
+                seeds.update(seed_bytes(os.path.join(studies, f), name))
+        if reader == "texture":
+            seeds.update({png_bytes(8, 8), png_bytes(300, 200), png_bytes(4, 4, gray16=True)})
+        if reader == "join_record":
+            seeds.add(json.dumps({"world": 2, "software_version": "0.1.0",
+                                  "config": {"batch": 64, "lr2": 0.001, "agent": "neonav"}}).encode())
         if reader == "java_properties":
             seeds.add(SH3F_OK.encode())
             for f in sorted(os.listdir("/usr/share/sweethome3d/furniture")):

@@ -9,7 +9,8 @@ cd "$(dirname "$0")/../.."
 bin=$(realpath "$1") mjnav=$(realpath "$2") work=$(realpath -m "$3") seconds=$4
 shift 4
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(scene_json navgraph_json split_json tasks_json java_properties avd_annotations)
+[ ${#targets[@]} -gt 0 ] || targets=(scene_json navgraph_json split_json tasks_json java_properties avd_annotations study_json texture
+                                  join_record)
 jobs="${MJNAV_FUZZ_JOBS:-2}"
 
 /usr/bin/python3 tests/corpus/corpus.py "$mjnav" "$work" --seeds "$work/seeds"

@@ -129,7 +129,7 @@ TEST_CASE("a model's texture and texture coordinates are kept, the image shrunk 
   fs::remove_all(dir);
 }
 
-TEST_CASE("textures: a header's claimed size is checked before decoding; files outside the model's folder are not read",
+TEST_CASE("textures: a header's claimed size is checked before decoding, files outside the model's folder are not read",
           "[scenes]") {
   auto dir = testing::FreshDir("texture_limits");
   // A PNG signature and an IHDR chunk claiming 18900 x 18900 pixels: 1 GB if decoded.
