@@ -84,7 +84,11 @@ Json DoneRecord(const fs::path& study_dir, const Job& job) {
   if (!fs::exists(file)) return nullptr;
   try {
     Json j = ReadJsonFile(file);
-    return j.is_object() && j.value("key", "") == job.key ? j : Json();
+    // Read typed: a job.json whose key or wall time is of another type is not done.
+    const JsonField record(j, file.string());
+    if (record["key"].String() != job.key) return nullptr;
+    if (record.Has("wall_s")) record["wall_s"].NonNegativeNumber();
+    return j;
   } catch (const Error&) {
     return nullptr;  // unreadable: not done
   }
@@ -105,7 +109,7 @@ class Runner {
       }
       state_[i] = kDone;
       ++summary_.reused;
-      Record(plan_.jobs[i], done.value("wall_s", 0.0));
+      Record(plan_.jobs[i], done.value("wall_s", 0.0));  // a number if present: DoneRecord checked it
     }
     if (summary_.reused)
       std::printf("study: %d of %zu jobs were done before and are reused\n", summary_.reused, n);
@@ -203,9 +207,16 @@ class Runner {
       } catch (const Error&) {
         continue;  // not readable yet
       }
-      if (j.value("key", "") != job.key) continue;
-      return job.label + " failed in " + j.value("by", std::string("another process")) + " (" +
-             j.value("failure", std::string("?")) + "); its output is in " +
+      std::string by, failure;
+      try {
+        const JsonField record(j, failed.string());
+        if (record["key"].String() != job.key) continue;
+        by = record["by"].String();
+        failure = record["failure"].String();
+      } catch (const Error&) {
+        continue;  // not a failure record of this job
+      }
+      return job.label + " failed in " + by + " (" + failure + "); its output is in " +
              (o_.study_dir / job.dir / kJobLog).string() + "; fix the cause and run the study again with --resume";
     }
     return "";

@@ -175,7 +175,9 @@ void CheckNoneQueued(const fs::path& study_dir) {
   const fs::path record = study_dir / "slurm" / kSubmitted;
   if (!fs::exists(record)) return;
   std::set<std::string> ours;
-  for (const auto& j : ReadJsonFile(record).value("jobs", Json::array())) ours.insert(j.value("id", ""));
+  const Json submitted = ReadJsonFile(record);
+  const JsonField jobs = JsonField(submitted, record.string())["jobs"];
+  for (size_t k = 0; k < jobs.Size() && k < 100000; ++k) ours.insert(jobs[k]["id"].String());
   int status = 0;
   // %F: the array's job id (a job's own id when it is not an array), as sbatch --parsable prints it.
   const std::string queue = Output("squeue --noheader --me --format=%F 2>&1", status);

@@ -63,13 +63,13 @@ BenchResult ReadBench(const fs::path& study_dir, const Plan& plan, const BenchJo
     out.seeds = int(agent["runs"].Size());
     for (size_t k = 0; k < agent["runs"].Size(); ++k)
       for (const auto& g : r.groups) {
-        const Json& c = agent["runs"][k][g].raw();
+        const JsonField c = agent["runs"][k][g];
         Cell& cell = out.cells[g];
-        cell.sr.push_back(100 * c.at("sr").get<double>());
-        cell.spl.push_back(100 * c.at("spl").get<double>());
-        cell.precision.push_back(NumberOrNan(c.at("stop_precision")));
-        cell.recall.push_back(NumberOrNan(c.at("stop_recall")));
-        cell.episodes = c.at("episodes").get<int>();
+        cell.sr.push_back(100 * c["sr"].NumberIn(0, 1));
+        cell.spl.push_back(100 * c["spl"].NumberIn(0, 1));
+        cell.precision.push_back(NumberOrNan(c["stop_precision"].raw()));
+        cell.recall.push_back(NumberOrNan(c["stop_recall"].raw()));
+        cell.episodes = c["episodes"].Int(0);
       }
     r.agents.push_back(out);
   }

@@ -1094,7 +1094,8 @@ def security_cases():
         write(os.path.join(w, "house.ifc"), b"\n".join(lines))
     if os.path.exists(IFC_HOUSE):
         case("import_ifc_assimp_crash", ["scenes", "import", "{W}/house.ifc", "--out", "{W}/out/house"],
-             ["house.ifc", "assimp crashed (signal SIGSEGV)"], setup=ifc_missing_id)
+             # "crashed (signal SIGSEGV)"; under AddressSanitizer its report and exit status 1
+             ["house.ifc", "assimp", "reading it; the file is malformed"], setup=ifc_missing_id)
 
     targets = {"Home_001_1": {"Couch": ["000110000010101.jpg"] * 100001}}
     case("import_avd_targets_too_many", ["scenes", "import-avd", "{W}/avd/Home_001_1", "--out", "{W}/out",
