@@ -9,6 +9,7 @@ add_library(mjnav_core
   machine.cpp
   nav_graph.cpp
   path_name.cpp
+  png_chunks.cpp
   progress.cpp
   rank_store.cpp
   ranks.cpp

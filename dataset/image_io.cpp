@@ -9,6 +9,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/limits.h"
+#include "core/png_chunks.h"
 
 namespace mjnav::dataset {
 
@@ -20,6 +21,11 @@ void Append(void* context, void* data, int size) {
 
 // Refuses an image whose header claims a size beyond kMaxImageSide, before decoding it.
 void CheckImageSize(const std::filesystem::path& path) {
+  std::error_code ec;
+  if (std::filesystem::file_size(path, ec) <= (uintmax_t(64) << 20)) {
+    const std::string problem = PngChunkProblem(ReadFile(path));
+    MJNAV_CHECK(problem.empty(), path.string() << ": a PNG with " << problem << " (not read)");
+  }
   int width = 0, height = 0, channels = 0;
   MJNAV_CHECK(stbi_info(path.c_str(), &width, &height, &channels),
               path.string() << ": cannot read image: " << stbi_failure_reason());

@@ -6,11 +6,17 @@
 
 #include "core/canvas.h"
 #include "core/limits.h"
+#include "core/png_chunks.h"
 
 // Private copies: dataset/ compiles its own stb_image for its image files.
 #define STB_IMAGE_STATIC
 #define STB_IMAGE_IMPLEMENTATION
 #define STBI_NO_STDIO
+#define STBI_ONLY_JPEG
+#define STBI_ONLY_PNG
+#define STBI_ONLY_BMP
+#define STBI_ONLY_TGA
+#define STBI_ONLY_GIF
 #include <stb/stb_image.h>
 #define STB_IMAGE_RESIZE_STATIC
 #define STB_IMAGE_RESIZE_IMPLEMENTATION
@@ -24,6 +30,7 @@ TextureImage DecodeTexture(const std::string& bytes, int max_side) {
   int w = 0, h = 0, channels = 0;
   // The size the header claims, before anything is allocated for it: a few bytes of JPEG
   // header can claim 18900 x 18900 pixels (1 GB decoded).
+  if (!PngChunkProblem(bytes).empty()) return out;
   const auto* data = reinterpret_cast<const stbi_uc*>(bytes.data());
   if (!stbi_info_from_memory(data, int(bytes.size()), &w, &h, &channels) || w <= 0 || h <= 0 ||
       w > kMaxImageSide || h > kMaxImageSide)

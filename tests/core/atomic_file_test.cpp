@@ -1,6 +1,7 @@
 #include "core/atomic_file.h"
 
 #include <sys/stat.h>
+#include <sys/sysmacros.h>
 #include <unistd.h>
 
 #include <catch2/catch.hpp>
@@ -83,7 +84,9 @@ TEST_CASE("outputs never write through a link, a device or a FIFO", "[core]") {
   CHECK(ReadFile(outside / "user.txt") == "keep");
   REQUIRE(::mkfifo((dir / "fifo").c_str(), 0644) == 0);
   REQUIRE_THROWS_WITH(WriteFileAtomic(dir / "fifo", "x"), Catch::Contains("fifo: exists and is a FIFO"));
-  REQUIRE_THROWS_WITH(WriteFileAtomic("/dev/null", "x"), Catch::Contains("/dev/null: exists and is a character device"));
+  // A device node of the test's own (never the machine's /dev/null, which a regression would replace).
+  if (::geteuid() == 0 && ::mknod((dir / "null").c_str(), S_IFCHR | 0600, ::makedev(1, 3)) == 0)
+    REQUIRE_THROWS_WITH(WriteFileAtomic(dir / "null", "x"), Catch::Contains("null: exists and is a character device"));
   fs::create_directories(dir / "folder");
   REQUIRE_THROWS_WITH(CheckReplaceable(dir / "folder"), Catch::Contains("exists and is a folder"));
 

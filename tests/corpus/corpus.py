@@ -1073,8 +1073,13 @@ def security_cases():
         write(os.path.join(w, "user.glb"), "keep")
         os.symlink(os.path.join(w, "user.glb"), os.path.join(w, "out.glb"))
     case("export_mesh_to_link", mesh + ["{W}/out.glb"], ["out.glb", "symbolic link"], setup=link)
-    case("export_mesh_to_device", mesh + ["/dev/null"], ["/dev/null", "character device"],
-         setup=lambda w: copy("scenes", w))
+    # A device node of the case's own (as root; a copy of /dev/null's): a regression replaces it,
+    # never the machine's /dev/null (which mjnav before issue 25 did).
+    def device(w):
+        copy("scenes", w)
+        os.mknod(os.path.join(w, "null"), 0o600 | stat.S_IFCHR, os.makedev(1, 3))
+    if os.geteuid() == 0:
+        case("export_mesh_to_device", mesh + ["{W}/null"], ["null", "character device"], setup=device)
 
     imp = ["scenes", "import", "{W}/room.obj", "--out", "{W}/out/room"]
     case("import_exclude_backreference", imp + ["--exclude", "(a)\\1"], ["--exclude", "RE2"],

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "core/atomic_file.h"
+#include "core/png_chunks.h"
 #include "core/canvas.h"
 #include "core/json_io.h"
 #include "scenes/catalog.h"
@@ -139,6 +140,13 @@ TEST_CASE("textures: a header's claimed size is checked before decoding, files o
     for (int shift : {24, 16, 8, 0}) png += char((side >> shift) & 0xff);
   png += std::string("\x08\x02\0\0\0", 5) + std::string(4, '\0');
   CHECK(DecodeTexture(png).empty());
+  // An empty IDAT chunk: stb_image would memcpy from a null buffer (found by fuzz_texture).
+  std::string empty_idat = "\x89PNG\r\n\x1a\n";
+  empty_idat += std::string("\0\0\0\x0dIHDR\0\0\0\x08\0\0\0\x08\x08\x02\0\0\0", 21) + std::string(4, '\0');
+  empty_idat += std::string("\0\0\0\0IDAT", 8) + std::string(4, '\0') + std::string("\0\0\0\0IEND", 8) + std::string(4, '\0');
+  CHECK(PngChunkProblem(empty_idat) == "an empty IDAT chunk");
+  CHECK(DecodeTexture(empty_idat).empty());
+  CHECK(PngChunkProblem(png).empty());
   // The same texture beside the model is read; named by "../" or by an absolute path, not.
   Canvas image(40, 40);
   image.WritePng(dir / "outside.png");
