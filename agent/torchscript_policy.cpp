@@ -3,6 +3,7 @@
 #include <sys/resource.h>
 
 #include <cstdio>
+#include <functional>
 
 #include <torch/script.h>
 
@@ -194,16 +195,24 @@ int ServeTorchScript(const std::filesystem::path& module_file, const std::vector
     return fail(module_file.string() + ": " + what + " needs more than the " + gb +
                 " GB the agent may take (--agent-memory-gb)");
   };
+  // Runs `work`; its failure becomes the error answer (running out of memory named as the cap).
+  const auto guarded = [&](const char* what, const std::function<void()>& work) {
+    try {
+      work();
+      return 0;
+    } catch (const std::bad_alloc&) {
+      return out_of_memory(what);
+    } catch (const std::exception& e) {
+      const std::string text = e.what();
+      if (text.find("alloc") != std::string::npos && text.find("memory") != std::string::npos) return out_of_memory(what);
+      return fail(text);
+    }
+  };
   std::unique_ptr<TorchScriptModel> model;
-  try {
-    model = std::make_unique<TorchScriptModel>(module_file, dataset_files, device);
-  } catch (const std::bad_alloc&) {
-    return out_of_memory("loading it");
-  } catch (const std::exception& e) {
-    const std::string why = e.what();
-    if (why.find("alloc") != std::string::npos && why.find("memory") != std::string::npos) return out_of_memory("loading it");
-    return fail(why);
-  }
+  if (const int status = guarded("loading it", [&] {
+        model = std::make_unique<TorchScriptModel>(module_file, dataset_files, device);
+      }))
+    return status;
   const Json ready = {{"name", model->name()}, {"stochastic", model->stochastic()}, {"goal", model->goal()}};
   if (!WriteFrame(kAnswerFd, kDone, ready.dump())) return 1;
   constexpr size_t kMaxQueries = 1 << 20;
@@ -214,15 +223,7 @@ int ServeTorchScript(const std::filesystem::path& module_file, const std::vector
     std::vector<benchmark::PolicyQuery> queries;
     if (!DecodeQueries(body, queries)) return fail(module_file.string() + ": a malformed query");
     std::vector<benchmark::ActionProbabilities> answers;
-    try {
-      answers = model->Act(queries);
-    } catch (const std::bad_alloc&) {
-      return out_of_memory("a call");
-    } catch (const std::exception& e) {
-      const std::string text = e.what();
-      if (text.find("alloc") != std::string::npos && text.find("memory") != std::string::npos) return out_of_memory("a call");
-      return fail(text);
-    }
+    if (const int failed = guarded("a call", [&] { answers = model->Act(queries); })) return failed;
     if (!WriteFrame(kAnswerFd, kDone, EncodeAnswers(answers))) return 1;
   }
 }
