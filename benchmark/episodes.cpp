@@ -138,8 +138,10 @@ class TaskGoals {
   }
 
  private:
-  const std::vector<const dataset::Dataset*>& scenes_;
-  const EpisodeSettings& settings_;
+  // Copies, not references: a ReplayDifference cache outlives the vector and settings of the
+  // call that made it (bench merge builds the scene pointers anew for every shard).
+  std::vector<const dataset::Dataset*> scenes_;
+  EpisodeSettings settings_;
   std::map<std::pair<int, int>, TargetDistances> distances_;     // (scene, target)
   std::map<std::tuple<int, int, int>, std::vector<char>> regions_;  // (scene, label, target or -1)
 };
