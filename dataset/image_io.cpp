@@ -4,6 +4,7 @@
 #include <stb/stb_image.h>
 #include <stb/stb_image_write.h>
 
+#include <climits>
 #include <string>
 
 #include "core/atomic_file.h"
@@ -15,23 +16,33 @@ namespace mjnav::dataset {
 
 namespace {
 
+const stbi_uc* Data(const std::string& bytes) { return reinterpret_cast<const stbi_uc*>(bytes.data()); }
+
 void Append(void* context, void* data, int size) {
   static_cast<std::string*>(context)->append(static_cast<const char*>(data), size_t(size));
 }
 
-// Refuses an image whose header claims a size beyond kMaxImageSide, before decoding it.
-void CheckImageSize(const std::filesystem::path& path) {
+/// Largest image file read (an 8192 x 8192 RGBA image of 16-bit channels, stored raw).
+constexpr uintmax_t kMaxImageFileBytes = uintmax_t(512) << 20;
+
+// The file's bytes, read once: refused when it is larger than any image we read, when its
+// header claims a size beyond kMaxImageSide, or when it is a PNG stb_image mishandles.
+std::string ReadCheckedImage(const std::filesystem::path& path) {
   std::error_code ec;
-  if (std::filesystem::file_size(path, ec) <= (uintmax_t(64) << 20)) {
-    const std::string problem = PngChunkProblem(ReadFile(path));
-    MJNAV_CHECK(problem.empty(), path.string() << ": a PNG with " << problem << " (not read)");
-  }
+  const uintmax_t size = std::filesystem::file_size(path, ec);
+  MJNAV_CHECK(ec || size <= kMaxImageFileBytes,
+              path.string() << ": " << size << " bytes, more than an image of " << kMaxImageSide << " px a side needs");
+  const std::string bytes = ReadFile(path);
+  const std::string problem = PngChunkProblem(bytes);
+  MJNAV_CHECK(problem.empty(), path.string() << ": a PNG with " << problem << " (not read)");
   int width = 0, height = 0, channels = 0;
-  MJNAV_CHECK(stbi_info(path.c_str(), &width, &height, &channels),
+  MJNAV_CHECK(bytes.size() <= size_t(INT_MAX) &&
+                  stbi_info_from_memory(Data(bytes), int(bytes.size()), &width, &height, &channels),
               path.string() << ": cannot read image: " << stbi_failure_reason());
   MJNAV_CHECK(width > 0 && height > 0 && width <= kMaxImageSide && height <= kMaxImageSide,
               path.string() << ": image is " << width << " x " << height << " px; at most "
                             << kMaxImageSide << " px a side are read");
+  return bytes;
 }
 
 }  // namespace
@@ -62,10 +73,10 @@ void WriteGray16Png(const std::filesystem::path& path, int width, int height,
 }
 
 Image8 ReadRgb(const std::filesystem::path& path) {
-  CheckImageSize(path);
+  const std::string bytes = ReadCheckedImage(path);
   Image8 out;
   int channels = 0;
-  unsigned char* p = stbi_load(path.c_str(), &out.width, &out.height, &channels, 3);
+  unsigned char* p = stbi_load_from_memory(Data(bytes), int(bytes.size()), &out.width, &out.height, &channels, 3);
   MJNAV_CHECK(p != nullptr, path.string() << ": cannot read image: " << stbi_failure_reason());
   out.rgb.assign(p, p + size_t(out.width) * out.height * 3);
   stbi_image_free(p);
@@ -73,10 +84,10 @@ Image8 ReadRgb(const std::filesystem::path& path) {
 }
 
 Image16 ReadGray16(const std::filesystem::path& path) {
-  CheckImageSize(path);
+  const std::string bytes = ReadCheckedImage(path);
   Image16 out;
   int channels = 0;
-  stbi_us* p = stbi_load_16(path.c_str(), &out.width, &out.height, &channels, 1);
+  stbi_us* p = stbi_load_16_from_memory(Data(bytes), int(bytes.size()), &out.width, &out.height, &channels, 1);
   MJNAV_CHECK(p != nullptr, path.string() << ": cannot read 16-bit image: " << stbi_failure_reason());
   out.values.assign(p, p + size_t(out.width) * out.height);
   stbi_image_free(p);
