@@ -1,10 +1,8 @@
 #include "agent/torchscript_wire.h"
 
-#include <poll.h>
-#include <unistd.h>
-
-#include <cerrno>
 #include <cstring>
+
+#include "core/fd_io.h"
 
 namespace mjnav::agent::wire {
 
@@ -12,55 +10,33 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-void PutI32(std::string& out, int32_t v) {
-  for (int shift : {24, 16, 8, 0}) out += char((uint32_t(v) >> shift) & 0xff);
-}
-int32_t GetI32(const char* p) {
-  const auto* u = reinterpret_cast<const uint8_t*>(p);
-  return int32_t(uint32_t(u[0]) << 24 | uint32_t(u[1]) << 16 | uint32_t(u[2]) << 8 | u[3]);
-}
+void PutI32(std::string& out, int32_t v) { AppendU32(out, uint32_t(v)); }
+int32_t GetI32(const char* p) { return int32_t(U32At(p)); }
 
+/// ReadExactly (core/fd_io) with the words ReadFrame's callers test for.
 bool ReadAll(int fd, char* out, size_t n, const Clock::time_point* deadline, std::string& why) {
-  for (size_t at = 0; at < n;) {
-    int wait = -1;
-    if (deadline) {
-      const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(*deadline - Clock::now()).count();
-      if (left <= 0) return why = "timed out", false;
-      wait = int(std::min<long long>(left, 1 << 30));
-    }
-    pollfd p{fd, POLLIN, 0};
-    const int ready = ::poll(&p, 1, wait);
-    if (ready < 0 && errno == EINTR) continue;
-    if (ready == 0) return why = "timed out", false;
-    const ssize_t got = ::read(fd, out + at, n - at);
-    if (got == 0) return why = "closed", false;
-    if (got < 0 && errno != EINTR) return why = std::strerror(errno), false;
-    if (got > 0) at += size_t(got);
-  }
-  return true;
+  const FdEnd end = ReadExactly(fd, out, n, deadline, why);
+  if (end == FdEnd::kTimedOut) why = "timed out";
+  if (end == FdEnd::kClosed) why = "closed";
+  return end == FdEnd::kDone;
 }
 
 }  // namespace
 
 bool WriteFrame(int fd, uint8_t status, const std::string& body) {
   std::string frame;
-  PutI32(frame, int32_t(body.size() + 1));
+  AppendU32(frame, uint32_t(body.size() + 1));
   frame += char(status);
   frame += body;
-  for (size_t at = 0; at < frame.size();) {
-    const ssize_t n = ::write(fd, frame.data() + at, frame.size() - at);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) return false;
-    at += size_t(n);
-  }
-  return true;
+  std::string why;
+  return WriteAll(fd, frame, nullptr, why) == FdEnd::kDone;
 }
 
 bool ReadFrame(int fd, size_t max_bytes, const Clock::time_point* deadline, uint8_t& status, std::string& body,
                std::string& why) {
   char head[4];
   if (!ReadAll(fd, head, 4, deadline, why)) return false;
-  const uint32_t len = uint32_t(GetI32(head));
+  const uint32_t len = U32At(head);
   if (len == 0 || len > max_bytes + 1) return why = "a frame of " + std::to_string(len) + " bytes", false;
   std::string frame(len, '\0');
   if (!ReadAll(fd, frame.data(), len, deadline, why)) return false;

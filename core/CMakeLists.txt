@@ -2,8 +2,9 @@ add_library(mjnav_core
   atomic_file.cpp
   canvas.cpp
   environment.cpp
-  isolated_run.cpp
   error.cpp
+  fd_io.cpp
+  isolated_run.cpp
   json_io.cpp
   label_layout.cpp
   machine.cpp

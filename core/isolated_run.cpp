@@ -17,7 +17,6 @@
 #include "core/error.h"
 #include "core/sanitizers.h"
 
-
 namespace mjnav {
 
 namespace {

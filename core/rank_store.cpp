@@ -18,6 +18,7 @@
 #include <thread>
 
 #include "core/error.h"
+#include "core/fd_io.h"
 #include "core/text_sinks.h"
 
 namespace mjnav {
@@ -35,19 +36,14 @@ constexpr uint8_t kDone = 0, kRefused = 1;
 constexpr size_t kMaxSecretBytes = 1024;
 constexpr size_t kMaxFieldsPerRequest = 1024;  // keys of one check or wait
 
-void PutU32(std::string& out, uint32_t v) {
-  for (int shift : {24, 16, 8, 0}) out += char((v >> shift) & 0xff);
-}
-uint32_t GetU32(const uint8_t* p) { return uint32_t(p[0]) << 24 | uint32_t(p[1]) << 16 | uint32_t(p[2]) << 8 | p[3]; }
-
 std::string Frame(uint8_t head, const std::vector<Bytes>& fields) {
   std::string body(1, char(head));
   for (const Bytes& f : fields) {
-    PutU32(body, uint32_t(f.size()));
+    AppendU32(body, uint32_t(f.size()));
     body.append(f.begin(), f.end());
   }
   std::string out;
-  PutU32(out, uint32_t(body.size()));
+  AppendU32(out, uint32_t(body.size()));
   return out + body;
 }
 
@@ -70,7 +66,7 @@ bool ParseFields(const uint8_t* p, size_t n, std::vector<Bytes>& fields) {
   size_t at = 0;
   while (at < n) {
     if (n - at < 4 || fields.size() >= kMaxFieldsPerRequest) return false;
-    const uint32_t len = GetU32(p + at);
+    const uint32_t len = U32At(p + at);
     at += 4;
     if (len > n - at) return false;
     fields.emplace_back(p + at, p + at + len);
@@ -245,7 +241,7 @@ struct RankStoreServer::State {
   /// is parked, so no peer makes the server hold more than one answer for it.
   void Process(Connection& c) {
     while (!c.closing && c.out.empty() && !c.parked && c.in.size() >= 4) {
-      const uint32_t len = GetU32(reinterpret_cast<const uint8_t*>(c.in.data()));
+      const uint32_t len = U32At(reinterpret_cast<const uint8_t*>(c.in.data()));
       if (len == 0 || len > FrameLimit(c)) {
         Refuse(c, "a record of " + std::to_string(len) + " bytes, more than the " + std::to_string(FrameLimit(c)) +
                       " allowed" + (c.authenticated ? "" : " before the secret"), true);
@@ -415,31 +411,20 @@ int ConnectBefore(const std::string& address, int port, Clock::time_point deadli
   return -1;
 }
 
-/// Sends all of `bytes` or reads exactly `n` bytes before `deadline`; false on timeout or a
-/// closed connection (`why` says which).
+/// Sends all of `bytes` or reads exactly `n` bytes before `deadline` (core/fd_io); false with
+/// `why` saying what the rank is told otherwise.
 bool SendAll(int fd, const std::string& bytes, Clock::time_point deadline, std::string& why) {
-  for (size_t at = 0; at < bytes.size();) {
-    pollfd p{fd, POLLOUT, 0};
-    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now()).count();
-    if (left <= 0 || ::poll(&p, 1, int(left)) != 1) return why = "timed out sending", false;
-    const ssize_t n = ::send(fd, bytes.data() + at, bytes.size() - at, MSG_NOSIGNAL);
-    if (n < 0 && errno != EAGAIN && errno != EINTR) return why = std::strerror(errno), false;
-    if (n > 0) at += size_t(n);
-  }
-  return true;
+  const FdEnd end = WriteAll(fd, bytes, &deadline, why);
+  if (end == FdEnd::kTimedOut) why = "timed out sending";
+  if (end == FdEnd::kClosed) why = "the store closed the connection";
+  return end == FdEnd::kDone;
 }
 
-bool ReadExactly(int fd, uint8_t* out, size_t n, Clock::time_point deadline, std::string& why) {
-  for (size_t at = 0; at < n;) {
-    pollfd p{fd, POLLIN, 0};
-    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now()).count();
-    if (left <= 0 || ::poll(&p, 1, int(left)) != 1) return why = "no answer in time", false;
-    const ssize_t got = ::recv(fd, out + at, n - at, 0);
-    if (got == 0) return why = "the store closed the connection", false;
-    if (got < 0 && errno != EAGAIN && errno != EINTR) return why = std::strerror(errno), false;
-    if (got > 0) at += size_t(got);
-  }
-  return true;
+bool Receive(int fd, uint8_t* out, size_t n, Clock::time_point deadline, std::string& why) {
+  const FdEnd end = ReadExactly(fd, out, n, &deadline, why);
+  if (end == FdEnd::kTimedOut) why = "no answer in time";
+  if (end == FdEnd::kClosed) why = "the store closed the connection";
+  return end == FdEnd::kDone;
 }
 
 }  // namespace
@@ -461,8 +446,8 @@ RankStoreClient::RankStoreClient(const std::string& address, int port,
       if (secret.size() > kMaxSecretBytes) MJNAV_FAIL("the ranks' shared secret has more than " << kMaxSecretBytes << " bytes");
       if (SendAll(fd_, Frame(kHello, {ToBytes(secret)}), deadline, answer_why)) {
         uint8_t head[5];
-        if (ReadExactly(fd_, head, 5, deadline, answer_why)) {
-          if (head[4] == kDone && GetU32(head) == 1) return;
+        if (Receive(fd_, head, 5, deadline, answer_why)) {
+          if (head[4] == kDone && U32At(head) == 1) return;
           refused = true;
         }
       }
@@ -490,13 +475,13 @@ std::vector<uint8_t> RankStoreClient::Request(uint8_t op, const std::vector<Byte
   const auto deadline = Clock::now() + timeout;
   std::string why;
   uint8_t head[5];
-  if (SendAll(fd_, Frame(op, fields), deadline, why) && ReadExactly(fd_, head, 4, deadline, why)) {
-    const uint32_t len = GetU32(head);
+  if (SendAll(fd_, Frame(op, fields), deadline, why) && Receive(fd_, head, 4, deadline, why)) {
+    const uint32_t len = U32At(head);
     if (len == 0 || len > 4 + 1 + 8 + limits_.max_value_bytes) {
       why = "an answer of " + std::to_string(len) + " bytes";
     } else {
       std::vector<uint8_t> body(len);
-      if (ReadExactly(fd_, body.data(), len, deadline, why)) {
+      if (Receive(fd_, body.data(), len, deadline, why)) {
         std::vector<Bytes> out;
         if (!ParseFields(body.data() + 1, len - 1, out)) {
           why = "a malformed answer";
