@@ -88,7 +88,7 @@ void RunMerge(const MergeFlags& f) {
 
   const BenchShardRecord& first = shards.front();
   const fs::path first_file = first.dir / kBenchShardFile;
-  const BenchSettings s = ReadBenchSettings(JsonField(first.root, first_file.string())["settings"]);
+  const BenchSettings& s = first.settings;
   const benchmark::Split split = benchmark::ReadSplit(s.split);
   const benchmark::SplitScenes scenes =
       benchmark::LoadSplitScenes(split, s.split, s.data, benchmark::ScenesOfSuite(s.suite));

@@ -70,7 +70,7 @@ BenchShardRecord ReadBenchShard(const fs::path& dir) {
   MJNAV_CHECK(fs::is_regular_file(file),
               file.string() << ": no such file (not the output of mjnav bench --shard I/N"
                             << (fs::exists(dir / "results.json") ? "; this is a finished unsharded bench" : "") << ")");
-  BenchShardRecord record{dir, {}, ReadJsonFile(file)};
+  BenchShardRecord record{dir, {}, ReadJsonFile(file), {}};
   const JsonField root(record.root, file.string());
   if (root["format"].String() != kFormat) root["format"].Fail(std::string("expected \"") + kFormat + "\"");
   if (root["version"].Int() != kVersion)
@@ -83,7 +83,7 @@ BenchShardRecord ReadBenchShard(const fs::path& dir) {
   root.AllowOnly({"format", "version", "software_version", "shard", "settings", "tasks_hash", "scenes", "agents",
                   "command", "wall_time_s", "working_dir", "machine"});
   root["software_version"].String();
-  ReadBenchSettings(root["settings"]);
+  record.settings = ReadBenchSettings(root["settings"]);
   root["tasks_hash"].String();
   constexpr size_t kMaxCount = 10000;  // scenes, agents, runs: far more than any bench has
   const JsonField scenes = root["scenes"], agents = root["agents"];

@@ -31,6 +31,7 @@ struct BenchShardRecord {
   std::filesystem::path dir;
   Shard shard;
   Json root;  ///< shard.json as read
+  BenchSettings settings;  ///< its settings, read and checked
 };
 
 /// Reads DIR/shard.json's header (shard, format); the error names the file and the field.
