@@ -541,7 +541,7 @@ void ActorCriticTrainer::RunPhase(int phase, int64_t total, Progress& p, torch::
                       static_cast<long long>(u + 1), window.loss / w, window.policy / w, window.value / w,
                       window.entropy / w, window.ce / w, window.aux / w, window.accuracy / w, episodes.size(),
                       episodes.empty() ? "" : std::to_string(sc.success_rate).c_str(),
-                      episodes.empty() ? "" : std::to_string(sc.spl).c_str(),
+                      episodes.empty() ? "" : std::to_string(sc.spl_metric).c_str(),
                       n == 0 ? "" : std::to_string(ret / double(n)).c_str());
         if (leader()) log_.Append(row);
         for (auto& ep : episodes) chunk_episodes.push_back(std::move(ep));
@@ -568,15 +568,15 @@ void ActorCriticTrainer::RunPhase(int phase, int64_t total, Progress& p, torch::
     benchmark::Scores sc = benchmark::Score(chunk_episodes);
     double episodes = double(chunk_episodes.size());
     if (dp_->world() > 1) {  // the chunk's scores over every rank's environments, so all ranks decide alike
-      torch::Tensor sums = torch::tensor({sc.success_rate * episodes, sc.spl * episodes, episodes}, torch::kDouble);
+      torch::Tensor sums = torch::tensor({sc.success_rate * episodes, sc.spl_metric * episodes, episodes}, torch::kDouble);
       dp_->Sum(sums, std::string(PhaseName(phase)) + " update " + std::to_string(end) + " scores");
       episodes = sums[2].item<double>();
       sc.success_rate = episodes > 0 ? sums[0].item<double>() / episodes : 0.0;
-      sc.spl = episodes > 0 ? sums[1].item<double>() / episodes : 0.0;
+      sc.spl_metric = episodes > 0 ? sums[1].item<double>() / episodes : 0.0;
     }
     if (phase != kModelPhase) {
       p.last_success = sc.success_rate;
-      p.last_spl = sc.spl;
+      p.last_spl = sc.spl_metric;
     }
     // best.pt: the actor-critic chunk with the highest training success rate.
     if (phase == kActorCriticPhase && episodes > 0 && sc.success_rate > p.best_success) {
@@ -595,7 +595,7 @@ void ActorCriticTrainer::RunPhase(int phase, int64_t total, Progress& p, torch::
     else
       std::printf("%s: %lld/%lld updates, %zu episodes, training SR %.3f SPL %.3f, %.1f updates/s\n", PhaseName(phase),
                   static_cast<long long>(end), static_cast<long long>(total), size_t(episodes), sc.success_rate,
-                  sc.spl, rate);
+                  sc.spl_metric, rate);
     std::fflush(stdout);
   }
   bar.Finish();

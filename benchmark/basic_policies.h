@@ -1,6 +1,6 @@
 #pragma once
 // The two reference agents: `random` (uniform over the allowed actions) and `oracle` (a
-// shortest path, the upper bound).
+// path of fewest actions, the upper bound).
 
 #include <memory>
 #include <vector>
@@ -12,8 +12,9 @@ namespace mjnav::benchmark {
 
 std::unique_ptr<Policy> MakeRandomPolicy();
 
-/// Follows a shortest action sequence to the target view (among those, the move that most
-/// shortens the metric geodesic) and stops there.
-std::unique_ptr<Policy> MakeOraclePolicy(const std::vector<const dataset::Dataset*>& scenes);
+/// Follows a sequence of fewest actions to the target view (among those, a metrically shortest)
+/// and stops there: SPL in actions 1 (the paper's shortest path over the grid). A semantic goal
+/// is its region, within `semantic_steps` actions of a view of the category (the suite's).
+std::unique_ptr<Policy> MakeOraclePolicy(const std::vector<const dataset::Dataset*>& scenes, int semantic_steps = 5);
 
 }  // namespace mjnav::benchmark

@@ -45,7 +45,7 @@ std::vector<int> PreferenceOrder(const ActionProbabilities& p, bool stochastic, 
 
 namespace {
 
-/// Distances to one target view, shared by every task towards it.
+/// Distances to one goal (a target view, or a semantic goal's region), shared by its tasks.
 struct TargetDistances {
   std::vector<double> geodesic;  ///< per node, m
   std::vector<int> actions;      ///< per state
@@ -54,14 +54,11 @@ struct TargetDistances {
 /// The states inside one goal region: of a target view, or of a semantic label (then the same
 /// for every task of that label in the scene, whichever view is nearest its start).
 std::vector<char> GoalRegion(const dataset::Dataset& d, const Task& t, const EpisodeSettings& settings) {
+  if (t.goal_label >= 0) return SemanticGoalRegion(d, t.goal_label, settings.semantic_steps);
   std::vector<char> inside(size_t(d.num_states()), 0);
-  if (t.goal_label >= 0) {
-    std::vector<int> near = ActionsToAny(d, dataset::CategoryViews(d, SemanticCategories().at(size_t(t.goal_label))));
-    for (int s = 0; s < d.num_states(); ++s) inside[size_t(s)] = near[s] >= 0 && near[s] <= settings.semantic_steps;
-  } else {
-    for (int s = 0; s < d.num_states(); ++s)
-      inside[size_t(s)] = InGoalRegion(d, s, t.target, settings.success_distance, settings.success_angle_deg);
-  }
+  for (int s = 0; s < d.num_states(); ++s)
+    inside[size_t(s)] =
+        InGoalRegion(d, s, t.target, settings.success_distance, settings.success_angle_deg, settings.heading_test);
   return inside;
 }
 
@@ -116,22 +113,36 @@ void CheckTask(const std::vector<const dataset::Dataset*>& scenes, const Task& t
 
 }  // namespace
 
+std::vector<char> SemanticGoalRegion(const dataset::Dataset& d, int label, int semantic_steps) {
+  std::vector<int> near = ActionsToAny(d, dataset::CategoryViews(d, SemanticCategories().at(size_t(label))));
+  std::vector<char> inside(size_t(d.num_states()), 0);
+  for (int s = 0; s < d.num_states(); ++s) inside[size_t(s)] = near[s] >= 0 && near[s] <= semantic_steps;
+  return inside;
+}
+
 /// The distances and goal regions of the tasks, computed once however many tasks share them.
 class TaskGoals {
  public:
   TaskGoals(const std::vector<const dataset::Dataset*>& scenes, const EpisodeSettings& settings)
       : scenes_(scenes), settings_(settings) {}
 
+  /// L of the task's SPL: to its target view, or for a semantic goal to the nearest state of
+  /// its goal region (metres to the nearest of the region's locations).
   const TargetDistances& Distances(const Task& t) {
-    auto it = distances_.find({t.scene, t.target});
+    const auto key = Key(t);
+    auto it = distances_.find(key);
+    if (it != distances_.end()) return it->second;
     const dataset::Dataset& d = *scenes_[size_t(t.scene)];
-    if (it == distances_.end())
-      it = distances_.emplace(std::make_pair(t.scene, t.target),
-                              TargetDistances{GeodesicTo(d, d.node[t.target]), ActionsTo(d, t.target)}).first;
-    return it->second;
+    if (t.goal_label < 0)
+      return distances_.emplace(key, TargetDistances{GeodesicTo(d, d.node[t.target]), ActionsTo(d, t.target)}).first->second;
+    const std::vector<char>& inside = Region(t);
+    std::vector<int> states, nodes;
+    for (int s = 0; s < d.num_states(); ++s)
+      if (inside[size_t(s)]) states.push_back(s), nodes.push_back(d.node[s]);
+    return distances_.emplace(key, TargetDistances{GeodesicToAny(d, nodes), ActionsToAny(d, states)}).first->second;
   }
   const std::vector<char>& Region(const Task& t) {
-    const auto key = std::make_tuple(t.scene, t.goal_label, t.goal_label >= 0 ? -1 : t.target);
+    const auto key = Key(t);
     auto it = regions_.find(key);
     if (it == regions_.end()) it = regions_.emplace(key, GoalRegion(*scenes_[size_t(t.scene)], t, settings_)).first;
     return it->second;
@@ -140,10 +151,12 @@ class TaskGoals {
  private:
   // Copies, not references: a ReplayDifference cache outlives the vector and settings of the
   // call that made it (bench merge builds the scene pointers anew for every shard).
+  using GoalKey = std::tuple<int, int, int>;  // (scene, label, target or -1 for a label)
+  static GoalKey Key(const Task& t) { return {t.scene, t.goal_label, t.goal_label >= 0 ? -1 : t.target}; }
   std::vector<const dataset::Dataset*> scenes_;
   EpisodeSettings settings_;
-  std::map<std::pair<int, int>, TargetDistances> distances_;     // (scene, target)
-  std::map<std::tuple<int, int, int>, std::vector<char>> regions_;  // (scene, label, target or -1)
+  std::map<GoalKey, TargetDistances> distances_;
+  std::map<GoalKey, std::vector<char>> regions_;
 };
 
 std::string ReplayDifference(const std::vector<const dataset::Dataset*>& scenes, const EpisodeResult& recorded,

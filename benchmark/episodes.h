@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "benchmark/policy.h"
+#include "benchmark/scene_graph.h"
 #include "core/progress.h"
 #include "core/rng.h"
 #include "dataset/dataset.h"
@@ -21,6 +22,7 @@ struct EpisodeSettings {
   int max_steps = 100;
   double success_distance = 1.0;
   double success_angle_deg = 90.0;
+  HeadingTest heading_test = HeadingTest::kStrict;  ///< `< success_angle_deg`, as the authors' code
   bool stop = true;
   int semantic_steps = 5;    ///< semantic goals: the goal region is this many actions from a view
   bool full_budget = false;  ///< never end early: every episode runs max_steps moves (for curves)
@@ -44,8 +46,11 @@ struct EpisodeResult {
   bool reached = false;      ///< some state it visited, the start included, is in the goal region
   int collisions = 0;        ///< preferred moves that collided
   double path_m = 0;         ///< metres travelled
-  double geodesic_m = 0;     ///< shortest metres from start to the target position
-  int shortest_actions = 0;  ///< fewest actions from start to the target view
+  /// L of SPL. View goal: metres to the target position, and fewest actions to the target view.
+  /// Semantic goal: metres and fewest actions to the nearest state of the goal region (as
+  /// Habitat's ObjectNav measures to the nearest view point), so an early success is not 1.
+  double geodesic_m = 0;
+  int shortest_actions = 0;
 };
 
 /// What ReplayDifference computes once per target and goal region, kept between calls.
@@ -63,6 +68,10 @@ struct TaskGoalsCache {
 /// `settings` only.
 std::string ReplayDifference(const std::vector<const dataset::Dataset*>& scenes, const EpisodeResult& recorded,
                              const EpisodeSettings& settings, TaskGoalsCache& cache);
+
+/// The states of a semantic goal's region: within `semantic_steps` actions of a view of the
+/// category SemanticCategories()[label].
+std::vector<char> SemanticGoalRegion(const dataset::Dataset& data, int label, int semantic_steps);
 
 /// Preference order of the 7 actions from a policy's probabilities: most probable first for a
 /// deterministic policy; for a stochastic one, a draw without replacement weighted by them.

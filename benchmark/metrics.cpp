@@ -26,7 +26,7 @@ Scores Score(const std::vector<EpisodeResult>& episodes) {
     const double l = e.geodesic_m, p = e.path_m;
     // L = 0 (a turn on the spot, or a goal at the start's location): 1 for a path that stays
     // there, 0 for any detour, the limit of L / max(P, L) either way.
-    s.spl += std::max(p, l) > 0 ? l / std::max(p, l) : 1.0;
+    s.spl_metric += std::max(p, l) > 0 ? l / std::max(p, l) : 1.0;
     // Actions that move or turn; the final stop is not part of the path.
     const double la = e.shortest_actions;
     const double pa = double(std::count_if(e.actions.begin(), e.actions.end(), [](int a) { return a != kStop; }));
@@ -34,7 +34,7 @@ Scores Score(const std::vector<EpisodeResult>& episodes) {
   }
   const double n = double(episodes.size());
   s.success_rate /= n;
-  s.spl /= n;
+  s.spl_metric /= n;
   s.spl_actions /= n;
   s.collisions /= n;
   s.length /= n;

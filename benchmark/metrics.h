@@ -11,8 +11,8 @@ namespace mjnav::benchmark {
 struct Scores {
   int episodes = 0;
   double success_rate = 0;
-  double spl = 0;          ///< mean of S * L / max(P, L), L geodesic m, P metres travelled
-  double spl_actions = 0;  ///< the same with L = fewest actions, P = actions taken but the stop
+  double spl_metric = 0;   ///< mean of S * L / max(P, L), L geodesic m, P metres travelled (Habitat's)
+  double spl_actions = 0;  ///< the same with L = fewest actions, P = actions taken but the stop (the paper's)
   double collisions = 0;   ///< per episode
   double length = 0;       ///< actions per episode
   /// How well an agent stops (stop on): of the episodes it ended with `stop`, the share inside

@@ -4,6 +4,8 @@
 #include <limits>
 #include <queue>
 
+#include "core/error.h"
+
 namespace mjnav::benchmark {
 
 std::vector<int> ActionsTo(const dataset::Dataset& d, int target) { return ActionsToAny(d, {target}); }
@@ -51,7 +53,9 @@ std::vector<int> ActionsFromAny(const dataset::Dataset& d, const std::vector<int
   return Bfs(Edges(d, false), sources, nullptr);
 }
 
-std::vector<double> GeodesicTo(const dataset::Dataset& d, int target_node) {
+std::vector<double> GeodesicTo(const dataset::Dataset& d, int target_node) { return GeodesicToAny(d, {target_node}); }
+
+std::vector<double> GeodesicToAny(const dataset::Dataset& d, const std::vector<int>& target_nodes) {
   const int nodes = d.num_nodes();
   // Reverse translation edges between nodes.
   std::vector<std::vector<int>> into(nodes);
@@ -63,8 +67,10 @@ std::vector<double> GeodesicTo(const dataset::Dataset& d, int target_node) {
   std::vector<double> dist(nodes, std::numeric_limits<double>::infinity());
   using Item = std::pair<double, int>;
   std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
-  dist[target_node] = 0;
-  queue.push({0.0, target_node});
+  for (int t : target_nodes) {
+    dist[size_t(t)] = 0;
+    queue.push({0.0, t});
+  }
   while (!queue.empty()) {
     auto [dn, n] = queue.top();
     queue.pop();
@@ -80,11 +86,22 @@ std::vector<double> GeodesicTo(const dataset::Dataset& d, int target_node) {
   return dist;
 }
 
-bool InGoalRegion(const dataset::Dataset& d, int state, int target, double distance, double angle_deg) {
+const char* HeadingTestName(HeadingTest test) { return test == HeadingTest::kStrict ? "strict" : "inclusive"; }
+
+HeadingTest ParseHeadingTest(const std::string& name, const std::string& flag) {
+  if (name == "strict") return HeadingTest::kStrict;
+  MJNAV_CHECK(name == "inclusive", flag << ": " << name << ": expected strict (the authors' < angle) or inclusive (<= angle)");
+  return HeadingTest::kInclusive;
+}
+
+bool InGoalRegion(const dataset::Dataset& d, int state, int target, double distance, double angle_deg, HeadingTest test) {
   Eigen::Vector2d a = d.position[state].head<2>(), b = d.position[target].head<2>();
   double diff = std::fmod(std::abs(d.heading_deg[state] - d.heading_deg[target]), 360.0);
   if (diff > 180.0) diff = 360.0 - diff;
-  return (a - b).norm() <= distance + 1e-9 && diff <= angle_deg + 1e-9;
+  // A tolerance of 1e-9 either way for headings summed in another order; the target's own
+  // heading is inside under either test, a tolerance of 0 included.
+  const bool heading = diff <= 1e-9 || (test == HeadingTest::kStrict ? diff < angle_deg - 1e-9 : diff <= angle_deg + 1e-9);
+  return (a - b).norm() <= distance + 1e-9 && heading;
 }
 
 }  // namespace mjnav::benchmark

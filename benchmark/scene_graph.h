@@ -2,6 +2,7 @@
 // Distances on a dataset's graph (no rendering): fewest actions to a target state, and the
 // geodesic in metres to a target node along translation moves. Works for lattices and scans.
 
+#include <string>
 #include <vector>
 
 #include "dataset/dataset.h"
@@ -23,8 +24,23 @@ std::vector<int> ActionsFromAny(const dataset::Dataset& data, const std::vector<
 /// between the node positions), infinity where unreachable.
 std::vector<double> GeodesicTo(const dataset::Dataset& data, int target_node);
 
+/// The same to the nearest of `target_nodes`.
+std::vector<double> GeodesicToAny(const dataset::Dataset& data, const std::vector<int>& target_nodes);
+
+/// The goal region's heading test (docs/PROTOCOL.md). kStrict, the NeoNav authors' evaluation:
+/// the heading differs from the target's by less than the tolerance; with 90 degrees that is
+/// the target's heading alone for K = 4, 0 and +-60 for K = 6, 0, +-30 and +-60 for K = 12.
+/// kInclusive also admits a difference of exactly the tolerance (for K = 4 the two headings at
+/// right angles to the target's, which share nothing of its view).
+enum class HeadingTest { kStrict, kInclusive };
+
+/// "strict" or "inclusive", and back (an error names the flag and the choices).
+const char* HeadingTestName(HeadingTest test);
+HeadingTest ParseHeadingTest(const std::string& name, const std::string& flag);
+
 /// Inside the goal region of `target`: within `distance` m of its position (floor plane) and
-/// `angle_deg` of its heading.
-bool InGoalRegion(const dataset::Dataset& data, int state, int target, double distance, double angle_deg);
+/// within `angle_deg` of its heading under `test` (its own heading is always inside).
+bool InGoalRegion(const dataset::Dataset& data, int state, int target, double distance, double angle_deg,
+                  HeadingTest test = HeadingTest::kStrict);
 
 }  // namespace mjnav::benchmark

@@ -19,6 +19,7 @@ struct SamplerParams {
   int semantic_steps = 5;     ///< semantic goals: starts lie further than this many actions
   double success_distance = 1.0;    ///< view goals: starts lie outside the goal region
   double success_angle_deg = 90.0;
+  HeadingTest heading_test = HeadingTest::kStrict;
   uint64_t seed = 0;
 };
 

@@ -90,10 +90,10 @@ std::vector<AgentSpec> ParseAgents(const std::vector<std::string>& agents) {
 }
 
 std::unique_ptr<benchmark::Policy> MakePolicy(const AgentSpec& spec, const std::string& run,
-                                              const benchmark::SplitScenes& scenes,
+                                              const benchmark::SplitScenes& scenes, const BenchSettings& s,
                                               const agent::TorchScriptLimits& torchscript) {
   if (spec.kind == "random") return benchmark::MakeRandomPolicy();
-  if (spec.kind == "oracle") return benchmark::MakeOraclePolicy(scenes.pointers());
+  if (spec.kind == "oracle") return benchmark::MakeOraclePolicy(scenes.pointers(), s.episodes.semantic_steps);
   if (spec.kind == "neonav" || spec.kind == "neonav-semantic") {
     auto policy = agent::LoadNeoNavPolicy(run, scenes.files);
     MJNAV_CHECK(policy->semantic_goals() == (spec.kind == "neonav-semantic"),
@@ -147,7 +147,7 @@ void RunBench(BenchFlags f) {
   for (const auto& spec : specs) {
     policies.emplace_back();
     for (const auto& run : spec.runs.empty() ? std::vector<std::string>{""} : spec.runs) {
-      policies.back().push_back(MakePolicy(spec, run, scenes, f.torchscript));
+      policies.back().push_back(MakePolicy(spec, run, scenes, s, f.torchscript));
       const benchmark::Policy& policy = *policies.back().back();
       MJNAV_CHECK(!semantic || policy.semantic_goals(),
                   "--agent " << spec.label << ": " << policy.name()
@@ -249,6 +249,12 @@ void SetupBenchCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--success-angle", f->s.episodes.success_angle_deg, "goal region heading tolerance, degrees")
       ->check(FiniteRange(0.0, 180.0))
+      ->capture_default_str();
+  cmd->add_option("--goal-heading", f->s.goal_heading,
+                  "strict: a heading less than --success-angle from the target's, as the NeoNav authors' code "
+                  "(with 90: K = 4 the target's heading only, K = 6 0 and +-60, K = 12 0, +-30, +-60); inclusive: "
+                  "at most --success-angle (K = 4 adds the two headings at right angles)")
+      ->check(CLI::IsMember({"strict", "inclusive"}))
       ->capture_default_str();
   cmd->add_option("--semantic-steps", f->s.sampler.semantic_steps,
                   "semantic: success within this many actions of a view of the category (starts lie further)")

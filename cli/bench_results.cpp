@@ -55,8 +55,10 @@ void BenchSettings::Resolve() {
   episodes.stop = stop == "on";
   episodes.seed = sampler.seed;
   episodes.semantic_steps = sampler.semantic_steps;
+  episodes.heading_test = benchmark::ParseHeadingTest(goal_heading, "--goal-heading");
   sampler.success_distance = episodes.success_distance;
   sampler.success_angle_deg = episodes.success_angle_deg;
+  sampler.heading_test = episodes.heading_test;
 }
 
 Json BenchSettingsJson(const BenchSettings& s) {
@@ -64,8 +66,8 @@ Json BenchSettingsJson(const BenchSettings& s) {
           {"tasks_file", s.tasks_file}, {"scene_dir", Absolute(s.scene_dir)},
           {"tasks_per_group", s.sampler.tasks_per_group}, {"novel_targets", s.sampler.novel_targets},
           {"max_steps", s.episodes.max_steps}, {"success_distance", s.episodes.success_distance},
-          {"success_angle_deg", s.episodes.success_angle_deg}, {"semantic_steps", s.sampler.semantic_steps},
-          {"threshold_steps", s.threshold_steps}, {"maps", s.maps}, {"seed", s.sampler.seed}};
+          {"success_angle_deg", s.episodes.success_angle_deg}, {"goal_heading", s.goal_heading},
+          {"semantic_steps", s.sampler.semantic_steps}, {"threshold_steps", s.threshold_steps}, {"maps", s.maps}, {"seed", s.sampler.seed}};
 }
 
 benchmark::EpisodeSettings BenchSettings::FullBudgetEpisodes() const {
@@ -78,7 +80,7 @@ benchmark::EpisodeSettings BenchSettings::FullBudgetEpisodes() const {
 
 BenchSettings ReadBenchSettings(const JsonField& j) {
   j.AllowOnly({"data", "split", "suite", "stop", "tasks_file", "scene_dir", "tasks_per_group", "novel_targets",
-               "max_steps", "success_distance", "success_angle_deg", "semantic_steps", "threshold_steps", "maps",
+               "max_steps", "success_distance", "success_angle_deg", "goal_heading", "semantic_steps", "threshold_steps", "maps",
                "seed"});
   BenchSettings s;
   s.data = j["data"].String();
@@ -96,6 +98,9 @@ BenchSettings ReadBenchSettings(const JsonField& j) {
   s.episodes.max_steps = j["max_steps"].Int(1, 100000);
   s.episodes.success_distance = j["success_distance"].NumberIn(0, 100);
   s.episodes.success_angle_deg = j["success_angle_deg"].NumberIn(0, 180);
+  s.goal_heading = j["goal_heading"].String();
+  if (s.goal_heading != "strict" && s.goal_heading != "inclusive")
+    j["goal_heading"].Fail("expected strict or inclusive, got " + s.goal_heading);
   s.sampler.semantic_steps = j["semantic_steps"].Int(0, 1000);
   s.threshold_steps = j["threshold_steps"].Int(1, 100000);
   s.maps = j["maps"].Int(0, 1000);
@@ -122,7 +127,7 @@ std::string WriteBenchResults(const fs::path& out, const BenchSettings& s, const
   std::vector<results::AgentEpisodes> outcomes;
   Json results = {{"suite", s.suite}, {"stop", s.episodes.stop}, {"max_steps", s.episodes.max_steps},
                   {"success_distance", s.episodes.success_distance}, {"success_angle_deg", s.episodes.success_angle_deg},
-                  {"semantic_steps", s.episodes.semantic_steps}, {"seed", s.sampler.seed}, {"agents", Json::array()}};
+                  {"goal_heading", s.goal_heading}, {"semantic_steps", s.episodes.semantic_steps}, {"seed", s.sampler.seed}, {"agents", Json::array()}};
   for (BenchAgent& a : agents) {
     results::AgentEpisodes& mine = a.outcome;
     results::AgentScores scores{mine.agent, {}};
@@ -159,7 +164,7 @@ std::string WriteBenchResults(const fs::path& out, const BenchSettings& s, const
   WriteFileAtomic(out / "table.tex", results::LatexTables(tables));
   WriteFileAtomic(out / "table.csv", results::CsvTable(table, groups));
   results::WriteCurves(out, scenes.pointers(), outcomes,
-                       {s.episodes.max_steps, s.threshold_steps, s.episodes.success_angle_deg,
+                       {s.episodes.max_steps, s.threshold_steps, s.episodes.success_angle_deg, s.episodes.heading_test,
                         SuiteTitle(s.suite, false) + ", stop " + s.stop});
   const std::vector<results::WallPolygons> walls = SceneWalls(s.scene_dir, scenes);
   results::WriteMaps(out, scenes.pointers(), scenes.names, tasks, outcomes, s.maps, s.episodes.success_distance,

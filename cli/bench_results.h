@@ -17,6 +17,7 @@ namespace mjnav::cli {
 
 struct BenchSettings {
   std::string data, split, suite = "cross-scene", stop = "on", tasks_file, scene_dir;
+  std::string goal_heading = "strict";  ///< the goal region's heading test (benchmark::HeadingTest)
   benchmark::SamplerParams sampler;
   benchmark::EpisodeSettings episodes;
   int threshold_steps = 40;

@@ -24,7 +24,7 @@ void WriteCurves(const fs::path& out, const std::vector<const dataset::Dataset*>
     for (const auto& e : a.episodes) runs.push_back(SuccessByBudget(e, settings.max_steps));
     by_budget.push_back(CurveOverRuns(a.agent, budgets, runs));
     runs.clear();
-    for (const auto& e : a.full_budget) runs.push_back(SuccessByThreshold(scenes, e, thresholds, settings.angle_deg));
+    for (const auto& e : a.full_budget) runs.push_back(SuccessByThreshold(scenes, e, thresholds, settings.angle_deg, settings.heading_test));
     if (!runs.empty()) by_threshold.push_back(CurveOverRuns(a.agent, thresholds, runs));
   }
   WriteFileAtomic(out / "curve_steps.csv", CurvesCsv(by_budget, "max_steps"));

@@ -24,6 +24,7 @@ struct CurveSettings {
   int max_steps = 100;        ///< budgets 1..max_steps
   int threshold_steps = 40;   ///< the full-budget episodes' length, for the title
   double angle_deg = 90;      ///< heading tolerance of the distance thresholds
+  benchmark::HeadingTest heading_test = benchmark::HeadingTest::kStrict;
   std::string title;          ///< e.g. "Cross-scene, stop on"
 };
 

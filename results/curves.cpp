@@ -21,14 +21,15 @@ std::vector<double> SuccessByBudget(const std::vector<benchmark::EpisodeResult>&
 
 std::vector<double> SuccessByThreshold(const std::vector<const dataset::Dataset*>& scenes,
                                        const std::vector<benchmark::EpisodeResult>& episodes,
-                                       const std::vector<double>& thresholds, double angle_deg) {
+                                       const std::vector<double>& thresholds, double angle_deg,
+                                       benchmark::HeadingTest test) {
   std::vector<double> sr(thresholds.size(), 0.0);
   if (episodes.empty()) return sr;
   for (const auto& e : episodes) {
     const dataset::Dataset& d = *scenes[size_t(e.task.scene)];
     for (size_t k = 0; k < thresholds.size(); ++k)
       for (int s : e.states)
-        if (benchmark::InGoalRegion(d, s, e.task.target, thresholds[k], angle_deg)) {
+        if (benchmark::InGoalRegion(d, s, e.task.target, thresholds[k], angle_deg, test)) {
           sr[k] += 1;
           break;
         }
@@ -51,11 +52,12 @@ Curve CurveOverRuns(const std::string& agent, const std::vector<double>& x, cons
 }
 
 std::string CurvesCsv(const std::vector<Curve>& curves, const std::string& x_name) {
-  std::string s = "agent," + x_name + ",sr_mean,sr_std\n";
+  // Fractions, as every file scripts read (the curves hold percent, as the plots draw them).
+  std::string s = "agent," + x_name + ",sr_fraction_mean,sr_fraction_std\n";
   for (const auto& c : curves)
     for (size_t i = 0; i < c.x.size(); ++i) {
       char line[256];
-      std::snprintf(line, sizeof line, ",%g,%.2f,%.2f\n", c.x[i], c.mean[i], c.std[i]);
+      std::snprintf(line, sizeof line, ",%g,%.4f,%.4f\n", c.x[i], c.mean[i] / 100, c.std[i] / 100);
       s += CsvField(c.agent) + line;  // the agent's name from its run or module: one quoted field
     }
   return s;

@@ -22,10 +22,11 @@ std::vector<double> SuccessByBudget(const std::vector<benchmark::EpisodeResult>&
 
 /// Success rate (%) for each distance threshold (m): an episode succeeds at a threshold when a
 /// state of its path (the start included) lies within it of the target position and within
-/// `angle_deg` of its heading. The episodes should have run their whole budget with stop off.
+/// `angle_deg` of its heading (under `test`). The episodes should have run their whole budget with stop off.
 std::vector<double> SuccessByThreshold(const std::vector<const dataset::Dataset*>& scenes,
                                        const std::vector<benchmark::EpisodeResult>& episodes,
-                                       const std::vector<double>& thresholds, double angle_deg);
+                                       const std::vector<double>& thresholds, double angle_deg,
+                                       benchmark::HeadingTest test = benchmark::HeadingTest::kStrict);
 
 /// Mean and sample standard deviation over the runs (one y vector per run) at each x.
 Curve CurveOverRuns(const std::string& agent, const std::vector<double>& x, const std::vector<std::vector<double>>& runs);

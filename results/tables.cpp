@@ -26,8 +26,8 @@ MeanStd Metric(const AgentScores& a, const std::string& group, double (*field)(c
   return MeanAndStd(v);
 }
 
-double SuccessPercent(const benchmark::Scores& s) { return 100.0 * s.success_rate; }
-double Spl(const benchmark::Scores& s) { return s.spl; }
+double SuccessRate(const benchmark::Scores& s) { return s.success_rate; }
+double SplMetric(const benchmark::Scores& s) { return s.spl_metric; }
 double SplActions(const benchmark::Scores& s) { return s.spl_actions; }
 double Collisions(const benchmark::Scores& s) { return s.collisions; }
 double Length(const benchmark::Scores& s) { return s.length; }
@@ -78,23 +78,35 @@ std::map<std::string, benchmark::Scores> ScoreByGroup(const std::vector<benchmar
 
 std::string DisplayName(const std::string& agent) {
   if (agent == "random") return "Random Walk";
-  if (agent == "oracle") return "Oracle (shortest path)";
+  if (agent == "oracle") return "Oracle (fewest actions)";
   return agent;
+}
+
+const char* SplDefinition(SplKind kind) {
+  return kind == SplKind::kActions
+             ? "SPL in actions, the paper's: L = fewest actions to the target view, P = actions taken, turns "
+               "included, stop not (the oracle takes the fewest actions: 100)"
+             : "metric SPL, Habitat's: L = geodesic metres to the target position, P = metres travelled, turns "
+               "travel nothing (the oracle takes the fewest actions, not metres: on scans below 100)";
 }
 
 std::vector<TextTable> PaperTables(const std::vector<AgentScores>& agents,
                                    const std::vector<std::string>& groups, const std::string& caption,
                                    bool semantic) {
   const bool seeds = std::any_of(agents.begin(), agents.end(), [](const AgentScores& a) { return a.runs.size() > 1; });
-  auto cell = [&](const AgentScores& a, const std::string& group, bool sr, bool spl) {
-    auto one = [&](const MeanStd& m) { return FormatMeanStd(m, a.runs.size() > 1); };
-    MeanStd success = Metric(a, group, SuccessPercent), s = Metric(a, group, Spl);
-    s.mean *= 100;
-    s.std *= 100;
-    if (sr && spl) return one(success) + " / " + one(s);
-    return sr ? one(success) : one(s);
+  // Percent, as the paper prints them.
+  auto percent = [](MeanStd m) {
+    m.mean *= 100;
+    m.std *= 100;
+    return m;
   };
-  auto table = [&](const std::string& title, bool sr, bool spl, const std::string& what) {
+  auto cell = [&](const AgentScores& a, const std::string& group, bool sr, double (*spl)(const benchmark::Scores&)) {
+    auto one = [&](const MeanStd& m) { return FormatMeanStd(percent(m), a.runs.size() > 1); };
+    const std::string success = one(Metric(a, group, SuccessRate));
+    if (!spl) return success;
+    return sr ? success + " / " + one(Metric(a, group, spl)) : one(Metric(a, group, spl));
+  };
+  auto table = [&](const std::string& title, bool sr, double (*spl)(const benchmark::Scores&), const std::string& what) {
     TextTable t;
     t.caption = title;
     t.header.push_back("");
@@ -105,13 +117,18 @@ std::vector<TextTable> PaperTables(const std::vector<AgentScores>& agents,
       for (const auto& c : Columns(groups)) row.push_back(cell(a, c, sr, spl));
       t.rows.push_back(row);
     }
-    t.note = "Cells: " + what + (seeds ? ", mean \u00b1 standard deviation over training seeds." : ".");
+    t.note = "Cells: " + what + (seeds ? "; mean \u00b1 standard deviation over training seeds." : ".");
     return t;
   };
+  const std::string actions = SplDefinition(SplKind::kActions), metric = SplDefinition(SplKind::kMetric);
   if (semantic)
-    return {table(caption + ": success rate", true, false, "success rate (%)"),
-            table(caption + ": SPL", false, true, "SPL (%, metric lengths)")};
-  return {table(caption, true, true, "success rate (%) / SPL (%, metric lengths)")};
+    return {table(caption + ": success rate", true, nullptr, "success rate (%)"),
+            table(caption + ": SPL in actions", false, SplActions,
+                  "SPL (%) in actions, the paper's, with L the fewest actions to the goal region"),
+            table(caption + ": metric SPL", false, SplMetric,
+                  "metric SPL (%), Habitat's, with L the geodesic metres to the goal region")};
+  return {table(caption + ": SR / SPL in actions", true, SplActions, "success rate (%) / " + actions),
+          table(caption + ": metric SPL", false, SplMetric, metric)};
 }
 
 TextTable StopTable(const std::vector<AgentScores>& agents, const std::string& caption) {
@@ -139,14 +156,14 @@ TextTable StopTable(const std::vector<AgentScores>& agents, const std::string& c
 }
 
 Json ScoresJson(const std::vector<AgentScores>& agents, const std::vector<std::string>& groups) {
-  Json j = {{"groups", Columns(groups)}, {"agents", Json::array()}};
+  Json j = {{"units", kScoreUnits}, {"groups", Columns(groups)}, {"agents", Json::array()}};
   for (const auto& a : agents) {
     Json runs = Json::array();
     for (const auto& run : a.runs) {
       Json cells = Json::object();
       for (const auto& [group, s] : run)
-        cells[group] = {{"episodes", s.episodes}, {"sr", s.success_rate}, {"spl", s.spl},
-                        {"spl_actions", s.spl_actions}, {"collisions", s.collisions}, {"length", s.length},
+        cells[group] = {{"episodes", s.episodes}, {"sr", s.success_rate}, {"spl_actions", s.spl_actions},
+                        {"spl_metric", s.spl_metric}, {"collisions", s.collisions}, {"length", s.length},
                         {"stops", s.stops}, {"reached", s.reached}, {"stop_precision", NumberOrNull(s.stop_precision)},
                         {"stop_recall", NumberOrNull(s.stop_recall)}};
       runs.push_back(cells);
@@ -211,14 +228,15 @@ std::string LatexTables(const std::vector<TextTable>& tables) {
 }
 
 std::string CsvTable(const std::vector<AgentScores>& agents, const std::vector<std::string>& groups) {
-  std::string s = "agent,group,seeds,sr_mean,sr_std,spl_mean,spl_std,spl_actions_mean,spl_actions_std,"
-                  "collisions_mean,length_mean,stop_precision_mean,stop_recall_mean\n";
+  std::string s = "agent,group,seeds,sr_fraction_mean,sr_fraction_std,spl_actions_fraction_mean,spl_actions_fraction_std,"
+                  "spl_metric_fraction_mean,spl_metric_fraction_std,collisions_per_episode_mean,actions_per_episode_mean,"
+                  "stop_precision_fraction_mean,stop_recall_fraction_mean\n";
   for (const auto& a : agents)
     for (const auto& c : Columns(groups)) {
-      MeanStd sr = Metric(a, c, SuccessPercent), spl = Metric(a, c, Spl), spl_a = Metric(a, c, SplActions);
+      MeanStd sr = Metric(a, c, SuccessRate), spl_a = Metric(a, c, SplActions), spl_m = Metric(a, c, SplMetric);
       char line[384];
-      std::snprintf(line, sizeof line, ",%zu,%.2f,%.2f,%.4f,%.4f,%.4f,%.4f,%.3f,%.2f,%.4f,%.4f\n",
-                    a.runs.size(), sr.mean, sr.std, spl.mean, spl.std, spl_a.mean, spl_a.std,
+      std::snprintf(line, sizeof line, ",%zu,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.3f,%.2f,%.4f,%.4f\n",
+                    a.runs.size(), sr.mean, sr.std, spl_a.mean, spl_a.std, spl_m.mean, spl_m.std,
                     Metric(a, c, Collisions).mean, Metric(a, c, Length).mean, Metric(a, c, StopPrecision).mean,
                     Metric(a, c, StopRecall).mean);
       s += CsvField(a.agent) + "," + CsvField(c) + line;

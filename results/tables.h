@@ -1,9 +1,11 @@
 #pragma once
 // Benchmark tables in the paper's layout: rows are agents ("Random Walk", "NeoNav (cpu)"),
 // columns the groups (categories or distance bins) and "Avg.", cells "SR / SPL" both in
-// percent ("19.9 / 5.9"); with several training seeds per agent, mean ± standard deviation.
-// The semantic suite is tabled as the paper does: success rate only, SPL in a second table.
-// Written as Markdown, HTML (the report), LaTeX (table.tex, for papers) and CSV (for scripts).
+// percent ("19.9 / 5.9") with SPL in actions as the paper's authors count it; metric SPL
+// (Habitat's) in a table of its own, labelled so. With several training seeds per agent, mean ±
+// standard deviation. The semantic suite is tabled as the paper does: success rate only, SPL
+// apart. Written as Markdown, HTML (the report), LaTeX (table.tex, for papers) and CSV (for
+// scripts). What scripts read (scores.json, table.csv) holds fractions in [0, 1], never percent.
 
 #include <map>
 #include <string>
@@ -45,7 +47,17 @@ struct TextTable {
   std::string note;                            ///< what the cells are
 };
 
-/// The tables of one bench run: one ("SR / SPL"), or for the semantic suite two (SR, SPL).
+/// The two SPLs: in actions (the NeoNav authors' code) and metric (Habitat's).
+enum class SplKind { kActions, kMetric };
+
+/// What a table's note says an SPL is: its L and P, and where the oracle scores 100.
+const char* SplDefinition(SplKind kind);
+
+/// The units of scores.json and table.csv, as scores.json states them.
+inline constexpr const char* kScoreUnits = "sr, spl_actions, spl_metric, stop_precision, stop_recall: fractions in [0, 1]";
+
+/// The tables of one bench run: "SR / SPL in actions" and "metric SPL"; for the semantic suite
+/// three (SR, SPL in actions, metric SPL).
 std::vector<TextTable> PaperTables(const std::vector<AgentScores>& agents,
                                    const std::vector<std::string>& groups, const std::string& caption,
                                    bool semantic);
@@ -56,9 +68,9 @@ std::vector<TextTable> PaperTables(const std::vector<AgentScores>& agents,
 TextTable StopTable(const std::vector<AgentScores>& agents, const std::string& caption);
 
 /// Every run's scores per group, as JSON for scripts and `mjnav study`: {"groups": [...],
-/// "agents": [{"agent", "runs": [{"GROUP": {"sr", "spl", "spl_actions", "collisions",
-/// "length", "episodes", "stops", "reached", "stop_precision", "stop_recall"}}]}]} with SR and
-/// SPL as fractions, null where a ratio is undefined.
+/// "agents": [{"agent", "runs": [{"GROUP": {"sr", "spl_actions", "spl_metric", "collisions",
+/// "length", "episodes", "stops", "reached", "stop_precision", "stop_recall"}}]}], "units"}
+/// with SR and SPL as fractions, null where a ratio is undefined.
 Json ScoresJson(const std::vector<AgentScores>& agents, const std::vector<std::string>& groups);
 
 /// The row name a table shows for an agent ("random" -> "Random Walk").
@@ -69,8 +81,8 @@ std::string MarkdownTables(const std::vector<TextTable>& tables);
 std::string HtmlTables(const std::vector<TextTable>& tables);
 /// A LaTeX fragment (booktabs: \toprule, \midrule, \bottomrule) of `table` environments.
 std::string LatexTables(const std::vector<TextTable>& tables);
-/// One line per agent and column, every metric, means and standard deviations; SR in %,
-/// SPL in [0, 1].
+/// One line per agent and column, every metric, means and standard deviations; rates as
+/// fractions in [0, 1], the unit in each column's name.
 std::string CsvTable(const std::vector<AgentScores>& agents, const std::vector<std::string>& groups);
 
 }  // namespace mjnav::results

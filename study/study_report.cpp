@@ -24,7 +24,8 @@ namespace {
 
 /// One agent's scores in one group, per run (training seed).
 struct Cell {
-  std::vector<double> sr, spl, precision, recall;  // SR and SPL in %, precision and recall fractions (NaN: none)
+  std::vector<double> sr, spl;           // SR and SPL in actions (the paper's), in %
+  std::vector<double> precision, recall;  // fractions (NaN: none)
   int episodes = 0;                                // per run
 };
 
@@ -66,7 +67,7 @@ BenchResult ReadBench(const fs::path& study_dir, const Plan& plan, const BenchJo
         const JsonField c = agent["runs"][k][g];
         Cell& cell = out.cells[g];
         cell.sr.push_back(100 * c["sr"].NumberIn(0, 1));
-        cell.spl.push_back(100 * c["spl"].NumberIn(0, 1));
+        cell.spl.push_back(100 * c["spl_actions"].NumberIn(0, 1));
         cell.precision.push_back(NumberOrNan(c["stop_precision"].raw()));
         cell.recall.push_back(NumberOrNan(c["stop_recall"].raw()));
         cell.episodes = c["episodes"].Int(0);
@@ -145,8 +146,10 @@ std::string SuiteTable(const BenchResult& b, const StudySpec& spec) {
     for (const auto& g : b.groups) prow.push_back(PaperCell(*paper, it->second, g));
     s += Row(prow);
   }
-  s += std::string("\nCells: ") + (semantic ? "success rate (%)" : "success rate (%) / SPL (%)") +
-       ", mean ± standard deviation over training seeds where an agent has several.\n";
+  s += std::string("\nCells: ") +
+       (semantic ? "success rate (%)" : "success rate (%) / " + std::string(results::SplDefinition(results::SplKind::kActions))) +
+       "; mean ± standard deviation over training seeds where an agent has several. The paper's rows hold the same "
+       "quantities (its authors' code counts SPL in actions). Metric SPL is in each bench's table.md.\n";
   if (b.job.stop == "on") {
     s += "\nHow the agents stop (all groups): precision = stops inside the goal region / stops issued; "
          "recall = stops inside / episodes that reached the goal region.\n\n";
@@ -201,7 +204,7 @@ std::string ScalingTable(const std::vector<const BenchResult*>& benches, const S
     }
   }
   (void)spec;
-  return s + "\nCells: success rate (%) / SPL (%), mean ± standard deviation over training seeds.\n\n";
+  return s + "\nCells: success rate (%) / SPL in actions (%, the paper's), mean ± standard deviation over training seeds.\n\n";
 }
 
 // ---- claims ----
@@ -395,9 +398,11 @@ Json Summary(const std::vector<BenchResult>& benches) {
       const Cell& c = a.cells.at("Average");
       MeanStd sr = MeanAndStd(c.sr), spl = MeanAndStd(c.spl), p = MeanAndStd(c.precision), r = MeanAndStd(c.recall);
       auto num = [](double x) { return std::isnan(x) ? Json(nullptr) : Json(std::round(x * 1e4) / 1e4); };
+      // Fractions, as scores.json and table.csv (the cells hold percent).
       records.push_back({{"suite", b.job.suite}, {"stop", b.job.stop}, {"split", b.job.split},
-                         {"train_scenes", b.job.train_scenes}, {"agent", a.agent}, {"sr_mean", num(sr.mean)},
-                         {"sr_std", num(sr.std)}, {"spl_mean", num(spl.mean)}, {"spl_std", num(spl.std)},
+                         {"train_scenes", b.job.train_scenes}, {"agent", a.agent}, {"sr_mean", num(sr.mean / 100)},
+                         {"sr_std", num(sr.std / 100)}, {"spl_actions_mean", num(spl.mean / 100)},
+                         {"spl_actions_std", num(spl.std / 100)},
                          {"stop_precision", b.job.stop == "on" ? num(p.mean) : Json(nullptr)},
                          {"stop_recall", b.job.stop == "on" ? num(r.mean) : Json(nullptr)}, {"seeds", a.seeds}});
     }
@@ -439,7 +444,9 @@ void WriteStudyReport(const StudySpec& spec, const Plan& plan, const fs::path& s
             "(standard error over seeds, std / sqrt(n); with one seed, the binomial error of the episodes).\n\n" +
             claims.text;
   WriteFileAtomic(study_dir / "tables.md", tables);
-  WriteJsonFile(study_dir / "summary.json", {{"study", spec.name}, {"records", Summary(benches)}, {"claims", claims.json}});
+  WriteJsonFile(study_dir / "summary.json", {{"study", spec.name},
+                                             {"units", "sr, spl_actions, stop_precision, stop_recall: fractions in [0, 1]"},
+                                             {"records", Summary(benches)}, {"claims", claims.json}});
 
   // The page: how it was run, the tables, the curves and the training curves (copied into figures/).
   EnsureRealDir(study_dir / "figures");

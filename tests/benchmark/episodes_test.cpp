@@ -13,6 +13,8 @@
 #include "benchmark/episodes.h"
 #include "benchmark/metrics.h"
 #include "benchmark/scene_graph.h"
+#include "benchmark/task_sampler.h"
+#include "core/rng.h"
 #include "support/lattice_dataset.h"
 
 namespace mjnav::benchmark {
@@ -60,7 +62,7 @@ TEST_CASE("SPL and success rate on hand-computed episodes") {
   c.collisions = 3;
   Scores s = Score({a, b, c});
   CHECK(s.success_rate == Approx(2.0 / 3));
-  CHECK(s.spl == Approx((0.5 + 1.0 + 0.0) / 3));
+  CHECK(s.spl_metric == Approx((0.5 + 1.0 + 0.0) / 3));
   CHECK(s.spl_actions == Approx((0.5 + 1.0) / 3));
   CHECK(s.collisions == Approx(1.0));
   CHECK(s.length == Approx((8 + 7 + 100) / 3.0));
@@ -85,7 +87,7 @@ TEST_CASE("the oracle scores SR 100% and metric SPL 1.0 with and without stop") 
     settings.stop = stop;
     Scores s = Score(RunEpisodes(scenes, tasks, *oracle, settings));
     CHECK(s.success_rate == 1.0);
-    CHECK(s.spl == Approx(1.0));
+    CHECK(s.spl_metric == Approx(1.0));
     CHECK(s.collisions == 0.0);
     if (stop) CHECK(s.spl_actions == Approx(1.0));
     // Every episode reaches the region; with stop each ends by a stop inside it.
@@ -94,6 +96,125 @@ TEST_CASE("the oracle scores SR 100% and metric SPL 1.0 with and without stop") 
     if (stop) CHECK(s.stop_precision == 1.0);
     if (stop) CHECK(s.stop_recall == 1.0);
   }
+}
+
+/// A lattice of `views` headings per node (no views rendered).
+dataset::Dataset LatticeWithHeadings(int ni, int nj, int views) {
+  GridParams grid;
+  grid.views = views;
+  std::vector<uint8_t> free(size_t(ni * nj), 1);
+  NavGraph g = BuildLatticeGraph(grid, {0, 0}, ni, nj, free, [](const Eigen::Vector2d&, const Eigen::Vector2d&) { return true; });
+  dataset::Dataset d;
+  d.scene = "k" + std::to_string(views);
+  dataset::FillStatesFromGraph(g, d);
+  return d;
+}
+
+TEST_CASE("the goal region's heading test: strict as the authors' code, inclusive by name") {
+  // The headings of the target's node inside the region with a tolerance of 90 degrees.
+  auto inside = [](int views, HeadingTest test) {
+    dataset::Dataset d = LatticeWithHeadings(3, 3, views);
+    const int target = 0;  // node 0, heading 0
+    std::vector<double> headings;
+    for (int s = 0; s < d.num_states(); ++s)
+      if (d.node[s] == d.node[target] && InGoalRegion(d, s, target, 1.0, 90.0, test)) {
+        double h = d.heading_deg[s] > 180 ? d.heading_deg[s] - 360 : d.heading_deg[s];
+        headings.push_back(std::round(h));
+      }
+    std::sort(headings.begin(), headings.end());
+    return headings;
+  };
+  CHECK(inside(4, HeadingTest::kStrict) == std::vector<double>{0});
+  CHECK(inside(6, HeadingTest::kStrict) == std::vector<double>{-60, 0, 60});
+  CHECK(inside(12, HeadingTest::kStrict) == std::vector<double>{-60, -30, 0, 30, 60});
+  CHECK(inside(4, HeadingTest::kInclusive) == std::vector<double>{-90, 0, 90});
+  CHECK(inside(12, HeadingTest::kInclusive) == std::vector<double>{-90, -60, -30, 0, 30, 60, 90});
+  // A tolerance of 0 keeps the target's own heading under either test.
+  dataset::Dataset d = LatticeWithHeadings(2, 2, 4);
+  CHECK(InGoalRegion(d, 0, 0, 1.0, 0.0, HeadingTest::kStrict));
+  CHECK_FALSE(InGoalRegion(d, 1, 0, 1.0, 0.0, HeadingTest::kInclusive));
+  CHECK(ParseHeadingTest("strict", "--goal-heading") == HeadingTest::kStrict);
+  CHECK_THROWS_WITH(ParseHeadingTest("loose", "--goal-heading"), Catch::Contains("--goal-heading: loose: expected strict"));
+}
+
+TEST_CASE("on a scan with noisy image positions the oracle takes the fewest actions: SPL in actions 1") {
+  // AVD's images of one location lie up to ~12 cm apart and its lattice is irregular: jitter a
+  // K = 6 lattice's locations by up to 12 cm (seeded). Fewest actions and fewest metres then
+  // part ways: the metrically shortest way takes extra turns to line up with a diagonal.
+  dataset::Dataset d = LatticeWithHeadings(7, 6, 6);
+  Rng rng(7);
+  std::vector<Eigen::Vector2d> moved = d.node_position;
+  for (auto& p : moved) p += Eigen::Vector2d(0.24 * (Uniform01(rng) - 0.5), 0.24 * (Uniform01(rng) - 0.5));
+  for (int s = 0; s < d.num_states(); ++s) d.position[s].head<2>() += moved[d.node[s]] - d.node_position[d.node[s]];
+  d.node_position = moved;
+  std::vector<const dataset::Dataset*> scenes = {&d};
+  std::vector<Task> tasks = AllPairs(d, 5);
+  REQUIRE(tasks.size() > 100);
+  EpisodeSettings settings;
+  auto episodes = RunEpisodes(scenes, tasks, *MakeOraclePolicy(scenes), settings);
+  Scores s = Score(episodes);
+  CHECK(s.success_rate == 1.0);
+  CHECK(s.spl_actions == Approx(1.0));
+  for (const auto& e : episodes) CHECK(int(e.actions.size()) - 1 == e.shortest_actions);
+  // The test means something: here the path of fewest actions is metrically longer than the
+  // geodesic on some tasks (metric SPL below 1), so a metrically shortest oracle would have
+  // taken more actions on them.
+  CHECK(s.spl_metric < 0.999);
+}
+
+TEST_CASE("semantic SPL: L is the shortest way to the goal region, not to the view") {
+  // A corridor 1 x 12 facing +x; a TV seen from the far end (node 11, heading 0). With a
+  // semantic step radius of 2 the region is every state within 2 actions of that view: nodes
+  // 9..11 facing +x and a few turned ones.
+  dataset::Dataset d = testing::LatticeDataset(12, 1);
+  for (const std::string& c : SemanticCategories()) {
+    dataset::ObjectRecord o;
+    o.id = int(d.objects.size());
+    o.category = c;
+    d.objects.push_back(o);
+  }
+  auto state_at = [&](int i, int heading) {
+    for (int n = 0; n < d.num_nodes(); ++n)
+      if (d.node_lattice[n] == std::array<int, 2>{i, 0}) return n * 4 + heading;
+    return -1;
+  };
+  const int tv = int(std::find(SemanticCategories().begin(), SemanticCategories().end(), "TV") - SemanticCategories().begin());
+  const int view = state_at(11, 0);
+  d.visibility.push_back({view, tv, 0.1f, {0, 0, 1, 1}, 1.0f, true});
+  EpisodeSettings settings;
+  settings.semantic_steps = 2;
+  // From node 0 facing +x: 9 moves forward reach node 9, the region's edge (2 from the view).
+  const Task task{0, state_at(0, 0), view, "TV", tv};
+  class Script : public Policy {
+   public:
+    explicit Script(int moves) : moves_(moves) {}
+    std::string name() const override { return "script"; }
+    bool semantic_goals() const override { return true; }
+    std::vector<ActionProbabilities> Act(const std::vector<PolicyQuery>& q) override {
+      ActionProbabilities p{};
+      p[q[0].step < moves_ ? kMoveForward : kStop] = 1;
+      return {p};
+    }
+    int moves_;
+  };
+  for (int moves : {9, 10, 11}) {
+    INFO(moves << " moves, then stop");
+    Script script(moves);
+    auto e = RunEpisodes({&d}, {task}, script, settings)[0];
+    REQUIRE(e.success);
+    CHECK(e.shortest_actions == 9);
+    CHECK(e.geodesic_m == Approx(4.5));
+    Scores s = Score({e});
+    CHECK(s.spl_actions == Approx(9.0 / moves));
+    CHECK(s.spl_metric == Approx(9.0 / moves));
+  }
+  // The oracle walks to the region's nearest state, not to the view: SPL 1 in both.
+  auto oracle = MakeOraclePolicy({&d}, settings.semantic_steps);
+  auto o = RunEpisodes({&d}, {task}, *oracle, settings)[0];
+  CHECK(o.success);
+  CHECK(o.actions.size() == 10);  // 9 moves and the stop
+  CHECK(Score({o}).spl_actions == Approx(1.0));
+  CHECK(Score({o}).spl_metric == Approx(1.0));
 }
 
 TEST_CASE("stop precision and recall on hand-made episodes") {
@@ -180,7 +301,12 @@ TEST_CASE("stop semantics with and without stop") {
   auto r = RunEpisodes({&d}, {{0, 0, far, "x"}, {0, 1, 0, "x"}}, policy, with);
   CHECK_FALSE(r[0].success);  // stop outside the goal region ends the episode as a failure
   CHECK(r[0].actions == std::vector<int>{kStop});
-  CHECK(r[1].success);        // state 1 is node 0 turned by 90 degrees: inside the goal region
+  // State 1 is node 0 turned by 90 degrees: outside the authors' (strict) region, inside the
+  // inclusive one.
+  CHECK_FALSE(r[1].success);
+  EpisodeSettings inclusive;
+  inclusive.heading_test = HeadingTest::kInclusive;
+  CHECK(RunEpisodes({&d}, {{0, 1, 0, "x"}}, policy, inclusive)[0].success);
   EpisodeSettings without;
   without.stop = false;
   without.max_steps = 3;
@@ -192,7 +318,11 @@ TEST_CASE("stop semantics with and without stop") {
   without.max_steps = 100;
   auto o = RunEpisodes({&d}, {{0, 0, far, "x"}}, *oracle, without);
   CHECK(o[0].success);
-  CHECK(o[0].actions.size() < size_t(o[0].shortest_actions));  // the region is entered early
+  CHECK(o[0].success);
+  CHECK(o[0].actions.size() <= size_t(o[0].shortest_actions));  // the region is entered, at the latest at the view
+  without.heading_test = HeadingTest::kInclusive;  // a wider region: entered before the view
+  CHECK(RunEpisodes({&d}, {{0, 0, far, "x"}}, *oracle, without)[0].actions.size() < size_t(o[0].shortest_actions));
+  without.heading_test = HeadingTest::kStrict;
   // With the full budget (the threshold curve) every episode makes max_steps moves, stop never
   // taken, and the path up to the region is the same as when it ends there.
   without.full_budget = true;

@@ -111,7 +111,7 @@ TEST_CASE("semantic: starts lie outside the goal region, success within 5 action
   for (const auto& e : episodes) CHECK(e.success == (steps[e.task.start] <= 5));
 }
 
-TEST_CASE("the oracle scores SR 100% and metric SPL 1.0 on every suite, with and without stop") {
+TEST_CASE("the oracle scores SR 100% and SPL in actions 1.0 on every suite, with and without stop") {
   dataset::Dataset d = House();
   SamplerParams params;
   params.tasks_per_group = 40;
@@ -130,7 +130,11 @@ TEST_CASE("the oracle scores SR 100% and metric SPL 1.0 on every suite, with and
       Scores s = Score(RunEpisodes(scenes, tasks, *oracle, settings));
       CHECK(s.episodes == int(tasks.size()));
       CHECK(s.success_rate == Approx(1.0));
-      CHECK(s.spl == Approx(1.0));
+      CHECK(s.spl_actions == Approx(1.0));
+      // On a K = 4 lattice the fewest actions are the fewest metres to a view (moves go four
+      // ways without turning); to a semantic region the fewest actions can end at a farther
+      // location facing the right way.
+      if (name != "semantic") CHECK(s.spl_metric == Approx(1.0));
     }
 }
 

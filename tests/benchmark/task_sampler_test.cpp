@@ -60,7 +60,7 @@ TEST_CASE("a suite that cannot find enough tasks says how many it found and why"
   dataset::Dataset d = testing::LatticeDataset(6, 1, {}, "line");
   Rng rng(1);
   CHECK_THROWS_WITH(SampleTasks({&d}, {{0, {0}, -1}}, 100, "Table", {}, rng),
-                    Catch::Contains("Table: found 14 start states with a geodesic/euclidean ratio in [1, 1.1] and 0 above it"));
+                    Catch::Contains("Table: found 18 start states with a geodesic/euclidean ratio in [1, 1.1] and 0 above it"));
   dataset::Dataset empty = d;
   CHECK_THROWS_WITH(CrossSceneSuite({&empty}, {}), Catch::Contains("category Table: no target-view candidates in the 1 test scenes"));
 }

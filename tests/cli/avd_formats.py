@@ -190,7 +190,7 @@ bench = os.path.join(work, "bench")
 run("bench", "--data", data, "--split", os.path.join(work, "test_only.json"), "--agent", "random", "--agent", "oracle",
     "--tasks-per-group", "30", "--out", bench)
 table = open(os.path.join(bench, "table.md")).read()
-assert "| Oracle (shortest path) | 100.0 / 100.0 |" in table, table
+assert "| Oracle (fewest actions) | 100.0 / 100.0 |" in table, table
 # Rotation-only tasks (L = 0) and tasks across locations: the oracle's metric SPL is 1.
 with h5py.File(os.path.join(data, HOME + ".h5"), "r") as f:
     scene_hash = f.attrs["scene_hash"]
@@ -204,7 +204,7 @@ episodes = [e for a in results["agents"] for e in a["episodes"]] if "agents" in 
 turns = [e for e in episodes if e["group"] == "turn"]
 assert turns and all(e["success"] and e["geodesic_m"] == 0 and e["path_m"] == 0 for e in turns), turns[:1]
 table = open(os.path.join(work, "bench_turn", "table.md")).read()
-assert table.count("| Oracle (shortest path) | 100.0 / 100.0 |") >= 1, table
+assert table.count("| Oracle (fewest actions) | 100.0 / 100.0 |") >= 1, table
 print("ok: a test-only split of the scan benchmarks random and oracle; oracle metric SPL 1 (L = 0 included)")
 
 # ------------------------------------------------------------------ 4. NeoNav with 6 of 12 views

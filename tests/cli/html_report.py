@@ -62,7 +62,7 @@ results = json.load(open("bench_on/results.json"))
 random = [a for a in results["agents"] if a["agent"] == "random"][0]["episodes"]
 sr = 100.0 * sum(e["success"] for e in random) / len(random)
 assert re.search(r"<th>Random Walk</th>(<td>[^<]*</td>)*<td>%.1f / [0-9.]+</td></tr>" % sr, page), sr
-assert "<th>Oracle (shortest path)</th><td>100.0 / 100.0</td>" in page
+assert "<th>Oracle (fewest actions)</th><td>100.0 / 100.0</td>" in page
 assert "Semantic goals" in page and "<th>Avg.</th>" in page
 info = json.load(open("bench_on/run_info.json"))
 assert info["command"].startswith("mjnav bench --data data --split split.json --agent random --agent oracle"), info["command"]

@@ -67,7 +67,7 @@ assert len(targets) == 5, targets
 run("bench", "--data", W("data"), "--split", W("split.json"), "--agent", "random", "--agent", "oracle",
     "--suite", "cross-target", "--tasks-per-group", "10", "--novel-targets", "10", "--out", W("bench"))
 table = open(W("bench", "table.md")).read()
-assert "| Oracle (shortest path) | 100.0 / 100.0 | 100.0 / 100.0 | 100.0 / 100.0 | 100.0 / 100.0 | 100.0 / 100.0 |" in table, table
+assert "| Oracle (fewest actions) | 100.0 / 100.0 | 100.0 / 100.0 | 100.0 / 100.0 | 100.0 / 100.0 | 100.0 / 100.0 |" in table, table
 print("ok: the imported house renders, splits (target views of %s) and benchmarks (cross-target)"
       % ", ".join(sorted({t["category"] for t in targets})))
 

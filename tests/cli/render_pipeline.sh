@@ -110,7 +110,7 @@ for run in a b; do
     --tasks "$work/tasks.json" --seed 4 --out "$work/bench_$run" >/dev/null 2>&1
 done
 cmp "$work/bench_a/results.json" "$work/bench_b/results.json"
-grep -q "| Oracle (shortest path) | 100.0 / 100.0 |" "$work/bench_a/table.md"
+grep -q "| Oracle (fewest actions) | 100.0 / 100.0 |" "$work/bench_a/table.md"
 if "$mjnav" bench --data "$work/full" --split "$work/split.json" --agent oracle --tasks "$work/tasks_other.json" --out "$work/b" 2>"$work/err" >/dev/null; then exit 1; fi
 grep -q "tasks_other.json: scene_hash.kitchen_000[01]: is 0123" "$work/err"
 if "$mjnav" bench --data "$work/full" --split "$work/split.json" --agent oracle --tasks "$work/tasks_range.json" --out "$work/b" 2>"$work/err" >/dev/null; then exit 1; fi
@@ -147,7 +147,7 @@ json.dump({"suite": "cross-target", "scene_hash": {scene: f.attrs["scene_hash"]}
 PY
 "$mjnav" bench --data "$work/full" --split "$work/split.json" --agent oracle --tasks "$work/tasks_train.json" \
   --out "$work/bench_train" >/dev/null 2>&1
-grep -q "Cross-target .*| Oracle (shortest path) | 100.0 / 100.0 |" <(tr '\n' ' ' < "$work/bench_train/table.md")
+grep -q "Cross-target .*| Oracle (fewest actions) | 100.0 / 100.0 |" <(tr '\n' ' ' < "$work/bench_train/table.md")
 # Imported AVD scans through bench: random and oracle need only their graphs and positions.
 "$mjnav" scenes import-avd "$work/avd/Home_002_1" --out "$work/back" --size 32 >/dev/null 2>&1
 /usr/bin/python3 - "$work/back" "$work" <<'PY'
@@ -163,7 +163,7 @@ json.dump({"scene_hash": {"kitchen_0000": hashes["kitchen_0000"]},
 PY
 "$mjnav" bench --data "$work/back" --split "$work/split_avd.json" --agent random --agent oracle \
   --tasks "$work/tasks_avd.json" --out "$work/bench_avd" >/dev/null
-grep -q "| Oracle (shortest path) | 100.0 / 100.0 |" "$work/bench_avd/table.md"
+grep -q "| Oracle (fewest actions) | 100.0 / 100.0 |" "$work/bench_avd/table.md"
 # The report of two bench folders: every picture it links exists and is SVG; curves are monotone.
 "$mjnav" report "$work/bench_a/" "$work/bench_avd" --out "$work/report/report.md" >/dev/null
 if "$mjnav" report "$work/scenes" --out "$work/r.md" 2>"$work/err" >/dev/null; then exit 1; fi
@@ -176,13 +176,14 @@ links = re.findall(r"!\[[^\]]*\]\(([^)]+)\)", text)
 assert any(l.endswith("curve_steps.svg") for l in links) and any("maps/" in l for l in links), links
 for l in links:
     ET.parse(os.path.join(os.path.dirname(page), l))  # every picture exists and is well-formed SVG
-# Two bench folders (stop on), each with its SR / SPL table and its stop precision / recall table.
-assert text.count("| Oracle (shortest path) |") == 4 and "## bench_a\n" in text and "## bench_avd\n" in text
+# Two bench folders (stop on), each with its SR / SPL table, its metric SPL table and its stop
+# precision / recall table.
+assert text.count("| Oracle (fewest actions) |") == 6 and "## bench_a\n" in text and "## bench_avd\n" in text
 rows = list(csv.DictReader(open(f"{bench}/curve_threshold.csv")))
-oracle = [float(r["sr_mean"]) for r in rows if r["agent"] == "oracle"]
+oracle = [float(r["sr_fraction_mean"]) for r in rows if r["agent"] == "oracle"]
 assert oracle == sorted(oracle) and len(oracle) == 12, oracle  # success grows with the threshold
-steps = [float(r["sr_mean"]) for r in csv.DictReader(open(f"{bench}/curve_steps.csv")) if r["agent"] == "oracle"]
-assert steps == sorted(steps) and steps[-1] == 100.0
+steps = [float(r["sr_fraction_mean"]) for r in csv.DictReader(open(f"{bench}/curve_steps.csv")) if r["agent"] == "oracle"]
+assert steps == sorted(steps) and steps[-1] == 1.0
 print("ok: report with %d pictures, curves monotone" % len(links))
 PY
 # The tasks as Habitat episodes: json.gz with its fields; a heading turns Habitat's -z forward

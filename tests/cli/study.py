@@ -76,10 +76,10 @@ def main():
             fail(f"no {name} in {full}")
     summary = json.load(open(os.path.join(full, "summary.json")))
     records = {(r["suite"], r["stop"], r["split"], r["agent"]): r for r in summary["records"]}
-    oracle = records.get(("cross-scene", "on", "main", "Oracle (shortest path)"))
-    if not oracle or oracle["sr_mean"] != 100.0 or oracle["stop_precision"] != 1.0:
-        fail(f"the oracle's record is not 100 % SR with stop precision 1: {oracle}")
-    for key in ("sr_mean", "sr_std", "spl_mean", "spl_std", "stop_precision", "stop_recall", "seeds"):
+    oracle = records.get(("cross-scene", "on", "main", "Oracle (fewest actions)"))
+    if not oracle or oracle["sr_mean"] != 1.0 or oracle["spl_actions_mean"] != 1.0 or oracle["stop_precision"] != 1.0:
+        fail(f"the oracle's record is not SR 1 and SPL in actions 1 with stop precision 1: {oracle}")
+    for key in ("sr_mean", "sr_std", "spl_actions_mean", "spl_actions_std", "stop_precision", "stop_recall", "seeds"):
         if key not in oracle:
             fail(f"summary record lacks {key}")
     if ("cross-scene", "off", "main-1", "NeoNav (cpu)") not in records:

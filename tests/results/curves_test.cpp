@@ -47,7 +47,7 @@ TEST_CASE("curves over runs: mean and sample standard deviation, CSV rows") {
   CHECK(c.mean == std::vector<double>{20, 20});
   CHECK(c.std[0] == Approx(14.1421356));
   CHECK(c.std[1] == Approx(0));
-  CHECK(CurvesCsv({c}, "x") == "agent,x,sr_mean,sr_std\n\"a\",1,20.00,14.14\n\"a\",2,20.00,0.00\n");
+  CHECK(CurvesCsv({c}, "x") == "agent,x,sr_fraction_mean,sr_fraction_std\n\"a\",1,0.2000,0.1414\n\"a\",2,0.2000,0.0000\n");
 }
 
 TEST_CASE("plots and maps are whole SVG documents with every series") {

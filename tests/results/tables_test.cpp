@@ -10,20 +10,28 @@
 namespace mjnav::results {
 namespace {
 
+/// Scores with SPL in actions `spl` and metric SPL half of it.
 std::map<std::string, benchmark::Scores> Run(double sr, double spl) {
   benchmark::Scores s;
   s.episodes = 10;
   s.success_rate = sr;
-  s.spl = spl;
+  s.spl_actions = spl;
+  s.spl_metric = spl / 2;
   return {{"Table", s}, {"[2,3]", s}, {"Average", s}};
 }
 
 }  // namespace
 
-TEST_CASE("a run's table reads as the paper prints it: SR / SPL in percent, Random Walk, Avg.", "[results]") {
+TEST_CASE("a run's table reads as the paper prints it: SR / SPL in actions in percent, Random Walk, Avg.", "[results]") {
   std::vector<AgentScores> agents = {{"random", {Run(0.199, 0.059)}}, {"NeoNav (cpu)", {Run(0.5, 0.2), Run(0.3, 0.1)}}};
   auto tables = PaperTables(agents, {"Table", "[2,3]"}, "Cross-scene, stop on", false);
-  REQUIRE(tables.size() == 1);
+  REQUIRE(tables.size() == 2);
+  // Which SPL each table holds is in its caption and its note.
+  CHECK(tables[0].caption == "Cross-scene, stop on: SR / SPL in actions");
+  CHECK(tables[0].note.find("SPL in actions, the paper's: L = fewest actions") != std::string::npos);
+  CHECK(tables[1].caption == "Cross-scene, stop on: metric SPL");
+  CHECK(tables[1].note.find("metric SPL, Habitat's: L = geodesic metres") != std::string::npos);
+  CHECK(tables[1].rows[0] == std::vector<std::string>{"Random Walk", "2.9", "2.9", "2.9"});
   CHECK(tables[0].header == std::vector<std::string>{"", "Table", "[2,3]", "Avg."});
   CHECK(tables[0].rows[0] == std::vector<std::string>{"Random Walk", "19.9 / 5.9", "19.9 / 5.9", "19.9 / 5.9"});
   // Two seeds: mean and standard deviation, with a real plus-minus sign.
@@ -38,7 +46,7 @@ TEST_CASE("a run's table reads as the paper prints it: SR / SPL in percent, Rand
   CHECK(tex.find("\\toprule") != std::string::npos);
   CHECK(tex.find("40.0 $\\pm$ 14.1 / 15.0 $\\pm$ 7.1") != std::string::npos);
   CHECK(tex.find(" & {[}2,3] & Avg. \\\\") != std::string::npos);
-  CHECK(tex.find("(\\%, metric lengths)") != std::string::npos);
+  CHECK(tex.find("success rate (\\%) / SPL in actions") != std::string::npos);
   CHECK(tex.find("\\begin{tabular}{lccc}") != std::string::npos);
 
   // Names from the inputs (an agent's mjnav_name, a group) reach every format as plain text.
@@ -52,20 +60,25 @@ TEST_CASE("a run's table reads as the paper prints it: SR / SPL in percent, Rand
   const std::string csv = CsvTable(hostile, {"Table"});
   CHECK(csv.find("\n\"\\input{/etc/passwd}\\n| x | [y](javascript:z) \"\"q\"\",=1\",\"Table\",1,") != std::string::npos);
   CHECK(std::count(csv.begin(), csv.end(), '\n') == 3);  // the header and two groups, one line each
+  // One unit for every rate, in the column's name: SR 0.5, SPL in actions 0.25, metric 0.125.
+  CHECK(csv.rfind("agent,group,seeds,sr_fraction_mean,sr_fraction_std,spl_actions_fraction_mean,", 0) == 0);
+  CHECK(csv.find(",\"Table\",1,0.5000,0.0000,0.2500,0.0000,0.1250,0.0000,") != std::string::npos);
 
   agents[0].agent = "a <b> & c";
   const std::string html = HtmlTables(PaperTables(agents, {"Table"}, "x", false));
   CHECK(html.find("<th>a &lt;b&gt; &amp; c</th>") != std::string::npos);
-  CHECK(html.find("<caption>x</caption>") != std::string::npos);
+  CHECK(html.find("<caption>x: SR / SPL in actions</caption>") != std::string::npos);
 }
 
 TEST_CASE("the semantic suite is tabled as the paper does: success rate, then SPL apart", "[results]") {
   auto tables = PaperTables({{"random", {Run(0.25, 0.125)}}}, {"Table"}, "Semantic, stop on", true);
-  REQUIRE(tables.size() == 2);
+  REQUIRE(tables.size() == 3);
   CHECK(tables[0].caption == "Semantic, stop on: success rate");
   CHECK(tables[0].rows[0] == std::vector<std::string>{"Random Walk", "25.0", "25.0"});
-  CHECK(tables[1].caption == "Semantic, stop on: SPL");
+  CHECK(tables[1].caption == "Semantic, stop on: SPL in actions");
   CHECK(tables[1].rows[0] == std::vector<std::string>{"Random Walk", "12.5", "12.5"});
+  CHECK(tables[2].caption == "Semantic, stop on: metric SPL");
+  CHECK(tables[2].rows[0] == std::vector<std::string>{"Random Walk", "6.2", "6.2"});
 }
 
 }  // namespace mjnav::results
@@ -93,6 +106,7 @@ TEST_CASE("the stop table and scores.json: precision and recall over seeds, unde
   CHECK(j["agents"][0]["runs"][1]["Average"]["stop_precision"].is_null());
   CHECK(j["agents"][0]["runs"][0]["Average"]["stop_recall"] == 0.25);
   CHECK(j["agents"][1]["agent"] == "Random Walk");
+  CHECK(j["units"] == kScoreUnits);
 }
 
 }  // namespace mjnav::results

@@ -118,7 +118,7 @@ TEST_CASE("our agents' table names map to the paper's rows") {
   CHECK(PaperRowName("TD-A3C-U (cpu)") == "TD-A3C-U");
   CHECK(PaperRowName("NeoNav-Semantic (cpu)") == "Ours (Depth)");
   CHECK(PaperRowName("TD-Semantic (masks, cpu)") == "TD-Semantic (Object)");
-  CHECK(PaperRowName("Oracle (shortest path)").empty());
+  CHECK(PaperRowName("Oracle (fewest actions)").empty());
   REQUIRE(PaperTableFor("cross-scene", "on") != nullptr);
   CHECK(PaperTableFor("cross-scene", "on")->rows.at("Ours").back() == "19.9 / 5.9");
   CHECK(PaperTableFor("cross-target", "on") == nullptr);
