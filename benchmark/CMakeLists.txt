@@ -2,6 +2,7 @@ add_library(mjnav_benchmark
   basic_policies.cpp
   episode_records.cpp
   episodes.cpp
+  free_space_geodesic.cpp
   habitat_episodes.cpp
   metrics.cpp
   scene_graph.cpp

@@ -5,7 +5,9 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <tuple>
 
+#include "benchmark/free_space_geodesic.h"
 #include "benchmark/scene_graph.h"
 #include "benchmark/task_sampler.h"
 #include "core/atomic_file.h"
@@ -64,17 +66,32 @@ Json ObjectGoals(const dataset::Dataset& d, const std::string& category, double 
 Json HabitatEpisodes(const std::vector<const dataset::Dataset*>& scenes, const std::vector<std::string>& scene_ids,
                      const std::vector<Task>& tasks, double goal_radius) {
   Json episodes = Json::array(), goals_by_category = Json::object(), category_ids = Json::object();
+  // Per goal (scene, label, target or -1): the free-space and the lattice geodesics, per node.
+  std::map<std::tuple<int, int, int>, std::pair<std::vector<double>, std::vector<double>>> geodesics;
   for (size_t i = 0; i < tasks.size(); ++i) {
     const Task& t = tasks[i];
     const dataset::Dataset& d = *scenes[t.scene];
+    const auto key = std::make_tuple(t.scene, t.goal_label, t.goal_label >= 0 ? -1 : t.target);
+    auto g = geodesics.find(key);
+    if (g == geodesics.end()) {
+      // To the target's location; for ObjectNav to the nearest view point (Habitat's measure).
+      std::vector<int> nodes = {d.node[t.target]};
+      if (t.goal_label >= 0) {
+        nodes.clear();
+        for (int v : dataset::CategoryViews(d, SemanticCategories()[size_t(t.goal_label)])) nodes.push_back(d.node[v]);
+      }
+      g = geodesics.emplace(key, std::make_pair(FreeSpaceGeodesicTo(d, nodes), GeodesicToAny(d, nodes))).first;
+    }
+    // Habitat's SPL reads geodesic_distance as the navmesh's shortest path: any angle in the
+    // free plane. The length of the lattice moves is kept apart.
+    const double geodesic = g->second.first[d.node[t.start]], grid = g->second.second[d.node[t.start]];
     // Positions on the floor (Habitat places the agent's base there), heights in its y.
-    double geodesic = GeodesicTo(d, d.node[t.target])[d.node[t.start]];
     Json e = {{"episode_id", std::to_string(i)}, {"scene_id", scene_ids[t.scene]},
               {"start_position", HabitatPosition(d.position[t.start], 0.0)},
               {"start_rotation", HabitatRotation(d.heading_deg[t.start])}};
     if (t.goal_label < 0) {
       e["goals"] = {{{"position", HabitatPosition(d.position[t.target], 0.0)}, {"radius", goal_radius}}};
-      e["info"] = {{"geodesic_distance", geodesic}, {"group", t.group}, {"target_heading_deg", d.heading_deg[t.target]},
+      e["info"] = {{"geodesic_distance", geodesic}, {"grid_geodesic_distance", grid}, {"group", t.group}, {"target_heading_deg", d.heading_deg[t.target]},
                    {"goal_rotation", HabitatRotation(d.heading_deg[t.target])}};
     } else {
       const std::string& category = SemanticCategories()[size_t(t.goal_label)];
@@ -93,7 +110,7 @@ Json HabitatEpisodes(const std::vector<const dataset::Dataset*>& scenes, const s
       e["object_category"] = category;
       e["start_room"] = nullptr;
       e["shortest_paths"] = nullptr;
-      e["info"] = {{"geodesic_distance", geodesic},
+      e["info"] = {{"geodesic_distance", geodesic}, {"grid_geodesic_distance", grid},
                    {"euclidean_distance", (d.position[t.target] - d.position[t.start]).head<2>().norm()},
                    {"closest_goal_object_id", closest}};
     }

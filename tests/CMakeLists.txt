@@ -72,6 +72,7 @@ target_precompile_headers(agent_tests REUSE_FROM mjnav_agent)
 mjnav_add_test_executable(benchmark_tests
   test_main.cpp
   benchmark/episodes_test.cpp
+  benchmark/free_space_geodesic_test.cpp
   benchmark/task_sampler_test.cpp
   benchmark/suites_test.cpp
 )

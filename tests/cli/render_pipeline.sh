@@ -199,6 +199,10 @@ for e, t in zip(episodes, tasks):
     for key in ("episode_id", "scene_id", "start_position", "start_rotation", "goals", "info"):
         assert key in e, key
     assert "geodesic_distance" in e["info"] and e["goals"][0]["radius"] == 1.0
+    # Habitat's SPL reads geodesic_distance as the navmesh geodesic: at least the straight line
+    # in the plane, at most the lattice moves' length (kept as grid_geodesic_distance).
+    line = math.hypot(e["goals"][0]["position"][0] - e["start_position"][0], e["goals"][0]["position"][2] - e["start_position"][2])
+    assert line - 1e-6 <= e["info"]["geodesic_distance"] <= e["info"]["grid_geodesic_distance"] + 1e-6, (line, e["info"])
     f = h5py.File(f"{sys.argv[2]}/{t['scene']}.h5", "r")
     p = f["states/position"][t["start"]]
     assert abs(e["start_position"][0] - p[0]) < 1e-9 and abs(e["start_position"][2] + p[1]) < 1e-9
