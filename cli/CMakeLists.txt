@@ -14,6 +14,7 @@ add_executable(mjnav
   dataset_command.cpp
   export_command.cpp
   export_tasks_command.cpp
+  flag_suggestion.cpp
   render_command.cpp
   scenes_generate_command.cpp
   scenes_import_avd_command.cpp

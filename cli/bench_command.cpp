@@ -39,6 +39,7 @@ struct BenchFlags {
   std::string out, shard;
   std::string command;  // as given, for run_info.json
   bool suite_given = false;
+  bool force = false;
   std::vector<std::string> agents;
   agent::TorchScriptLimits torchscript;  // not a setting of the results: shards may differ in it
 };
@@ -126,6 +127,9 @@ void RunBench(BenchFlags f) {
   const auto started = std::chrono::steady_clock::now();
   const Shard shard = ResolveShard(f.shard, SlurmArrayEnvironment());
   std::vector<AgentSpec> specs = ParseAgents(f.agents);
+  RefuseToReplace(f.out, "--out", f.force);
+  MJNAV_CHECK(f.s.scene_dir.empty() || fs::is_directory(f.s.scene_dir),
+              "--scene-dir " << f.s.scene_dir << ": no such folder (the folder of the scene folders the data was rendered from)");
   BenchSettings& s = f.s;
   s.Resolve();
   if (!s.tasks_file.empty()) {
@@ -286,7 +290,8 @@ void SetupBenchCommand(CLI::App& app) {
                   "memory (GiB of address space) a torchscript: agent's process may take")
       ->check(FiniteRange(0.5, 4096.0))
       ->capture_default_str();
-  required.push_back(cmd->add_option("--out", f->out, "results folder (required)"));
+  required.push_back(cmd->add_option("--out", f->out, "results folder (required; refused when it holds anything, unless --force)"));
+  AddForceFlag(*cmd, f->force, "an earlier bench's files in --out");
   SetupBenchMergeCommand(*cmd);
   cmd->callback([f, cmd, required] {
     if (cmd->got_subcommand("merge")) return;

@@ -28,6 +28,7 @@ struct MergeFlags {
   std::vector<std::string> shards;
   std::string out;
   std::string command;
+  bool force = false;
 };
 
 /// `shard` must come from the same bench as `first`: the same software, shard count, settings,
@@ -62,6 +63,7 @@ void CheckSameBench(const BenchShardRecord& first, const BenchShardRecord& shard
 
 void RunMerge(const MergeFlags& f) {
   const auto started = std::chrono::steady_clock::now();
+  RefuseToReplace(f.out, "--out", f.force);
   std::vector<BenchShardRecord> shards;
   std::map<int, fs::path> by_index;
   for (const std::string& dir : f.shards) {
@@ -159,7 +161,8 @@ void SetupBenchMergeCommand(CLI::App& bench) {
       "merge", "Join the shard folders of one `mjnav bench --shard I/N` run (all N of them) into the results\n"
                "folder an unsharded run writes, byte for byte");
   cmd->add_option("SHARD_DIR", f->shards, "the shards' --out folders, in any order")->required();
-  cmd->add_option("--out", f->out, "results folder")->required();
+  cmd->add_option("--out", f->out, "results folder (refused when it holds anything, unless --force)")->required();
+  AddForceFlag(*cmd, f->force, "an earlier bench's files in --out");
   cmd->callback([f, cmd] {
     f->command = CommandLineOf(*cmd);
     RunMerge(*f);

@@ -11,6 +11,7 @@
 #include "core/json_io.h"
 #include "dataset/contact_sheet.h"
 #include "dataset/native_format.h"
+#include "scenes/scene_folder.h"
 
 namespace mjnav::cli {
 namespace {
@@ -42,7 +43,22 @@ double NoReturnFraction(const dataset::DatasetReader& reader) {
   return pixels == 0 ? -1 : double(none) / double(pixels);
 }
 
+/// A folder given where a dataset file is asked for: say which folder it is and what to pass.
+void CheckNotAFolder(const std::string& file) {
+  namespace fs = std::filesystem;
+  if (!fs::is_directory(file)) return;
+  MJNAV_CHECK(!fs::is_regular_file(fs::path(file) / scenes::kSceneXml),
+              file << ": is a scene folder, not a dataset; render it (mjnav render " << file
+                   << " --out DATA) and pass DATA/" << fs::path(file).lexically_normal().filename().string() << ".h5");
+  std::string first;
+  for (const auto& entry : fs::directory_iterator(file))
+    if (entry.path().extension() == ".h5" && (first.empty() || entry.path().string() < first)) first = entry.path().string();
+  MJNAV_CHECK(first.empty(), file << ": is a folder of datasets; pass one of its .h5 files, e.g. " << first);
+  MJNAV_FAIL(file << ": is a folder, not a dataset file (.h5)");
+}
+
 void RunInfo(const InfoFlags& f) {
+  CheckNotAFolder(f.file);
   dataset::DatasetReader reader(f.file);
   const dataset::Dataset& d = reader.meta();
   std::map<int, std::string> category_of = d.ObjectCategories();
@@ -104,6 +120,7 @@ struct ShowFlags {
 };
 
 void RunShow(const ShowFlags& f) {
+  CheckNotAFolder(f.file);
   dataset::DatasetReader reader(f.file);
   const dataset::Dataset& d = reader.meta();
   MJNAV_CHECK(f.state >= 0 && f.state < d.num_states(),

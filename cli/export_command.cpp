@@ -7,6 +7,7 @@
 
 #include "agent/view_features.h"
 #include "cli/commands.h"
+#include "cli/validators.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/json_io.h"
@@ -28,6 +29,7 @@ struct ExportFlags {
   std::string out;
   std::string actions = "mjnav";
   std::string encoder;
+  bool force = false;
 };
 
 /// The dataset files of DATA: the file itself, or every .h5 in the folder, by name.
@@ -68,15 +70,16 @@ void RunExport(const ExportFlags& f) {
   for (const auto& file : files) meta.push_back(dataset::DatasetReader(file).meta());
   MJNAV_CHECK(f.format == "thor-h5" || (f.actions == "mjnav" && f.encoder.empty()),
               "--actions and --encoder: for --format thor-h5 only");
-  EnsureWritableDir(f.out, "--out");
   std::unique_ptr<dataset::AvdInstances> instances;
   if (f.format == "avd") {
     MJNAV_CHECK(files.size() <= 999, f.data << ": " << files.size() << " scenes; AVD names number homes 1..999");
     std::vector<const dataset::Dataset*> all;
     for (const auto& m : meta) all.push_back(&m);
     instances = std::make_unique<dataset::AvdInstances>(all);
-    RefuseOtherScans(f.out, meta);
+    RefuseOtherScans(f.out, meta);  // another export's scans, even with --force
   }
+  RefuseToReplace(f.out, "--out", f.force);
+  EnsureWritableDir(f.out, "--out");
   ProgressBar bar("exporting " + f.format, int64_t(files.size()), "scenes");
   std::string listing;
   for (size_t k = 0; k < files.size(); ++k) {
@@ -117,7 +120,8 @@ void SetupExportCommand(CLI::App& app) {
   cmd->add_option("--format", f->format, "avd or thor-h5")
       ->required()
       ->check(CLI::IsMember({"avd", "thor-h5"}));
-  cmd->add_option("--out", f->out, "output folder (one scan folder or .h5 per scene)")->required();
+  cmd->add_option("--out", f->out, "output folder (one scan folder or .h5 per scene; refused when it holds anything, unless --force)")->required();
+  AddForceFlag(*cmd, f->force, "an earlier export in --out");
   cmd->add_option("--actions", f->actions,
                   "thor-h5: mjnav (our six motion actions, our headings) or zhu (Zhu et al.'s MoveAhead,\n"
                   "RotateRight, RotateLeft, MoveBack and AI2-THOR's rotation, for their scene loader)")

@@ -12,6 +12,7 @@
 #include "cli/commands.h"
 #include "cli/validators.h"
 #include "core/atomic_file.h"
+#include "core/error.h"
 
 namespace mjnav::cli {
 namespace {
@@ -21,9 +22,15 @@ namespace fs = std::filesystem;
 struct ExportTasksFlags {
   std::string tasks, data, split, format = "habitat", out, scene_dir = "scenes";
   double radius = 1.0;
+  bool force = false;
 };
 
 void RunExportTasks(const ExportTasksFlags& f) {
+  const std::string name = fs::path(f.out).filename().string();
+  MJNAV_CHECK(name.size() > 8 && name.compare(name.size() - 8, 8, ".json.gz") == 0,
+              "--out " << f.out << ": the episodes are written gzip-compressed, as Habitat reads them: name the file "
+                       << "SPLIT.json.gz (e.g. test.json.gz)");
+  RefuseToReplace(f.out, "--out", f.force);
   benchmark::Split split = benchmark::ReadSplit(f.split);
   const benchmark::SplitScenes loaded = benchmark::LoadSplitScenes(
       split, f.split, f.data, benchmark::ScenesOfSuite(benchmark::TasksFileSuite(f.tasks)));
@@ -53,7 +60,8 @@ void SetupExportTasksCommand(CLI::App& app) {
   cmd->add_option("--scene-dir", f->scene_dir,
                   "scene_id of scene NAME: SCENE_DIR/NAME.glb (write it with mjnav scenes export-mesh)")
       ->capture_default_str();
-  cmd->add_option("--out", f->out, "output file, e.g. test.json.gz")->required();
+  cmd->add_option("--out", f->out, "output file, SPLIT.json.gz (gzip, as Habitat reads it), e.g. test.json.gz")->required();
+  AddForceFlag(*cmd, f->force, "an existing file at --out");
   cmd->callback([f] { RunExportTasks(*f); });
 }
 

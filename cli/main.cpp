@@ -11,7 +11,9 @@
 #include <mujoco/mujoco.h>
 
 #include "cli/commands.h"
+#include "cli/flag_suggestion.h"
 #include "core/error.h"
+#include "core/interrupt.h"
 #include "core/text_sinks.h"
 
 namespace {
@@ -46,6 +48,7 @@ int main(int argc, char** argv) {
   // Keep them on the heap, which keeps freed memory for the next step.
   mallopt(M_MMAP_MAX, 0);
   mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  mjnav::InstallInterruptCleanup();
   mju_user_error = ThrowMujocoError;
   mju_user_warning = PrintMujocoWarning;
 
@@ -82,8 +85,8 @@ int main(int argc, char** argv) {
   mjnav::cli::SetupTorchScriptServeCommand(app);
 
   // Flag errors read like every other error: one line, "mjnav: error: ...".
-  app.failure_message([](const CLI::App*, const CLI::Error& e) {
-    return std::string("mjnav: error: ") + OneLine(e.what()) + " (see --help)\n";
+  app.failure_message([](const CLI::App* top, const CLI::Error& e) {
+    return std::string("mjnav: error: ") + OneLine(e.what()) + mjnav::cli::FlagSuggestion(*top, e) + " (see --help)\n";
   });
 
   try {

@@ -1,5 +1,6 @@
 // mjnav render: every grid view of every scene into one native dataset file per scene.
 
+#include <algorithm>
 #include <cstdio>
 #include <memory>
 #include <set>
@@ -9,6 +10,7 @@
 #include "cli/commands.h"
 #include "cli/validators.h"
 #include "core/atomic_file.h"
+#include "core/interrupt.h"
 #include "core/error.h"
 #include "core/progress.h"
 #include "core/shard.h"
@@ -28,7 +30,7 @@ struct RenderFlags {
   std::string modalities = "rgb,depth,semantic";
   int jobs = std::max(1u, std::thread::hardware_concurrency());
   std::string shard;  // "" : from a Slurm array, else everything
-  bool resume = false;
+  bool resume = false, force = false;
   int compression = 1;
   double lod = 0.5;
 };
@@ -48,6 +50,28 @@ void CheckResumable(const fs::path& file, const fs::path& scene_dir, const Rende
                             << " (scene_hash differs); remove it to render again");
 }
 
+/// The scene folders to render: each SCENE_DIR given, or, for a folder that is not one but holds
+/// scene folders (what `scenes generate --out` wrote), every scene folder in it, by name.
+std::vector<fs::path> SceneFolders(const std::vector<std::string>& given) {
+  std::vector<fs::path> dirs;
+  for (const auto& g : given) {
+    fs::path dir = fs::path(g).lexically_normal();
+    if (dir.filename().empty()) dir = dir.parent_path();
+    if (fs::is_directory(dir) && !fs::exists(dir / scenes::kSceneXml)) {
+      std::vector<fs::path> inside;
+      for (const auto& entry : fs::directory_iterator(dir))
+        if (entry.is_directory() && fs::is_regular_file(entry.path() / scenes::kSceneXml)) inside.push_back(entry.path());
+      std::sort(inside.begin(), inside.end());
+      if (!inside.empty()) {
+        dirs.insert(dirs.end(), inside.begin(), inside.end());
+        continue;
+      }
+    }
+    dirs.push_back(dir);
+  }
+  return dirs;
+}
+
 void RunRender(const RenderFlags& f) {
   const Shard shard = ResolveShard(f.shard, SlurmArrayEnvironment());
   dataset::Modalities modalities = dataset::Modalities::Parse(f.modalities, "--modalities");
@@ -58,11 +82,11 @@ void RunRender(const RenderFlags& f) {
   settings.compression = f.compression;
 
   // Check every input before rendering anything.
+  const std::vector<fs::path> scene_dirs = SceneFolders(f.scenes);
   std::vector<fs::path> mine;
   std::set<std::string> names;
-  for (size_t k = 0; k < f.scenes.size(); ++k) {
-    fs::path dir = fs::path(f.scenes[k]).lexically_normal();
-    if (dir.filename().empty()) dir = dir.parent_path();
+  for (size_t k = 0; k < scene_dirs.size(); ++k) {
+    fs::path dir = scene_dirs[k];
     MJNAV_CHECK(fs::is_directory(dir), dir.string() << ": not a scene folder");
     MJNAV_CHECK(fs::is_regular_file(dir / scenes::kSceneXml),
                 dir.string() << ": no " << scenes::kSceneXml << " (not a scene folder)");
@@ -76,6 +100,11 @@ void RunRender(const RenderFlags& f) {
                          << "; write the datasets elsewhere");
     if (shard.Mine((long long)(k))) mine.push_back(dir);
   }
+  // Before anything is rendered: a dataset this run would replace.
+  if (!f.resume)
+    for (const auto& dir : mine)
+      RefuseToReplace(fs::path(f.out) / (dir.filename().string() + ".h5"), "--out", f.force,
+                      "--resume to keep the complete datasets");
   std::vector<int> states;
   int64_t total = 0;
   for (const auto& dir : mine) {
@@ -87,7 +116,7 @@ void RunRender(const RenderFlags& f) {
   if (f.resume) RemoveStaleStaging(f.out);
   const std::string shard_note = shard.ToString() + (shard.Whole() ? "" : ", from " + shard.source);
   std::printf("rendering %zu of %zu scenes (shard %s) at %dx%d, %s, %d jobs into %s\n",
-              mine.size(), f.scenes.size(), shard_note.c_str(), f.size, f.size,
+              mine.size(), scene_dirs.size(), shard_note.c_str(), f.size, f.size,
               modalities.ToString().c_str(), f.jobs, f.out.c_str());
   std::fflush(stdout);
   renderer::RenderPool pool(f.jobs);
@@ -95,6 +124,8 @@ void RunRender(const RenderFlags& f) {
   int64_t before = 0;
   std::vector<std::string> skipped;
   for (size_t k = 0; k < mine.size(); ++k) {
+    SetInterruptNote(std::to_string(k) + " of " + std::to_string(mine.size()) + " datasets are complete in " + f.out +
+                     " (this run's partial files were removed); run the same command with --resume to render the rest");
     fs::path file = fs::path(f.out) / (mine[k].filename().string() + ".h5");
     if (f.resume && fs::exists(file)) {
       CheckResumable(file, mine[k], f, modalities);
@@ -108,6 +139,7 @@ void RunRender(const RenderFlags& f) {
     before += states[k];
   }
   bar.Finish();
+  SetInterruptNote("");
   out.Keep();
   if (!skipped.empty()) {
     std::string names;
@@ -126,7 +158,8 @@ void SetupRenderCommand(CLI::App& app) {
       "render",
       "Render every grid view (RGB, metric depth, instance segmentation) of each scene into\n"
       "DATA_DIR/<scene>.h5, with object visibility and target-view candidates");
-  cmd->add_option("SCENE_DIR", f->scenes, "scene folders (from scenes generate or scenes import)")
+  cmd->add_option("SCENE_DIR", f->scenes,
+                  "scene folders (from scenes generate or scenes import), or a folder of them (every scene in it)")
       ->required();
   cmd->add_option("--out", f->out, "output folder for the datasets (one .h5 per scene)")->required();
   cmd->add_option("--size", f->size, "image width and height in pixels, 16 to 512")
@@ -146,6 +179,7 @@ void SetupRenderCommand(CLI::App& app) {
   cmd->add_flag("--resume", f->resume,
                 "skip scenes whose dataset is already complete (checked against --size, "
                 "--modalities and the scene hash) and remove what an interrupted run left");
+  AddForceFlag(*cmd, f->force, "datasets of an earlier run in --out (render them again)");
   cmd->add_option("--compression", f->compression, "deflate level of the views, 0 (none) to 9")
       ->check(CLI::Range(0, 9))
       ->capture_default_str();

@@ -4,7 +4,9 @@
 #include <memory>
 
 #include "cli/commands.h"
+#include "cli/validators.h"
 #include "core/atomic_file.h"
+#include "core/error.h"
 #include "results/html_report.h"
 #include "results/report.h"
 
@@ -14,13 +16,19 @@ namespace {
 struct ReportFlags {
   std::vector<std::string> dirs;
   std::string out = "report.html";
+  bool force = false;
 };
 
 void RunReport(const ReportFlags& f) {
   std::vector<std::filesystem::path> dirs(f.dirs.begin(), f.dirs.end());
+  const std::string ext = std::filesystem::path(f.out).extension().string();
+  MJNAV_CHECK(ext == ".html" || ext == ".htm" || ext == ".md",
+              "--out " << f.out << ": writes HTML (.html) or Markdown (.md), not " << (ext.empty() ? "a file without an extension" : ext)
+                       << "; for a PDF, open the .html in a browser and print it");
   CheckReplaceable(f.out);
+  RefuseToReplace(f.out, "--out", f.force);
   const std::filesystem::path parent = std::filesystem::path(f.out).parent_path();
-  const bool html = std::filesystem::path(f.out).extension() != ".md";
+  const bool html = ext != ".md";
   const std::string page = html ? results::BuildHtmlReport(dirs) : results::BuildReport(dirs, f.out);
   OutputDir out(parent.empty() ? std::filesystem::path(".") : parent, "--out");
   WriteFileAtomic(f.out, page);
@@ -40,6 +48,7 @@ void SetupReportCommand(CLI::App& app) {
       "file (pictures inside, no network); Markdown (--out X.md): pictures linked relative to it");
   cmd->add_option("RESULTS_DIR", f->dirs, "folders written by mjnav bench")->required();
   cmd->add_option("--out", f->out, "the page to write: .html (self-contained) or .md")->capture_default_str();
+  AddForceFlag(*cmd, f->force, "an existing page at --out");
   cmd->callback([f] { RunReport(*f); });
 }
 

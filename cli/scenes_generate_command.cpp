@@ -9,6 +9,7 @@
 #include "cli/grid_options.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/interrupt.h"
 #include "core/progress.h"
 #include "core/rng.h"
 #include "core/shard.h"
@@ -30,7 +31,7 @@ struct GenerateOptions {
   GridFlags grid;
   int triangle_budget = 1500;
   bool no_cache = false;
-  bool resume = false;
+  bool resume = false, force = false;
   std::string shard;  // "": from a Slurm array, else every scene
 };
 
@@ -44,6 +45,13 @@ void ParseRooms(const std::string& text, int& lo, int& hi) {
   hi = b;
 }
 
+/// Scene k's folder name: KIND_0007.
+std::string SceneName(const std::string& kind, size_t k) {
+  char name[64];
+  std::snprintf(name, sizeof name, "%s_%04zu", kind.c_str(), k);
+  return name;
+}
+
 void RunGenerate(const GenerateOptions& opt) {
   scenes::GeneratorParams params;
   params.kind = opt.kind;
@@ -55,6 +63,10 @@ void RunGenerate(const GenerateOptions& opt) {
   const Shard shard = ResolveShard(opt.shard, SlurmArrayEnvironment());
   const std::vector<size_t> mine = shard.Positions(size_t(opt.count));
   EnsureWritableDir(opt.out, "--out");
+  // Before anything is generated: a scene folder this run would replace.
+  if (!opt.resume)
+    for (const size_t k : mine) RefuseToReplace(std::filesystem::path(opt.out) / SceneName(opt.kind, k), "--out", opt.force,
+                                                "--resume to keep the complete scenes");
   auto catalog = scenes::OpenCatalog(opt.catalog);
   scenes::ModelOptions models;
   models.triangle_budget = opt.triangle_budget;
@@ -67,23 +79,26 @@ void RunGenerate(const GenerateOptions& opt) {
                 shard.ToString().c_str(), shard.source.c_str());
   ProgressBar bar("generating " + opt.kind, int64_t(mine.size()), "scenes");
   // Scene k's seed and name depend on k alone, so the shards of a set give the set's bytes.
-  for (const size_t k : mine) {
-    char name[64];
-    std::snprintf(name, sizeof name, "%s_%04zu", opt.kind.c_str(), k);
+  for (size_t done = 0; done < mine.size(); ++done) {
+    const size_t k = mine[done];
+    SetInterruptNote(std::to_string(done) + " of " + std::to_string(mine.size()) + " scenes are complete in " + opt.out +
+                     " (the one being built was removed); run the same command with --resume to generate the rest");
+    const std::string name = SceneName(opt.kind, k);
     uint64_t scene_seed = ChildRng(opt.seed, static_cast<uint64_t>(k))();
     // Scene folders appear only when complete, so an existing one is done.
     if (opt.resume && std::filesystem::exists(std::filesystem::path(opt.out) / name / scenes::kSceneJson)) {
       bar.Add();
-      std::fprintf(stdout, "%s/%s: already complete, skipped (--resume)\n", opt.out.c_str(), name);
+      std::fprintf(stdout, "%s/%s: already complete, skipped (--resume)\n", opt.out.c_str(), name.c_str());
       continue;
     }
     auto scene = scenes::GenerateSceneFolder(params, *catalog, models, scene_seed, name, opt.out);
     bar.Add();
     std::fprintf(stdout, "%s/%s: %zu rooms, %zu objects, %d navigable nodes, %d states\n",
-                 opt.out.c_str(), name, scene.spec.rooms.size(), scene.spec.objects.size(),
+                 opt.out.c_str(), name.c_str(), scene.spec.rooms.size(), scene.spec.objects.size(),
                  scene.graph.num_nodes(), scene.graph.num_states());
   }
   bar.Finish();
+  SetInterruptNote("");
 }
 
 }  // namespace
@@ -124,6 +139,7 @@ void SetupScenesGenerateCommand(CLI::App& scenes) {
   cmd->add_flag("--resume", opt->resume,
                 "keep scene folders that are already complete (an interrupted run leaves none "
                 "half-written) and generate only the missing ones; the result is the same bytes");
+  AddForceFlag(*cmd, opt->force, "scene folders of an earlier run in --out");
   cmd->add_option("--shard", opt->shard,
                   "I/N: generate only the scenes whose number is I modulo N (0-based), so N machines can "
                   "split a set into one --out; in a Slurm array job it defaults to the task's place in the "

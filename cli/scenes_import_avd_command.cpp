@@ -7,6 +7,7 @@
 #include <set>
 
 #include "cli/commands.h"
+#include "cli/validators.h"
 #include "core/atomic_file.h"
 #include "core/json_io.h"
 #include "core/path_name.h"
@@ -23,7 +24,7 @@ struct ImportAvdFlags {
   std::vector<std::string> scans;
   std::string out;
   int size = 64;
-  bool square = false;
+  bool square = false, force = false;
   std::string targets;
 };
 
@@ -61,6 +62,7 @@ std::map<std::string, std::map<std::string, std::vector<std::string>>> ReadTarge
 
 void RunImportAvd(const ImportAvdFlags& f) {
   auto targets = ReadTargetImages(f.targets, f.scans);
+  for (const auto& scan : f.scans) RefuseToReplace(fs::path(f.out) / (ScanName(scan) + ".h5"), "--out", f.force);
   OutputDir out(f.out, "--out");
   ProgressBar bar("importing AVD scans", int64_t(f.scans.size()), "scans");
   for (const auto& scan : f.scans) {
@@ -98,6 +100,7 @@ void SetupScenesImportAvdCommand(CLI::App& scenes) {
       "headings, boxes, instances (present_instance_names.txt, the root's instance_id_map.txt)");
   cmd->add_option("SCAN_DIR", f->scans, "AVD scan folders (Home_011_1, ...)")->required();
   cmd->add_option("--out", f->out, "output folder for the datasets (one .h5 per scan)")->required();
+  AddForceFlag(*cmd, f->force, "datasets of an earlier import in --out");
   cmd->add_option("--size", f->size, "width the images are resized to (height keeps the aspect)")
       ->check(CLI::Range(16, 512))
       ->capture_default_str();

@@ -8,6 +8,7 @@
 #include "cli/commands.h"
 #include "cli/validators.h"
 #include "cli/grid_options.h"
+#include "core/atomic_file.h"
 #include "scenes/mesh_scene_import.h"
 
 namespace mjnav::cli {
@@ -18,10 +19,12 @@ struct ImportOptions {
   std::string out;
   scenes::MeshImportParams params;
   GridFlags grid;
+  bool force = false;
 };
 
 void RunImport(ImportOptions opt) {
   opt.params.grid = opt.grid.ToParams();
+  RefuseToReplace(opt.out, "--out", opt.force);
   scenes::MeshImportResult r = scenes::ImportMeshScene(opt.mesh, opt.params, opt.out);
   for (const auto& w : r.warnings) std::fprintf(stderr, "mjnav: warning: %s: %s\n", opt.mesh.c_str(), w.c_str());
   if (r.floors.empty())
@@ -52,6 +55,7 @@ void SetupScenesImportCommand(CLI::App& scenes) {
                 "with headroom of the largest area (or --storey, --floor-z); furniture becomes objects");
   cmd->add_option("MESH", opt->mesh, "mesh file")->required()->check(CLI::ExistingFile);
   cmd->add_option("--out", opt->out, "scene folder to write")->required();
+  AddForceFlag(*cmd, opt->force, "a scene folder at --out");
   cmd->add_option("--up", opt->params.up, "the file's up axis: y, z, or auto (y for glTF and IFC, else z)")
       ->check(CLI::IsMember({"y", "z", "auto"}))
       ->capture_default_str();

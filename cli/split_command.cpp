@@ -8,6 +8,7 @@
 #include "cli/commands.h"
 #include "cli/validators.h"
 #include "core/atomic_file.h"
+#include "core/error.h"
 
 namespace mjnav::cli {
 namespace {
@@ -16,9 +17,11 @@ struct SplitFlags {
   std::string data;
   benchmark::SplitParams params;
   std::string out;
+  bool force = false;
 };
 
 void RunSplitMake(const SplitFlags& f) {
+  RefuseToReplace(f.out, "--out", f.force);
   benchmark::Split split = benchmark::MakeSplit(f.data, f.params);
   const std::filesystem::path parent = std::filesystem::path(f.out).parent_path();
   OutputDir out(parent.empty() ? std::filesystem::path(".") : parent, "--out");
@@ -53,6 +56,7 @@ void SetupSplitCommand(CLI::App& app) {
       ->capture_default_str();
   make->add_option("--seed", f->params.seed, "seed of the choice")->check(SeedNumber())->capture_default_str();
   make->add_option("--out", f->out, "the split file to write (JSON)")->required();
+  AddForceFlag(*make, f->force, "an existing split file at --out");
   make->callback([f] { RunSplitMake(*f); });
 }
 

@@ -13,6 +13,7 @@
 #include "cli/validators.h"
 #include "results/training_curves.h"
 #include "core/error.h"
+#include "core/atomic_file.h"
 #include "core/ranks.h"
 
 namespace mjnav::cli {
@@ -27,6 +28,7 @@ struct TrainFlags {
   bool no_gen = false;
   std::string prior = "mop";
   bool pixel_decoder = false;
+  bool force = false;
   // The actor-critic baselines'.
   std::string encoder;
   int64_t model_updates = -1, bc_updates = -1, updates = -1, chunk = -1;
@@ -83,6 +85,11 @@ void RunActorCritic(const TrainFlags& f, const CLI::App* cmd) {
 }
 
 void RunTrain(TrainFlags f, const CLI::App* cmd) {
+  // A trained run is not started again over by mistake (rank 0 checks: the others may find its
+  // first files already written).
+  if (!f.options.resume && ResolveRanks(RankEnvironment()).rank == 0)
+    for (const char* name : {"checkpoint.pt", "best.pt", "run.json", "log.csv"})
+      RefuseToReplace(std::filesystem::path(f.options.out_dir) / name, "--out", f.force, "--resume to continue that run");
   if (f.agent != "neonav" && f.agent != "neonav-semantic") return RunActorCritic(f, cmd);
   for (const char* flag : {"--model-updates", "--bc-updates", "--updates", "--chunk", "--envs", "--unroll", "--lr",
                            "--ac-lr"})
@@ -224,6 +231,7 @@ void SetupTrainCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--out", o.out_dir, "run folder: checkpoint.pt, run.json, log.csv")->required();
   cmd->add_flag("--resume", o.resume, "continue from the run folder's last checkpoint (same options)");
+  AddForceFlag(*cmd, f->force, "a run in --out (start it again from scratch)");
   cmd->callback([f, cmd] { RunTrain(*f, cmd); });
 }
 

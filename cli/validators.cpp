@@ -69,6 +69,10 @@ CLI::Validator SeedNumber() {
       "UINT64");
 }
 
+CLI::Option* AddForceFlag(CLI::App& cmd, bool& force, const std::string& what) {
+  return cmd.add_flag("--force", force, "replace " + what + " (refused without it, so no results are lost by a rerun)");
+}
+
 std::string CommandLineOf(const CLI::App& cmd) {
   std::vector<std::string> words;
   for (const CLI::App* app = &cmd; app != nullptr; app = app->get_parent())

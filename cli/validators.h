@@ -13,6 +13,9 @@ CLI::Validator FinitePositive();
 /// A seed: a decimal integer in [0, 2^64 - 1], no sign.
 CLI::Validator SeedNumber();
 
+/// --force: `what` names what it replaces ("an earlier bench in --out").
+CLI::Option* AddForceFlag(CLI::App& cmd, bool& force, const std::string& what);
+
 /// The command line that gives what `cmd` was given: "mjnav bench --data d --agent random ...",
 /// each option as parsed (positionals first), for the records a run keeps of itself.
 std::string CommandLineOf(const CLI::App& cmd);

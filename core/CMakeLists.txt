@@ -1,5 +1,6 @@
 add_library(mjnav_core
   atomic_file.cpp
+  interrupt.cpp
   canvas.cpp
   environment.cpp
   error.cpp

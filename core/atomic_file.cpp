@@ -4,6 +4,7 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -11,6 +12,7 @@
 #include <system_error>
 
 #include "core/error.h"
+#include "core/text_sinks.h"
 
 namespace fs = std::filesystem;
 
@@ -71,6 +73,7 @@ void WriteFileAtomic(const fs::path& path, std::string_view bytes) {
   CheckReplaceable(path);
   fs::path temp = path;
   temp += UniqueSuffix();
+  const TemporaryRegistration registration(temp);  // removed on Ctrl-C too
   {
     // The temporary name is ours (the pid): whatever holds it is left from a dead process of
     // that pid, or was put there; removed (a link itself, not what it points to) and created
@@ -122,6 +125,25 @@ void EnsureWritableDir(const fs::path& dir, const std::string& what) {
               what << " " << dir.string() << ": not writable: " << std::strerror(errno));
 }
 
+void RefuseToReplace(const fs::path& path, const std::string& flag, bool force, const std::string& instead) {
+  std::error_code ec;
+  if (force || !fs::exists(fs::symlink_status(path, ec))) return;
+  std::string what;
+  if (fs::is_directory(path, ec)) {
+    if (fs::is_empty(path, ec)) return;
+    std::vector<std::string> names;
+    for (const auto& entry : fs::directory_iterator(path, ec)) names.push_back(entry.path().filename().string());
+    std::sort(names.begin(), names.end());
+    for (size_t k = 0; k < names.size() && k < 3; ++k) what += (k ? ", " : "") + PrintableText(names[k]);
+    if (names.size() > 3) what += " and " + std::to_string(names.size() - 3) + " more";
+    what = "holds " + what;
+  } else {
+    what = "exists";
+  }
+  MJNAV_FAIL(flag << " " << PrintableText(path.string()) << ": " << what << " (earlier results?); pass --force to replace "
+                  << "them" << (instead.empty() ? "" : ", " + instead) << ", or choose another " << flag);
+}
+
 OutputDir::OutputDir(fs::path dir, const std::string& what) : dir_(std::move(dir)) {
   std::error_code ec;
   for (fs::path p = fs::absolute(dir_, ec); !p.empty() && !fs::exists(p, ec); p = p.parent_path()) {
@@ -129,6 +151,7 @@ OutputDir::OutputDir(fs::path dir, const std::string& what) : dir_(std::move(dir
     if (p == p.parent_path()) break;
   }
   EnsureWritableDir(dir_, what);
+  for (const fs::path& p : created_) registrations_.push_back(std::make_unique<TemporaryRegistration>(p, true));
 }
 
 OutputDir::~OutputDir() {
@@ -145,6 +168,7 @@ StagingDir::StagingDir(fs::path final_path) : final_(std::move(final_path)) {
   staging_ += ".partial" + UniqueSuffix();
   std::error_code ec;
   fs::remove_all(staging_, ec);
+  registration_.emplace(staging_);
   fs::create_directories(staging_, ec);
   MJNAV_CHECK(!ec, staging_.string() << ": cannot create directory: " << ec.message());
 }
@@ -170,6 +194,7 @@ void StagingDir::Commit() {
   }
   MJNAV_CHECK(!ec, final_.string() << ": cannot move into place: " << ec.message());
   committed_ = true;
+  registration_.reset();
 }
 
 StagingFile::StagingFile(fs::path final_path) : final_(std::move(final_path)) {
@@ -177,6 +202,7 @@ StagingFile::StagingFile(fs::path final_path) : final_(std::move(final_path)) {
   staging_ += ".partial" + UniqueSuffix();
   std::error_code ec;
   fs::remove(staging_, ec);
+  registration_.emplace(staging_);
 }
 
 StagingFile::~StagingFile() {
@@ -192,6 +218,7 @@ void StagingFile::Commit() {
   fs::rename(staging_, final_, ec);
   MJNAV_CHECK(!ec, final_.string() << ": cannot move into place: " << ec.message());
   committed_ = true;
+  registration_.reset();
 }
 
 int RemoveStaleStaging(const fs::path& dir) {

@@ -2,9 +2,13 @@
 // Writes that never leave a half-written file or folder that looks valid.
 
 #include <filesystem>
+#include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include "core/interrupt.h"
 
 namespace mjnav {
 
@@ -26,6 +30,12 @@ void CheckNoLinkBelow(const std::filesystem::path& root, const std::filesystem::
 /// or a file there fails.
 void EnsureRealDir(const std::filesystem::path& dir);
 
+/// Refuses, unless `force`, to write where earlier results would be replaced: `path` is a
+/// folder holding anything, or a file. The error names `flag`, the path and what is there, and
+/// says to pass --force (or `instead`, e.g. "--resume to keep what is complete").
+void RefuseToReplace(const std::filesystem::path& path, const std::string& flag, bool force,
+                     const std::string& instead = "");
+
 /// Reads a whole file; the error names the file.
 std::string ReadFile(const std::filesystem::path& path);
 
@@ -45,11 +55,15 @@ class OutputDir {
 
   const std::filesystem::path& path() const { return dir_; }
   /// The job succeeded: keep the folder.
-  void Keep() { keep_ = true; }
+  void Keep() {
+    keep_ = true;
+    registrations_.clear();
+  }
 
  private:
   std::filesystem::path dir_;
   std::vector<std::filesystem::path> created_;  ///< deepest last
+  std::vector<std::unique_ptr<TemporaryRegistration>> registrations_;  ///< so Ctrl-C removes them too
   bool keep_ = false;
 };
 
@@ -71,6 +85,7 @@ class StagingDir {
  private:
   std::filesystem::path final_;
   std::filesystem::path staging_;
+  std::optional<TemporaryRegistration> registration_;  ///< removed on Ctrl-C too (core/interrupt.h)
   bool committed_ = false;
 };
 
@@ -91,6 +106,7 @@ class StagingFile {
  private:
   std::filesystem::path final_;
   std::filesystem::path staging_;
+  std::optional<TemporaryRegistration> registration_;  ///< removed on Ctrl-C too (core/interrupt.h)
   bool committed_ = false;
 };
 

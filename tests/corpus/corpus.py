@@ -12,7 +12,10 @@ or from the small files below, and runs mjnav there. A bad case passes when mjna
     names the file (and the field, where there is one) the case expects;
   - leaves the case folder exactly as it was (every file's bytes, every folder): no output, no
     temporary file, no input changed or deleted, nothing written outside --out.
-A control case (valid input) passes when mjnav exits 0.
+A control case (valid input) passes when mjnav exits 0. An interrupt case is sent SIGINT or
+SIGTERM while it works and passes when mjnav exits 130 or 143 (not killed by the signal), its last
+line starts "mjnav: interrupted (SIGINT):" (or "stopped (SIGTERM):") and names what it expects,
+and the case folder is as it was (no partial file, no empty output folder).
 
 --seeds DIR writes the inputs of the reader cases (scene.json, navgraph.json, split.json,
 tasks.json, AVD annotations.json, Sweet Home 3D .properties) and the valid fixtures into
@@ -47,22 +50,23 @@ ERROR_PREFIX = "mjnav: error:"
 
 
 class Case:
-    def __init__(self, name, args, expect=(), setup=None, control=False):
+    def __init__(self, name, args, expect=(), setup=None, control=False, interrupt=None):
         self.group = None         # the function that made it (set in main)
         self.name = name
         self.args = args          # mjnav arguments; "{W}" is the case folder
         self.expect = list(expect)  # substrings the error line must hold
         self.setup = setup        # fn(case_dir) that writes the inputs
         self.control = control
+        self.interrupt = interrupt  # (signal, seconds after the start) for an interrupt case
 
 
 CASES = []
 
 
-def case(name, args, expect=(), setup=None, control=False):
+def case(name, args, expect=(), setup=None, control=False, interrupt=None):
     name = name.replace("/", "_")  # a case is a folder
     assert all(c.name != name for c in CASES), name
-    CASES.append(Case(name, args, expect, setup, control))
+    CASES.append(Case(name, args, expect, setup, control, interrupt))
 
 
 # ---------------------------------------------------------------- fixtures
@@ -1015,6 +1019,59 @@ def misc_cases():
          setup=lambda w: (copy("data", w), copy("split.json", w), write(os.path.join(w, "file"), "x")))
 
 
+def replace_cases():
+    """Writers that would replace earlier results refuse without --force; outputs of the wrong
+    kind, a folder where a file is asked for and mistyped flags get a line that says what to do."""
+    bench = ["bench", "--data", "{W}/data", "--split", "{W}/split.json", "--agent", "random",
+             "--tasks-per-group", "3"]
+    def bench_inputs(w):
+        copy("data", w)
+        copy("split.json", w)
+    case("replace_bench_out", bench + ["--out", "{W}/bench"], ["--out", "bench: holds", "--force"],
+         setup=lambda w: (bench_inputs(w), copy("bench", w)))
+    case("replace_bench_merge_out", ["bench", "merge", "{W}/shard0", "{W}/shard1", "--out", "{W}/bench"],
+         ["--out", "bench: holds", "--force"], setup=lambda w: (copy("shard0", w), copy("shard1", w), copy("bench", w)))
+    case("replace_render_dataset", ["render", "{W}/scenes/house_0000", "--out", "{W}/data"],
+         ["--out", "house_0000.h5: exists", "--force", "--resume"], setup=lambda w: (copy("scenes", w), copy("data", w)))
+    case("replace_generate_scene", ["scenes", "generate", "--out", "{W}/scenes", "--count", "1", "--catalog", "primitives"],
+         ["--out", "house_0000: holds", "--resume"], setup=lambda w: copy("scenes", w))
+    case("replace_train_run", ["train", "--data", "{W}/data", "--split", "{W}/split.json", "--preset", "cpu",
+                               "--epochs1", "1", "--epochs2", "1", "--out", "{W}/run"],
+         ["--out", "checkpoint.pt: exists", "--force", "--resume"],
+         setup=lambda w: (bench_inputs(w), copy("run", w)))
+    case("replace_export_out", ["export", "{W}/data/house_0000.h5", "--format", "thor-h5", "--out", "{W}/bench"],
+         ["--out", "bench: holds", "--force"], setup=lambda w: (copy("data", w), copy("bench", w)))
+    case("replace_split_file", ["split", "make", "{W}/data", "--out", "{W}/split.json"], ["--out", "split.json: exists"],
+         setup=bench_inputs)
+    case("replace_import_scene", ["scenes", "import", "{W}/room.obj", "--out", "{W}/scenes/house_0000"],
+         ["--out", "house_0000: holds", "--force"], setup=lambda w: (copy("room.obj", w), copy("scenes", w)))
+    case("replace_report_page", ["report", "{W}/bench", "--out", "{W}/page.html"], ["--out", "page.html: exists"],
+         setup=lambda w: (copy("bench", w), write(os.path.join(w, "page.html"), "<p>mine</p>")))
+    et = ["export-tasks", "{W}/bench/tasks.json", "--data", "{W}/data", "--split", "{W}/split.json"]
+    case("replace_export_tasks_file", et + ["--out", "{W}/t.json.gz"], ["--out", "t.json.gz: exists"],
+         setup=lambda w: (bench_inputs(w), copy("bench", w), write(os.path.join(w, "t.json.gz"), "x")))
+    case("export_tasks_not_gz", et + ["--out", "{W}/out/t.json"], ["--out", "gzip", "json.gz"],
+         setup=lambda w: (bench_inputs(w), copy("bench", w)))
+    case("report_pdf", ["report", "{W}/bench", "--out", "{W}/out/report.pdf"], ["--out", ".pdf", ".html"],
+         setup=lambda w: copy("bench", w))
+    case("dataset_info_scene_folder", ["dataset", "info", "{W}/scenes/house_0000"],
+         ["house_0000: is a scene folder", "render", ".h5"], setup=lambda w: copy("scenes", w))
+    case("dataset_info_data_folder", ["dataset", "info", "{W}/data"], ["data: is a folder of datasets", "house_0000.h5"],
+         setup=lambda w: copy("data", w))
+    case("bench_scene_dir_missing", bench + ["--scene-dir", "{W}/nothing", "--out", "{W}/out"],
+         ["--scene-dir", "nothing: no such folder"], setup=bench_inputs)
+    case("flag_mistyped", bench + ["--sucess-angle", "45", "--out", "{W}/out"], ["--sucess-angle", "did you mean --success-angle?"],
+         setup=bench_inputs)
+    case("flag_mistyped_required", ["scenes", "generate", "--ot", "{W}/out"], ["--out is required", "--ot: did you mean --out?"])
+    # Ctrl-C and SIGTERM while rendering (512 px: long enough to be caught at work): the partial
+    # dataset and the output folder it made are removed, the line says how to resume.
+    render = ["render", "{W}/scenes", "--out", "{W}/out/data", "--size", "512", "--jobs", "1"]
+    case("interrupt_render_sigint", render, ["0 of 3 datasets are complete", "--resume"],
+         setup=lambda w: copy("scenes", w), interrupt=(signal.SIGINT, 3.0))
+    case("interrupt_render_sigterm", render, ["0 of 3 datasets are complete", "--resume"],
+         setup=lambda w: copy("scenes", w), interrupt=(signal.SIGTERM, 3.0))
+
+
 IFC_HOUSE = "/usr/share/assimp/models/IFC/AC14-FZK-Haus.ifc"  # assimp-testmodels
 STUDY = {"name": "s", "scenes": {"generate": {"--count": 2, "--catalog": "primitives"}},
          "splits": [{"name": "main", "train": 1, "test": 1}], "agents": [],
@@ -1197,15 +1254,21 @@ def snapshot(root):
     return out
 
 
-def run_measured(args, cwd, env):
-    """Runs args; returns (exit code, negative for a signal; stderr; timed out; peak RSS in MB)."""
+def run_measured(args, cwd, env, interrupt=None):
+    """Runs args; returns (exit code, negative for a signal; stderr; timed out; peak RSS in MB).
+    interrupt: (signal, seconds) sends that signal after that time."""
     with tempfile.TemporaryFile() as out, tempfile.TemporaryFile() as err:
         p = subprocess.Popen(args, cwd=cwd, stdout=out, stderr=err, env=env)
         killed = []
         timer = threading.Timer(TIMEOUT_S, lambda: (killed.append(1), p.kill()))
         timer.start()
+        poke = threading.Timer(interrupt[1], lambda: p.send_signal(interrupt[0])) if interrupt else None
+        if poke:
+            poke.start()
         _, status, usage = os.wait4(p.pid, 0)
         timer.cancel()
+        if poke:
+            poke.cancel()
         p.returncode = os.waitstatus_to_exitcode(status)
         err.seek(0)
         return p.returncode, err.read().decode(errors="replace"), bool(killed), usage.ru_maxrss // 1024
@@ -1220,7 +1283,7 @@ def run_case(mjnav, c, cases_dir):
     before = snapshot(w)
     args = [a.replace("{W}", w) for a in c.args]
     env = dict(os.environ, MJNAV_CACHE_DIR=os.path.join(cases_dir, "..", "cache"))
-    returncode, stderr, timed_out, rss_mb = run_measured([mjnav] + args, w, env)
+    returncode, stderr, timed_out, rss_mb = run_measured([mjnav] + args, w, env, c.interrupt)
     if timed_out:
         return "hang: no exit within %d s" % TIMEOUT_S
     if rss_mb > MAX_RSS_MB:
@@ -1232,12 +1295,17 @@ def run_case(mjnav, c, cases_dir):
     if c.control:
         return None if returncode == 0 else "control failed (exit %d):\n%s" % (returncode, stderr[-1500:])
     problems = []
-    if returncode == 0:
-        problems.append("exit 0 on bad input")
     lines = [l for l in stderr.replace("\r", "\n").split("\n") if l.strip()]
-    errors = [l for l in lines if l.startswith(ERROR_PREFIX)]
+    prefix = ERROR_PREFIX
+    if c.interrupt:
+        prefix = "mjnav: interrupted (SIGINT):" if c.interrupt[0] == signal.SIGINT else "mjnav: stopped (SIGTERM):"
+        if returncode != 128 + int(c.interrupt[0]):
+            problems.append("exit %d after %s, expected %d" % (returncode, c.interrupt[0].name, 128 + int(c.interrupt[0])))
+    elif returncode == 0:
+        problems.append("exit 0 on bad input")
+    errors = [l for l in lines if l.startswith(prefix)]
     if len(errors) != 1:
-        problems.append("%d lines start with '%s'" % (len(errors), ERROR_PREFIX))
+        problems.append("%d lines start with '%s'" % (len(errors), prefix))
     elif lines[-1] != errors[0]:
         problems.append("the error line is not the last line of stderr")
     line = errors[0] if errors else ""
@@ -1347,7 +1415,7 @@ def main():
     globals()["MAX_RSS_MB"] = a.max_rss_mb
     for make in [cli_cases, scene_json_cases, navgraph_cases, catalog_cases, sh3f_cases, mesh_import_cases,
                  hdf5_cases, avd_cases, split_cases, tasks_cases, checkpoint_cases, misc_cases, security_cases,
-                 control_cases]:
+                 replace_cases, control_cases]:
         first = len(CASES)
         make()
         for c in CASES[first:]:
