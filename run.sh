@@ -8,7 +8,7 @@ PACKAGES=(
   cmake ninja-build g++ ccache pkg-config
   libmujoco-dev libqhull-dev libassimp-dev libzip-dev libmeshoptimizer-dev libeigen3-dev libre2-dev
   nlohmann-json3-dev libcli11-dev catch2 libstb-dev
-  libosmesa6-dev libhdf5-dev libmatio-dev libpng-dev
+  libosmesa6-dev libhdf5-dev libmatio-dev libpng-dev libssl-dev
   python3-h5py python3-scipy python3-numpy python3-pil python3-torch
   libtorch-dev libopenblas0-pthread libgloo-dev slurm-wlm munge
   sweethome3d-furniture assimp-testmodels
@@ -101,7 +101,8 @@ demo() {
   local out=results/latest
   local mjnav=build/bin/mjnav
   say "Demo: generating 8 default houses with their maps into $out/scenes"
-  rm -rf "$out/scenes"
+  # The demo's own folder: a rerun starts it again (mjnav's writers refuse to replace results).
+  rm -rf "$out/scenes" "$out/split.json" "$out/report.html" "$out/report.md"
   mkdir -p "$out"
   $mjnav scenes generate --out "$out/scenes" --count 8 --seed 0
   for scene in "$out"/scenes/*/; do

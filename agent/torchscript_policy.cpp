@@ -84,6 +84,12 @@ class TorchScriptModel : public benchmark::Policy {
   }
 
   std::string goal() const { return goal_; }
+  /// Each attribute as run, and whether the module set it or the default was taken.
+  std::string contract() const {
+    std::string s;
+    for (const auto& c : contract_) s += (s.empty() ? "" : ", ") + c;
+    return s;
+  }
 
   std::string name() const override { return name_; }
   bool stochastic() const override { return stochastic_; }
@@ -145,22 +151,28 @@ class TorchScriptModel : public benchmark::Policy {
   c10::IValue Attribute(const char* key) {
     return module_.hasattr(key) ? module_.attr(key) : c10::IValue();
   }
+  void Note(const char* key, const std::string& value, bool given) {
+    contract_.push_back(std::string(key) + " " + value + (given ? "" : " (default: the module does not set it)"));
+  }
   std::string Text(const char* key, const std::string& fallback) {
     c10::IValue v = Attribute(key);
-    if (v.isNone()) return fallback;
+    if (v.isNone()) return Note(key, "'" + fallback + "'", false), fallback;
     MJNAV_CHECK(v.isString(), file_ << ": " << key << ": not a string");
+    Note(key, "'" + v.toStringRef() + "'", true);
     return v.toStringRef();
   }
   int64_t Number(const char* key, int64_t fallback) {
     c10::IValue v = Attribute(key);
-    if (v.isNone()) return fallback;
+    if (v.isNone()) return Note(key, std::to_string(fallback), false), fallback;
     MJNAV_CHECK(v.isInt(), file_ << ": " << key << ": not an integer");
+    Note(key, std::to_string(v.toInt()), true);
     return v.toInt();
   }
   bool Flag(const char* key, bool fallback) {
     c10::IValue v = Attribute(key);
-    if (v.isNone()) return fallback;
+    if (v.isNone()) return Note(key, fallback ? "true" : "false", false), fallback;
     MJNAV_CHECK(v.isBool(), file_ << ": " << key << ": not a bool");
+    Note(key, v.toBool() ? "true" : "false", true);
     return v.toBool();
   }
 
@@ -168,6 +180,7 @@ class TorchScriptModel : public benchmark::Policy {
   torch::Device device_;
   torch::jit::script::Module module_;
   std::string modality_, goal_, name_;
+  std::vector<std::string> contract_;
   int views_ = 1;
   bool stochastic_ = false;
   torch::Tensor images_;                             // every scene's states, one after another: [sum S, C, H, W]
@@ -213,7 +226,8 @@ int ServeTorchScript(const std::filesystem::path& module_file, const std::vector
         model = std::make_unique<TorchScriptModel>(module_file, dataset_files, device);
       }))
     return status;
-  const Json ready = {{"name", model->name()}, {"stochastic", model->stochastic()}, {"goal", model->goal()}};
+  const Json ready = {{"name", model->name()}, {"stochastic", model->stochastic()}, {"goal", model->goal()},
+                      {"contract", model->contract()}};
   if (!WriteFrame(kAnswerFd, kDone, ready.dump())) return 1;
   constexpr size_t kMaxQueries = 1 << 20;
   while (true) {

@@ -67,11 +67,16 @@ class TorchScriptProcess : public benchmark::Policy {
     const Json ready = Json::parse(Receive("loading it", 1 << 16, std::max(600.0, limits.call_seconds)), nullptr, false);
     MJNAV_CHECK(ready.is_object() && ready.contains("name") && ready.at("name").is_string() &&
                     ready.contains("stochastic") && ready.at("stochastic").is_boolean() && ready.contains("goal") &&
-                    ready.at("goal").is_string(),
+                    ready.at("goal").is_string() && ready.contains("contract") && ready.at("contract").is_string(),
                 file_ << ": the agent's process answered something other than its attributes");
     name_ = ready.at("name").get<std::string>();
     stochastic_ = ready.at("stochastic").get<bool>();
     goal_ = ready.at("goal").get<std::string>();
+    // What it runs under, where a module that sets nothing would otherwise run on defaults
+    // nobody sees (the README's "Bring your own agent" has the contract).
+    std::printf("%s: run as %s\n", PrintableText(file_).c_str(),
+                PrintableText(ready.at("contract").get<std::string>().substr(0, 4000)).c_str());
+    std::fflush(stdout);
     // One decision before any episode runs, so that a module breaking the contract (or the
     // limits) fails here, before bench writes anything.
     if (!datasets.empty()) {

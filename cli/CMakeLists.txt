@@ -14,6 +14,7 @@ add_executable(mjnav
   dataset_command.cpp
   export_command.cpp
   export_tasks_command.cpp
+  file_digest.cpp
   flag_suggestion.cpp
   render_command.cpp
   scenes_generate_command.cpp
@@ -28,4 +29,5 @@ add_executable(mjnav
   train_command.cpp
   validators.cpp
 )
-target_link_libraries(mjnav PRIVATE mjnav::study mjnav::results mjnav::agent mjnav::benchmark mjnav::renderer mjnav::dataset mjnav::scenes mjnav::core CLI11::CLI11 mujoco::mujoco)
+find_package(OpenSSL REQUIRED)
+target_link_libraries(mjnav PRIVATE OpenSSL::Crypto mjnav::study mjnav::results mjnav::agent mjnav::benchmark mjnav::renderer mjnav::dataset mjnav::scenes mjnav::core CLI11::CLI11 mujoco::mujoco)

@@ -22,6 +22,7 @@
 #include "cli/bench_results.h"
 #include "cli/bench_shard.h"
 #include "cli/commands.h"
+#include "cli/file_digest.h"
 #include "cli/validators.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -208,7 +209,14 @@ void RunBench(BenchFlags f) {
     return;
   }
   const std::string md = WriteBenchResults(f.out, s, scenes, tasks, std::move(agents));
-  WriteJsonFile(fs::path(f.out) / "run_info.json", BenchRunInfo(s, f.command, scenes, SecondsSince(started)));
+  Json info = BenchRunInfo(s, f.command, scenes, SecondsSince(started));
+  // The module files run, by digest: which file gave the numbers (a module has no run folder).
+  info["models"] = Json::array();
+  for (const AgentSpec& spec : specs)
+    if (spec.kind == "torchscript")
+      for (const std::string& run : spec.runs)
+        info["models"].push_back({{"agent", spec.label}, {"file", fs::absolute(run).string()}, {"sha256", FileSha256(run)}});
+  WriteJsonFile(fs::path(f.out) / "run_info.json", info);
   out.Keep();
   std::printf("%s", md.c_str());
   std::printf("wrote %s/: results.json, scores.json, tasks.json, table.md/.html/.tex/.csv, curve_steps.svg/.csv%s, maps/\n", f.out.c_str(),

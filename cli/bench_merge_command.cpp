@@ -63,13 +63,14 @@ void CheckSameBench(const BenchShardRecord& first, const BenchShardRecord& shard
 
 void RunMerge(const MergeFlags& f) {
   const auto started = std::chrono::steady_clock::now();
-  RefuseToReplace(f.out, "--out", f.force);
   std::vector<BenchShardRecord> shards;
   std::map<int, fs::path> by_index;
-  for (const std::string& dir : f.shards) {
-    MJNAV_CHECK(fs::is_directory(dir), dir << ": not a folder (a shard's --out)");
+  for (const std::string& dir : f.shards)
     MJNAV_CHECK(!IsSameOrInside(f.out, dir) && !IsSameOrInside(dir, f.out),
                 "--out " << f.out << ": overlaps the shard folder " << dir << "; merge into another folder");
+  RefuseToReplace(f.out, "--out", f.force);
+  for (const std::string& dir : f.shards) {
+    MJNAV_CHECK(fs::is_directory(dir), dir << ": not a folder (a shard's --out)");
     shards.push_back(ReadBenchShard(dir));
     const BenchShardRecord& shard = shards.back();
     const JsonField root(shard.root, (shard.dir / kBenchShardFile).string());

@@ -41,7 +41,9 @@ std::vector<results::WallPolygons> SceneWalls(const std::string& scene_dir, cons
                    "its map shows the lattice instead\n", dir.c_str(), scenes.names[k].c_str());
       continue;
     }
-    for (const scenes::Wall& w : scenes::ReadSceneSpec(dir / scenes::kSceneJson).walls) {
+    const scenes::SceneSpec spec = scenes::ReadSceneSpec(dir / scenes::kSceneJson);
+    for (const scenes::Wall& w : spec.walls) {
+      if (!scenes::BlocksAgent(w, spec.grid)) continue;  // lintels: the doorways stay open
       const auto corners = w.Corners();
       walls[k].emplace_back(corners.begin(), corners.end());
     }

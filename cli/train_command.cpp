@@ -190,7 +190,8 @@ void SetupTrainCommand(CLI::App& app) {
   cmd->add_flag("--joint", o.joint, "NeoNav: stage 2 end to end (fine-tune the encoder; slow on CPU); baselines: "
                                    "train the encoder with the agent");
   cmd->add_option("--stop-label", o.stop_label,
-                  "where stop is the label: goal-region (every state within 1 m and 90 deg of the target view, "
+                  "where stop is the label: goal-region (every state of the bench's goal region: within 1 m and a heading less "
+                  "than 90 deg from the target view's, "
                   "where stopping succeeds), facing (the goal-region states with the target view's heading; "
                   "elsewhere in the region the rotation towards it) or target (the target view only, the paper's)")
       ->check(CLI::IsMember({"goal-region", "facing", "target"}))

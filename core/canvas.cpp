@@ -91,7 +91,8 @@ void Canvas::FillCircle(Eigen::Vector2d c, double r, Rgb color) {
 
 void Canvas::Text(double x, double y, const std::string& text, Rgb color, int scale) {
   // stb_easy_font emits quads (4 vertices of 16 bytes each: x, y, z, rgba).
-  std::vector<char> buffer(text.size() * 300 + 64);
+  // ~270 bytes a character on average (stb), some (X, k, W) far more: room for the most.
+  std::vector<char> buffer(text.size() * 1536 + 64);
   int quads = stb_easy_font_print(0, 0, const_cast<char*>(text.c_str()), nullptr, buffer.data(),
                                   static_cast<int>(buffer.size()));
   for (int q = 0; q < quads; ++q) {

@@ -6,6 +6,7 @@
 #include "benchmark/task_sampler.h"
 #include "core/atomic_file.h"
 #include "results/curves.h"
+#include "results/tables.h"
 #include "results/svg_plot.h"
 #include "results/trajectory_map.h"
 
@@ -22,10 +23,10 @@ void WriteCurves(const fs::path& out, const std::vector<const dataset::Dataset*>
   for (const auto& a : agents) {
     std::vector<std::vector<double>> runs;
     for (const auto& e : a.episodes) runs.push_back(SuccessByBudget(e, settings.max_steps));
-    by_budget.push_back(CurveOverRuns(a.agent, budgets, runs));
+    by_budget.push_back(CurveOverRuns(DisplayName(a.agent), budgets, runs));
     runs.clear();
     for (const auto& e : a.full_budget) runs.push_back(SuccessByThreshold(scenes, e, thresholds, settings.angle_deg, settings.heading_test));
-    if (!runs.empty()) by_threshold.push_back(CurveOverRuns(a.agent, thresholds, runs));
+    if (!runs.empty()) by_threshold.push_back(CurveOverRuns(DisplayName(a.agent), thresholds, runs));
   }
   WriteFileAtomic(out / "curve_steps.csv", CurvesCsv(by_budget, "max_steps"));
   WriteFileAtomic(out / "curve_steps.svg", LinePlotSvg(by_budget, {settings.title + ": success over the step budget",
@@ -59,7 +60,7 @@ void WriteMaps(const fs::path& out, const std::vector<const dataset::Dataset*>& 
   for (size_t i : picked) {
     const benchmark::Task& t = tasks[i];
     std::vector<AgentPath> paths;
-    for (const auto& a : agents) paths.push_back({a.agent, a.episodes[0][i].states, a.episodes[0][i].success});
+    for (const auto& a : agents) paths.push_back({DisplayName(a.agent), a.episodes[0][i].states, a.episodes[0][i].success});
     MapLabels labels;
     labels.title = scene_names[size_t(t.scene)] + ", task " + std::to_string(i) + " (" + t.group + ")";
     if (t.goal_label >= 0) {

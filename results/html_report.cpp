@@ -21,12 +21,12 @@ constexpr int kMapsPerSection = 3;
 
 const char* kStyle = R"(body{font-family:sans-serif;max-width:1100px;margin:2em auto;padding:0 1em;color:#222}
 h1{font-size:1.6em}h2{border-bottom:1px solid #ccc;padding-bottom:.2em;margin-top:2em}
-table{border-collapse:collapse;margin:.8em 0}caption{text-align:left;font-weight:bold;padding:.3em 0}
+.scroll{overflow-x:auto;max-width:100%}table{border-collapse:collapse;margin:.8em 0}caption{text-align:left;font-weight:bold;padding:.3em 0}
 th,td{border:1px solid #ccc;padding:.25em .6em;text-align:right}th:first-child{text-align:left}
 thead th{background:#f3f3f3}.note{color:#555;font-size:.9em;margin-top:0}
 .meta td,.meta th{text-align:left;font-size:.9em}.meta td{font-family:monospace;word-break:break-all}
 figure{margin:1em 0}figure svg,figure img{max-width:100%;height:auto;border:1px solid #eee}
-.maps{display:flex;flex-wrap:wrap;gap:1em}.maps figure{flex:1 1 320px}
+.maps figure{margin:1.5em 0}
 nav li{margin:.15em 0}figcaption{color:#555;font-size:.9em})";
 
 // Each image and SVG must show: the page marks itself, so a browser test (or a reader's
@@ -40,6 +40,14 @@ window.addEventListener("load", function () {
   });
   document.body.setAttribute("data-pictures", String(document.querySelectorAll("img, svg").length));
   document.body.setAttribute("data-broken", broken.join(","));
+  // How wide the page is (wider than the window: something is cut off) and how much the
+  // trajectory maps are shrunk (their labels' size on screen).
+  document.body.setAttribute("data-scroll-width", String(document.documentElement.scrollWidth));
+  var scale = 1;
+  document.querySelectorAll("img.map").forEach(function (e) {
+    if (e.naturalWidth > 0) scale = Math.min(scale, e.getBoundingClientRect().width / e.naturalWidth);
+  });
+  document.body.setAttribute("data-map-scale", scale.toFixed(3));
 });
 </script>
 )";
@@ -64,10 +72,11 @@ std::string Base64(const std::string& bytes) {
 
 // An SVG file as an image of the page. A folder's files are not trusted: an SVG inlined in
 // the page could run a <script> or an onload, one loaded as an <img> never runs anything.
-std::string SvgImage(const fs::path& file, const std::string& alt) {
+std::string SvgImage(const fs::path& file, const std::string& alt, const std::string& css_class = "") {
   const std::string svg = ReadFile(file);
   MJNAV_CHECK(svg.find("<svg") != std::string::npos, file.string() << ": not an SVG document");
-  return "<img alt=\"" + Escape(alt) + "\" src=\"data:image/svg+xml;base64," + Base64(svg) + "\">";
+  return "<img" + (css_class.empty() ? std::string() : " class=\"" + css_class + "\"") + " alt=\"" + Escape(alt) +
+         "\" src=\"data:image/svg+xml;base64," + Base64(svg) + "\">";
 }
 
 // table.html as mjnav bench writes it (HtmlTables): tables, captions, rows, cells and notes
@@ -84,6 +93,13 @@ std::string CheckedTableHtml(const fs::path& file) {
                                                << "' is not what mjnav bench writes (tables of text); not put in the report");
   }
   return html;
+}
+
+/// Whether two files hold the same bytes (both readable).
+bool SameFile(const fs::path& a, const fs::path& b) {
+  std::error_code ec;
+  if (!fs::is_regular_file(a, ec) || !fs::is_regular_file(b, ec)) return false;
+  return ReadFile(a) == ReadFile(b);
 }
 
 std::string Figure(const std::string& picture, const std::string& caption) {
@@ -169,7 +185,8 @@ std::string DatasetSection(const std::vector<BenchFolder>& folders) {
   for (const auto& [name, sc] : scenes)
     if (Member(sc, "objects").is_object())
       for (const auto& [category, count] : Member(sc, "objects").items()) categories.insert(category);
-  s += "<table><caption>" + std::to_string(scenes.size()) + " scenes</caption><thead><tr><th>scene</th><th>nodes</th><th>states</th>";
+  s += "<div class=\"scroll\"><table><caption>" + std::to_string(scenes.size()) + (scenes.size() == 1 ? " scene" : " scenes") +
+       "</caption><thead><tr><th>scene</th><th>nodes</th><th>states</th>";
   for (const auto& c : categories) s += "<th>" + Escape(c) + "</th>";
   s += "</tr></thead><tbody>\n";
   for (const auto& [name, sc] : scenes) {
@@ -177,7 +194,7 @@ std::string DatasetSection(const std::vector<BenchFolder>& folders) {
     for (const auto& c : categories) s += "<td>" + Count(Member(sc, "objects"), c.c_str()) + "</td>";
     s += "</tr>\n";
   }
-  s += "</tbody></table>\n<p class=\"note\">Objects: instances per category in each scene.</p>\n";
+  s += "</tbody></table></div>\n<p class=\"note\">Objects: instances per category in each scene.</p>\n";
   std::error_code ec;
   if (!first_file.empty() && fs::exists(first_file, ec)) {
     const dataset::Dataset data = dataset::ReadDataset(first_file);
@@ -195,13 +212,20 @@ std::string DatasetSection(const std::vector<BenchFolder>& folders) {
   return s + "</section>\n";
 }
 
-std::string BenchSection(const BenchFolder& b, size_t k) {
+/// `threshold_elsewhere`: another section (this suite's stop-off bench) shows the same
+/// distance-threshold curve, which runs with stop off whatever the bench's stop.
+std::string BenchSection(const BenchFolder& b, size_t k, const std::string& threshold_elsewhere) {
   std::string s = "<section id=\"" + Anchor(k) + "\"><h2>" + Escape(b.title) + "</h2>\n";
   s += "<details><summary>How this was run</summary>\n" + RunMetadata(b) + "</details>\n";
-  s += CheckedTableHtml(b.dir / "table.html");
-  for (const auto& [file, what] : {std::pair{"curve_steps.svg", "Success over the step budget"},
-                                   std::pair{"curve_threshold.svg", "Success over the distance threshold"}})
-    if (fs::exists(b.dir / file)) s += Figure(SvgImage(b.dir / file, what), what);
+  s += "<div class=\"scroll\">" + CheckedTableHtml(b.dir / "table.html") + "</div>\n";
+  if (fs::exists(b.dir / "curve_steps.svg"))
+    s += Figure(SvgImage(b.dir / "curve_steps.svg", "Success over the step budget"), "Success over the step budget");
+  if (fs::exists(b.dir / "curve_threshold.svg")) {
+    const std::string what = "Success over the distance threshold (stop off, whatever this bench's stop)";
+    s += threshold_elsewhere.empty() ? Figure(SvgImage(b.dir / "curve_threshold.svg", what), what)
+                                     : "<p class=\"note\">Success over the distance threshold: the same curve as in <a href=\"#" +
+                                           threshold_elsewhere + "\">the stop-off section</a> (it runs with stop off).</p>\n";
+  }
   std::vector<fs::path> maps;
   if (fs::is_directory(b.dir / "maps"))
     for (const auto& e : fs::directory_iterator(b.dir / "maps"))
@@ -211,7 +235,7 @@ std::string BenchSection(const BenchFolder& b, size_t k) {
     s += "<h3>Trajectory maps</h3><p class=\"note\">Start green, target orange, one colour per agent; the "
          "folder's maps/ holds " + std::to_string(maps.size()) + ".</p><div class=\"maps\">\n";
     for (size_t m = 0; m < maps.size() && int(m) < kMapsPerSection; ++m)
-      s += Figure(SvgImage(maps[m], maps[m].stem().string()), maps[m].stem().string());
+      s += Figure(SvgImage(maps[m], maps[m].stem().string(), "map"), maps[m].stem().string());
     s += "</div>\n";
   }
   return s + "</section>\n";
@@ -274,7 +298,8 @@ std::string BuildHtmlReport(const std::vector<fs::path>& dirs) {
     const std::string table = ReadFile(dir / "table.html");
     const size_t a = table.find("<caption>"), e = table.find("</caption>");
     b.title = a != std::string::npos && e != std::string::npos ? table.substr(a + 9, e - a - 9) : dir.string();
-    b.title = b.title.substr(0, b.title.find(": success rate"));  // the semantic suite's first table
+    // The first table's caption less what its cells are (": SR / SPL in actions", ": success rate").
+    for (const char* what : {": SR / SPL", ": success rate"}) b.title = b.title.substr(0, b.title.find(what));
     b.order = PaperOrderOf(dir);
     folders.push_back(std::move(b));
   }
@@ -285,14 +310,28 @@ std::string BuildHtmlReport(const std::vector<fs::path>& dirs) {
                      "<title>mjnav benchmark report</title>\n<style>" + std::string(kStyle) +
                      "</style>\n</head>\n<body>\n<h1>mjnav benchmark report</h1>\n";
   html += "<p>Written by mjnav " MJNAV_VERSION " from " + std::to_string(folders.size()) +
-          " bench folders. Cells are success rate / SPL, both in percent, as the NeoNav paper prints them; "
+          " bench folders. Cells are success rate / SPL in actions (the paper's definition), both in percent, as the "
+          "NeoNav paper prints them; metric SPL (Habitat's) is in a table of its own under each; "
           "every episode is in each folder's results.json, its tasks in tasks.json (<code>mjnav bench --tasks</code> "
           "runs them again).</p>\n<nav><ul><li><a href=\"#datasets\">Datasets</a></li>\n";
   for (size_t k = 0; k < folders.size(); ++k)
     html += "<li><a href=\"#" + Anchor(k) + "\">" + Escape(folders[k].title) + "</a></li>\n";
   html += "<li><a href=\"#training\">Training</a></li></ul></nav>\n";
   html += DatasetSection(folders);
-  for (size_t k = 0; k < folders.size(); ++k) html += BenchSection(folders[k], k);
+  for (size_t k = 0; k < folders.size(); ++k) {
+    // A stop-on bench whose suite has a stop-off bench of the same tasks here: one curve.
+    std::string elsewhere;
+    const Json& stop = Member(folders[k].results, "stop");
+    if (stop.is_boolean() && stop.get<bool>())
+      for (size_t m = 0; m < folders.size(); ++m) {
+        const Json& other = Member(folders[m].results, "stop");
+        if (m != k && other.is_boolean() && !other.get<bool>() &&
+            Text(folders[m].results, "suite") == Text(folders[k].results, "suite") &&
+            SameFile(folders[m].dir / "tasks.json", folders[k].dir / "tasks.json"))
+          elsewhere = Anchor(m);
+      }
+    html += BenchSection(folders[k], k, elsewhere);
+  }
   html += TrainingSection(folders);
   html += kRenderCheck;
   return html + "</body>\n</html>\n";

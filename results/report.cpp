@@ -47,7 +47,7 @@ std::string BuildReport(const std::vector<fs::path>& given, const fs::path& page
   std::vector<fs::path> dirs;
   for (const auto& [order, dir] : ordered) dirs.push_back(dir);
   std::string md = "# mjnav benchmark report\n\n";
-  md += "Each section is one `mjnav bench` run, in the paper's order: its table (success rate / SPL, both in %), the success curves and a few "
+  md += "Each section is one `mjnav bench` run, in the paper's order: its tables (success rate / SPL in actions, the paper's definition, both in %; then metric SPL, Habitat's), the success curves and a few "
         "trajectory maps. Every episode is in the folder's results.json; the tasks are in its tasks.json "
         "(`mjnav bench --tasks` runs them again).\n\n";
   for (const auto& dir : dirs) {

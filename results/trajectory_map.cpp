@@ -53,9 +53,9 @@ std::string TrajectoryMapSvg(const dataset::Dataset& d, const benchmark::Task& t
   f.x0 = lo.x();
   f.y1 = hi.y();
   const double w = (hi.x() - lo.x()) * f.ppm, map_h = (hi.y() - lo.y()) * f.ppm;
-  const double legend = 24 + 18 * double(paths.size() + 2), h = map_h + legend;
+  const double legend = 30 + 24 * double(paths.size() + 2), h = map_h + legend;
   std::string s = Format("<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%.0f\" height=\"%.0f\" viewBox=\"0 0 %.0f %.0f\" "
-                         "font-family=\"sans-serif\" font-size=\"11\">\n", w, h, w, h);
+                         "font-family=\"sans-serif\" font-size=\"16\">\n", w, h, w, h);
   s += Format("<rect width=\"%.0f\" height=\"%.0f\" fill=\"white\"/>\n", w, h);
   // Objects: footprints, rotated by their yaw; their labels after the markers, below.
   for (const auto& o : d.objects) {
@@ -116,27 +116,27 @@ std::string TrajectoryMapSvg(const dataset::Dataset& d, const benchmark::Task& t
   for (const Eigen::Vector2d& p : {start, target})
     layout.Reserve({f.X(p.x()) - 9, f.Y(p.y()) - 9, f.X(p.x()) + 9, f.Y(p.y()) + 9});
   for (const auto& o : d.objects) {
-    const double width = 5.2 * double(o.category.size()) + 4;  // sans-serif at 9 px
-    if (auto box = layout.Place({f.X(o.position.x()), f.Y(o.position.y())}, width, 11))
-      s += Format("<text x=\"%.1f\" y=\"%.1f\" text-anchor=\"middle\" fill=\"#6b5a40\" font-size=\"9\">",
+    const double width = 8.1 * double(o.category.size()) + 6;  // sans-serif at 14 px
+    if (auto box = layout.Place({f.X(o.position.x()), f.Y(o.position.y())}, width, 17))
+      s += Format("<text x=\"%.1f\" y=\"%.1f\" text-anchor=\"middle\" fill=\"#6b5a40\" font-size=\"14\">",
                   (box->x0 + box->x1) / 2, box->y1 - 2) +
            XmlEscape(o.category) + "</text>\n";
   }
   // Legend below the map.
-  double y = map_h + 18;
-  s += Format("<text x=\"8\" y=\"%.0f\" font-size=\"13\">", y) + XmlEscape(labels.title) + "</text>\n";
-  y += 18;
-  s += Format("<circle cx=\"14\" cy=\"%.0f\" r=\"6\" fill=\"#009E73\"/><text x=\"26\" y=\"%.0f\">start</text>", y - 4, y);
-  s += Format("<circle cx=\"84\" cy=\"%.0f\" r=\"6\" fill=\"#D55E00\"/><text x=\"96\" y=\"%.0f\">", y - 4, y) +
+  double y = map_h + 22;
+  s += Format("<text x=\"8\" y=\"%.0f\" font-size=\"18\">", y) + XmlEscape(labels.title) + "</text>\n";
+  y += 24;
+  s += Format("<circle cx=\"14\" cy=\"%.0f\" r=\"7\" fill=\"#009E73\"/><text x=\"28\" y=\"%.0f\">start</text>", y - 5, y);
+  s += Format("<circle cx=\"94\" cy=\"%.0f\" r=\"7\" fill=\"#D55E00\"/><text x=\"108\" y=\"%.0f\">", y - 5, y) +
        XmlEscape(labels.goal.empty() ? "target view" : labels.goal) + "</text>\n";
   for (size_t i = 0; i < paths.size(); ++i) {
-    y += 18;
-    s += Format("<line x1=\"8\" y1=\"%.0f\" x2=\"28\" y2=\"%.0f\" stroke-width=\"3\" ", y - 4, y - 4) + "stroke=\"" +
+    y += 24;
+    s += Format("<line x1=\"8\" y1=\"%.0f\" x2=\"28\" y2=\"%.0f\" stroke-width=\"3\" ", y - 5, y - 5) + "stroke=\"" +
          SeriesColour(i) + "\"/>";
     char steps[64];
     std::snprintf(steps, sizeof steps, " (%zu actions, %s)", paths[i].states.size() - 1,
                   paths[i].success ? "success" : "failure");
-    s += Format("<text x=\"34\" y=\"%.0f\">", y) + XmlEscape(paths[i].agent + steps) + "</text>\n";
+    s += Format("<text x=\"36\" y=\"%.0f\">", y) + XmlEscape(paths[i].agent + steps) + "</text>\n";
   }
   s += "</svg>\n";
   return s;

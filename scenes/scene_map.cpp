@@ -32,9 +32,9 @@ Canvas DrawSceneMap(const SceneSpec& spec, const NavGraph& graph, const mjModel*
   const double margin = 0.6;
   // Keep big imported scenes to a readable picture.
   ppm = std::min(ppm, 2400.0 / std::max(b.width(), b.depth()));
-  const int header = 34;
-  const int w = static_cast<int>(std::ceil((b.width() + 2 * margin) * ppm));
-  const int h = static_cast<int>(std::ceil((b.depth() + 2 * margin) * ppm)) + header;
+  const int header = 34, footer = 26;  // the title above; the legend and the scale bar below
+  const int w = std::max(460, static_cast<int>(std::ceil((b.width() + 2 * margin) * ppm)));
+  const int h = static_cast<int>(std::ceil((b.depth() + 2 * margin) * ppm)) + header + footer;
   Canvas canvas(w, h, {250, 250, 250});
   auto px = [&](double x, double y) {
     return Eigen::Vector2d((x - b.x0 + margin) * ppm, header + (b.y1 + margin - y) * ppm);
@@ -55,11 +55,17 @@ Canvas DrawSceneMap(const SceneSpec& spec, const NavGraph& graph, const mjModel*
   }
   // Everything the agent can bump into, coloured by what it belongs to.
   std::vector<int> object_of_geom(model->ngeom, -1);
+  std::vector<char> backdrop(size_t(model->ngeom), 0);
   for (int g = 0; g < model->ngeom; ++g) {
     const char* name = mj_id2name(model, mjOBJ_GEOM, g);
     object_of_geom[g] = name ? ObjectIdOfGeom(name) : -1;
+    // The bright views behind windows and the exit ("window3_outside") stand outside the house,
+    // wider than their openings: not walls (drawn, they stuck out past the outline).
+    const std::string n = name ? name : "";
+    backdrop[size_t(g)] = n.size() > 8 && n.compare(n.size() - 8, 8, "_outside") == 0;
   }
   for (const ObstacleField::Polygon& p : field.polygons()) {
+    if (backdrop[size_t(p.geom)]) continue;
     int obj = object_of_geom[p.geom];
     Rgb color = obj >= 0 && obj < static_cast<int>(spec.objects.size())
                     ? CategoryColor(spec.objects[obj].category)
@@ -72,6 +78,7 @@ Canvas DrawSceneMap(const SceneSpec& spec, const NavGraph& graph, const mjModel*
     for (size_t k = 0; k < edges; ++k) canvas.Line(pts[k], pts[(k + 1) % pts.size()], 1.5, color);
   }
   for (const Wall& wall : spec.walls) {
+    if (!BlocksAgent(wall, grid)) continue;  // lintels: the doorways stay open
     std::vector<Eigen::Vector2d> pts;
     for (const Eigen::Vector2d& q : wall.Corners()) pts.push_back(px(q.x(), q.y()));
     canvas.FillPolygon(pts, {70, 70, 75});
@@ -120,9 +127,21 @@ Canvas DrawSceneMap(const SceneSpec& spec, const NavGraph& graph, const mjModel*
                       " rooms, " + std::to_string(graph.num_nodes()) + " navigable nodes, cell " +
                       std::to_string(grid.cell).substr(0, 4) + " m)";
   canvas.Text(8, 8, title, {0, 0, 0}, Canvas::TextWidth(title, 2) + 16 <= w ? 2 : 1);
+  // Legend, bottom left: what the dots, the disc and the dark bars are.
+  canvas.FillRect(0, h - footer, w, h, {250, 250, 250});
+  const double ly = h - footer / 2.0;
+  double lx = 10;
+  canvas.FillCircle({lx, ly}, std::max(2.0, ppm * 0.04), {40, 90, 200});
+  canvas.Text(lx + 8, ly - 4, "navigable node", {0, 0, 0});
+  lx += 18 + Canvas::TextWidth("navigable node");
+  canvas.FillCircle({lx, ly}, 6, exit_red);
+  canvas.Text(lx + 10, ly - 4, "exit", {0, 0, 0});
+  lx += 22 + Canvas::TextWidth("exit");
+  canvas.FillRect(lx - 4, ly - 2, lx + 10, ly + 2, {70, 70, 75});
+  canvas.Text(lx + 16, ly - 4, "wall or obstacle (doorways open)", {0, 0, 0});
   // Scale bar: 1 m, bottom right.
-  canvas.FillRect(w - 8 - ppm, h - 14, w - 8, h - 10, {0, 0, 0});
-  canvas.Text(w - 8 - ppm, h - 24, "1 m", {0, 0, 0});
+  canvas.FillRect(w - 8 - ppm, h - 8, w - 8, h - 4, {0, 0, 0});
+  canvas.Text(w - 8 - ppm, h - 18, "1 m", {0, 0, 0});
   return canvas;
 }
 

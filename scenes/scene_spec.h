@@ -62,6 +62,13 @@ struct Wall {
   }
 };
 
+/// Whether a wall stands in the agent's way: it reaches into the band from the step height to
+/// the agent's height. A lintel over a door or a window does not; plans leave it out, so a
+/// doorway shows as the gap it is.
+inline bool BlocksAgent(const Wall& w, const GridParams& grid) {
+  return w.base < grid.agent_height && w.base + w.height > grid.step_height;
+}
+
 /// A door opening in a wall; `rooms[1]` is -1 for the exterior door.
 struct Door {
   Eigen::Vector2d center = Eigen::Vector2d::Zero();

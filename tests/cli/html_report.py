@@ -42,6 +42,11 @@ for stop in ("off", "on"):  # written in the wrong order on purpose; stop on wit
 maps = {stop: open(os.path.join("bench_" + stop, "maps", sorted(os.listdir("bench_" + stop + "/maps"))[0])).read()
         for stop in ("on", "off")}
 assert 'fill="#444"' in maps["on"] and 'fill="#444"' not in maps["off"], "maps: real walls only with --scene-dir"
+# Legends name the agents as the tables do; labels are at least 14 px in the SVG.
+for picture in (maps["on"], open("bench_on/curve_steps.svg").read()):
+    assert "Random Walk" in picture and "Oracle (fewest actions)" in picture and ">random<" not in picture, picture[-600:]
+sizes = [float(x) for x in re.findall(r'font-size="([0-9.]+)"', maps["on"])]
+assert sizes and min(sizes) >= 14, sizes
 run("bench", "--data", "data", "--split", "split.json", "--agent", "random", "--suite", "semantic",
     "--tasks-per-group", "5", "--out", "bench_semantic")
 run("report", "bench_semantic", "bench_off", "bench_on", "--out", "report.html")
@@ -64,6 +69,10 @@ sr = 100.0 * sum(e["success"] for e in random) / len(random)
 assert re.search(r"<th>Random Walk</th>(<td>[^<]*</td>)*<td>%.1f / [0-9.]+</td></tr>" % sr, page), sr
 assert "<th>Oracle (fewest actions)</th><td>100.0 / 100.0</td>" in page
 assert "Semantic goals" in page and "<th>Avg.</th>" in page
+assert "<caption>3 scenes</caption>" in page
+# Which SPL each table holds, said in the tables; the threshold curve (run with stop off) once.
+assert page.count("SR / SPL in actions</caption>") == 2 and page.count(": metric SPL</caption>") == 3, page.count("metric SPL")
+assert page.count('alt="Success over the distance threshold') == 1 and "the same curve as in" in page
 info = json.load(open("bench_on/run_info.json"))
 assert info["command"].startswith("mjnav bench --data data --split split.json --agent random --agent oracle"), info["command"]
 assert info["scenes"] and all(s["scene_hash"] in page for s in info["scenes"])
@@ -88,7 +97,7 @@ url = "file://" + os.path.join(work, "report.html")
 flags = ["--headless", "--no-sandbox", "--disable-gpu", "--no-first-run", "--disable-extensions",
          "--user-data-dir=" + os.path.join(work, "chromium-profile"), "--enable-logging=stderr", "--v=0",
          "--virtual-time-budget=10000"]
-p = subprocess.run([CHROMIUM, *flags, "--dump-dom", url], capture_output=True, text=True, timeout=300)
+p = subprocess.run([CHROMIUM, *flags, "--window-size=1280,900", "--dump-dom", url], capture_output=True, text=True, timeout=300)
 assert p.returncode == 0, p.stderr[-2000:]
 body = re.search(r"<body[^>]*>", p.stdout)
 assert body, p.stdout[:500]
@@ -98,6 +107,12 @@ assert pictures and broken, "the page's load handler did not run: " + body.group
 expected = page.count("<svg") + page.count("<img")
 assert int(pictures.group(1)) == expected >= 8, (pictures.group(1), expected)
 assert broken.group(1) == "", "pictures with no size on the page: " + broken.group(1)
+# At 1280 px nothing is wider than the window (wide tables scroll in their box), and the maps
+# are shown at a size where their 14 px labels stay at least 12 px.
+width = re.search(r'data-scroll-width="(\d+)"', body.group(0))
+scale = re.search(r'data-map-scale="([0-9.]+)"', body.group(0))
+assert width and int(width.group(1)) <= 1280, body.group(0)
+assert scale and 14 * float(scale.group(1)) >= 12, body.group(0)
 console = [l for l in p.stderr.splitlines() if "CONSOLE" in l]
 errors = [l for l in console if "Uncaught" in l or "rror" in l]
 assert not errors, errors

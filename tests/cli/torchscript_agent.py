@@ -7,6 +7,7 @@ by a module whose first action depends on the front and target views' depth, rea
 and whose later ones depend on the previous action), the README's example runs as printed, and
 bad modules fail with one clear line, among them one that never returns and one that allocates
 16 GiB (the agent runs in its own process, under --agent-timeout and --agent-memory-gb)."""
+import hashlib
 import json
 import os
 import shutil
@@ -57,8 +58,15 @@ class Contract(torch.nn.Module):
 
 
 torch.jit.script(Contract()).save("contract.pt")
-run("bench", "--data", "data", "--split", "split.json", "--agent", "torchscript:contract.pt", "--suite", "cross-scene",
-    "--tasks-per-group", "4", "--max-steps", "6", "--stop", "on", "--out", "bench")
+p = run("bench", "--data", "data", "--split", "split.json", "--agent", "torchscript:contract.pt", "--suite", "cross-scene",
+        "--tasks-per-group", "4", "--max-steps", "6", "--stop", "on", "--out", "bench")
+# The contract it ran under, defaults named as such, and the module's digest in run_info.json.
+contract = [l for l in p.stdout.splitlines() if l.startswith("contract.pt: run as ")]
+assert len(contract) == 1 and "mjnav_views 4," in contract[0] and "mjnav_goal 'view' (default" in contract[0] \
+    and "mjnav_stochastic false (default" in contract[0], p.stdout
+models = json.load(open("bench/run_info.json"))["models"]
+assert models == [{"agent": "torchscript:contract.pt", "file": os.path.abspath("contract.pt"),
+                   "sha256": hashlib.sha256(open("contract.pt", "rb").read()).hexdigest()}], models
 results = json.load(open("bench/results.json"))
 assert results["agents"][0]["agent"] == "Scripted contract", results["agents"][0]["agent"]
 assert "Scripted contract" in open("bench/table.md").read()

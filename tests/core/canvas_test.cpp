@@ -28,3 +28,24 @@ TEST_CASE("canvas draws shapes and text and writes a PNG", "[core]") {
   CHECK(ReadFile(path).substr(1, 3) == "PNG");
   std::filesystem::remove(path);
 }
+
+TEST_CASE("text keeps every stroke of its last letters (the T of EXIT, the k of Desk)", "[core]") {
+  // Each glyph drawn alone, then within a word: the same dark pixels where it stands.
+  auto dark_in = [](const Canvas& c, int x0, int x1) {
+    int n = 0;
+    for (int y = 0; y < c.height(); ++y)
+      for (int x = x0; x < x1; ++x) n += c.At(x, y)[0] == 0;
+    return n;
+  };
+  for (const std::string word : {"EXIT", "Desk", "Microwave", "WWWWWWWWWWk"}) {
+    INFO(word);
+    Canvas whole(400, 40);
+    whole.Text(0, 0, word, {0, 0, 0}, 2);
+    const std::string last = word.substr(word.size() - 1);
+    const int at = Canvas::TextWidth(word.substr(0, word.size() - 1), 2);
+    Canvas alone(400, 40);
+    alone.Text(at, 0, last, {0, 0, 0}, 2);
+    CHECK(dark_in(whole, at, 400) == dark_in(alone, at, 400));
+    CHECK(dark_in(alone, at, 400) > 0);
+  }
+}

@@ -13,6 +13,8 @@
 #include "scenes/catalog.h"
 #include "scenes/mesh_import.h"
 #include "scenes/mujoco_model.h"
+#include "scenes/obstacle_field.h"
+#include "scenes/scene_map.h"
 #include "scenes/scene_folder.h"
 #include "scenes/texture_decode.h"
 #include "test_util.h"
@@ -80,6 +82,54 @@ TEST_CASE("a realistic house has ceilings simulate hides, a lamp per room and wi
   GeneratedScene flat = GenerateStyled(kStyleFlat, 11, out, "flat");
   CHECK(flat.graph.num_nodes() == scene.graph.num_nodes());
   CHECK(flat.spec.objects.size() == scene.spec.objects.size());
+  fs::remove_all(out);
+}
+
+TEST_CASE("map.png draws every doorway as a gap: lintels are not walls in the agent's way", "[scenes]") {
+  auto out = testing::FreshDir("map_doors");
+  GeneratedScene scene = GenerateStyled(kStyleRealistic, 11, out, "house");
+  ModelPtr model = LoadMjcf(out / "house" / kSceneXml);
+  const double ppm = 48;
+  const Canvas map = DrawSceneMap(scene.spec, scene.graph, model.get(), ppm);
+  // The map's frame (scene_map.cpp): 0.6 m margin around the geometry, a 34 px title above.
+  DataPtr data = MakeData(model.get());
+  const GridParams& grid = scene.spec.grid;
+  const Rect b = ObstacleField(model.get(), data.get(), grid.step_height, grid.agent_height, 0.5, 0.0).bounds();
+  auto pixel = [&](const Eigen::Vector2d& p) {
+    return map.At(int((p.x() - b.x0 + 0.6) * ppm), int(34 + (b.y1 + 0.6 - p.y()) * ppm));
+  };
+  const Rgb wall = {70, 70, 75};
+  REQUIRE(scene.spec.doors.size() >= 2);
+  for (const Door& d : scene.spec.doors) {
+    INFO("door at " << d.center.transpose());
+    // A lintel spans it (the test means something) but does not block the agent.
+    bool lintel = false;
+    for (const Wall& w : scene.spec.walls) {
+      const Eigen::Vector2d ab = w.b - w.a;
+      const double t = (d.center - w.a).dot(ab) / ab.squaredNorm();
+      if (t > 0 && t < 1 && (w.a + t * ab - d.center).norm() < 0.06 && w.base > 0) {  // a half-wall: off the line
+        lintel = true;
+        CHECK_FALSE(BlocksAgent(w, grid));
+      }
+    }
+    CHECK(lintel);
+    // Beside the door's centre (a node's dot may sit on it), across the opening: no wall grey.
+    const Eigen::Vector2d along = d.along_x ? Eigen::Vector2d(0.3, 0) : Eigen::Vector2d(0, 0.3);
+    for (const Eigen::Vector2d& p : {Eigen::Vector2d(d.center + along), Eigen::Vector2d(d.center - along)})
+      CHECK(pixel(p) != wall);
+  }
+  // Nothing wall-grey outside the house's walls (the backdrops behind windows stuck out before).
+  Eigen::Vector2d lo(1e9, 1e9), hi(-1e9, -1e9);
+  for (const Wall& w : scene.spec.walls)
+    for (const Eigen::Vector2d& c : w.Corners()) lo = lo.cwiseMin(c), hi = hi.cwiseMax(c);
+  int outside = 0;
+  for (int y = 34; y < map.height() - 26; ++y)
+    for (int x = 0; x < map.width(); ++x) {
+      const Eigen::Vector2d p(x / ppm + b.x0 - 0.6, b.y1 + 0.6 - (y - 34) / ppm);
+      const bool beyond = (p.array() < lo.array() - 0.1).any() || (p.array() > hi.array() + 0.1).any();
+      outside += beyond && map.At(x, y) == wall;
+    }
+  CHECK(outside == 0);
   fs::remove_all(out);
 }
 
