@@ -64,8 +64,8 @@ TEST_CASE("stop is the label at the target view or in its whole goal region") {
       if (!stop) CHECK((x.optimal & (1u << kStop)) == 0);
       stops += stop;
     }
-    // 13 nodes within 1 m at 0.5 m, 3 of 4 headings within 90 deg.
-    CHECK(stops == (region ? 13 * 3 : 1));
+    // 13 nodes within 1 m at 0.5 m, 1 of 4 headings less than 90 deg from the target's.
+    CHECK(stops == (region ? 13 : 1));
   }
 }
 

@@ -12,8 +12,9 @@ early, midway and near the end. Each full-disk run must
   - leave no temporary, partial or staging file, and nothing that is not byte-identical to the
     reference output (complete files a resumable job keeps are fine; train may keep its log and
     the checkpoint of a finished epoch);
-and after the filler is removed, rerunning the command (with --resume where the command has it)
-must succeed with the reference output, byte for byte.
+and after the filler is removed, rerunning the command (with --resume where the command has it,
+else --force: what a failed run kept is not replaced without it) must succeed with the reference
+output, byte for byte.
 Needs root to mount the tmpfs; exits 77 (CTest: skipped) otherwise.
 """
 
@@ -32,31 +33,32 @@ FRACTIONS = (0.1, 0.5, 0.9)  # free space, of the reference output's size in pag
 PAGE = 4096
 FILLER = ".filler"  # at the tmpfs root; not part of the output
 
-# name, arguments ({F}: fixtures, output under "out/"), the flag that resumes, files a failed
-# run may leave that differ from the reference (a log of finished epochs, an earlier checkpoint)
+# name, arguments ({F}: fixtures, output under "out/"), the flag of the rerun (--resume, or
+# --force to replace what the failed run kept), files a failed run may leave that differ from
+# the reference (a log of finished epochs, an earlier checkpoint)
 WRITERS = [
     ("generate", ["scenes", "generate", "--out", "out/scenes", "--count", "2", "--seed", "3",
                   "--catalog", "primitives", "--rooms", "3:3"], "--resume", ()),
     ("render", ["render", "{F}/scenes/house_0000", "{F}/scenes/house_0001", "--out", "out/data", "--size", "32"],
      "--resume", ()),
-    ("import_avd", ["scenes", "import-avd", "{F}/avd/Home_001_1", "--out", "out/imported"], None, ()),
-    ("export_avd", ["export", "{F}/data/house_0000.h5", "--format", "avd", "--out", "out/avd"], None, ()),
-    ("export_thor", ["export", "{F}/data", "--format", "thor-h5", "--out", "out/thor"], None, ()),
+    ("import_avd", ["scenes", "import-avd", "{F}/avd/Home_001_1", "--out", "out/imported"], "--force", ()),
+    ("export_avd", ["export", "{F}/data/house_0000.h5", "--format", "avd", "--out", "out/avd"], "--force", ()),
+    ("export_thor", ["export", "{F}/data", "--format", "thor-h5", "--out", "out/thor"], "--force", ()),
     ("export_tasks", ["export-tasks", "{F}/bench/tasks.json", "--data", "{F}/data", "--split", "{F}/split.json",
-                      "--out", "out/test.json.gz"], None, ()),
+                      "--out", "out/test.json.gz"], "--force", ()),
     ("split", ["split", "make", "{F}/data", "--train", "2", "--test", "1", "--targets-per-scene", "2",
-               "--out", "out/split.json"], None, ()),
+               "--out", "out/split.json"], "--force", ()),
     ("train", ["train", "--data", "{F}/data", "--split", "{F}/split.json", "--preset", "cpu", "--epochs1", "1",
                "--epochs2", "2", "--optimizer", "adam", "--out", "out/run"], "--resume",
      ("run/log.csv", "run/checkpoint.pt", "run/run.json")),
     ("bench", ["bench", "--data", "{F}/data", "--split", "{F}/split.json", "--agent", "random", "--agent", "oracle",
-               "--tasks-per-group", "3", "--out", "out/bench"], None,
+               "--tasks-per-group", "3", "--out", "out/bench"], "--force",
      ("bench/run_info.json",)),  # records the run's wall time
-    ("report", ["report", "{F}/bench", "--out", "out/report/report.md"], None, ()),
-    ("report_html", ["report", "{F}/bench", "--out", "out/report/report.html"], None, ()),
+    ("report", ["report", "{F}/bench", "--out", "out/report/report.md"], "--force", ()),
+    ("report_html", ["report", "{F}/bench", "--out", "out/report/report.html"], "--force", ()),
     ("dataset_show", ["dataset", "show", "{F}/data/house_0000.h5", "--out", "out/sheet.png"], None, ()),
     ("scenes_map", ["scenes", "map", "{F}/scenes/house_0000", "--out", "out/map.png"], None, ()),
-    ("scenes_import", ["scenes", "import", "{F}/room.obj", "--out", "out/room"], None, ()),
+    ("scenes_import", ["scenes", "import", "{F}/room.obj", "--out", "out/room"], "--force", ()),
 ]
 
 

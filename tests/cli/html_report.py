@@ -69,7 +69,8 @@ sr = 100.0 * sum(e["success"] for e in random) / len(random)
 assert re.search(r"<th>Random Walk</th>(<td>[^<]*</td>)*<td>%.1f / [0-9.]+</td></tr>" % sr, page), sr
 assert "<th>Oracle (fewest actions)</th><td>100.0 / 100.0</td>" in page
 assert "Semantic goals" in page and "<th>Avg.</th>" in page
-assert "<caption>3 scenes</caption>" in page
+scenes = re.search(r"<caption>(\d+) (scenes?)</caption>", page)  # "1 scene", "2 scenes"
+assert scenes and (scenes.group(2) == "scene") == (scenes.group(1) == "1"), scenes
 # Which SPL each table holds, said in the tables; the threshold curve (run with stop off) once.
 assert page.count("SR / SPL in actions</caption>") == 2 and page.count(": metric SPL</caption>") == 3, page.count("metric SPL")
 assert page.count('alt="Success over the distance threshold') == 1 and "the same curve as in" in page

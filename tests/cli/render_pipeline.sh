@@ -180,9 +180,10 @@ for l in links:
 # precision / recall table.
 assert text.count("| Oracle (fewest actions) |") == 6 and "## bench_a\n" in text and "## bench_avd\n" in text
 rows = list(csv.DictReader(open(f"{bench}/curve_threshold.csv")))
-oracle = [float(r["sr_fraction_mean"]) for r in rows if r["agent"] == "oracle"]
+oracle = [float(r["sr_fraction_mean"]) for r in rows if r["agent"] == "Oracle (fewest actions)"]
 assert oracle == sorted(oracle) and len(oracle) == 12, oracle  # success grows with the threshold
-steps = [float(r["sr_fraction_mean"]) for r in csv.DictReader(open(f"{bench}/curve_steps.csv")) if r["agent"] == "oracle"]
+steps = [float(r["sr_fraction_mean"]) for r in csv.DictReader(open(f"{bench}/curve_steps.csv"))
+         if r["agent"] == "Oracle (fewest actions)"]
 assert steps == sorted(steps) and steps[-1] == 1.0
 print("ok: report with %d pictures, curves monotone" % len(links))
 PY

@@ -72,7 +72,7 @@ def case(name, args, expect=(), setup=None, control=False, interrupt=None):
 # ---------------------------------------------------------------- fixtures
 
 FIX = None  # the fixtures folder, set in main()
-FIXTURES_DONE = "done.v7"
+FIXTURES_DONE = "done.v8"
 # A baseline run of a few updates (the fixture ac_run and its --resume cases).
 AC_SHORT = ["--bc-updates", "2", "--updates", "2", "--chunk", "1", "--envs", "2"]  # a new name when the fixtures change, so old folders are rebuilt
 
