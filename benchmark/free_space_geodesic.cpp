@@ -16,13 +16,11 @@ namespace {
 /// A lattice's nodes by (i, j) and its moves between nodes, for line-of-sight tests.
 class FreeRegion {
  public:
-  explicit FreeRegion(const dataset::Dataset& d) : d_(d) {
+  /// `into`: NodesMovingInto(d).
+  FreeRegion(const dataset::Dataset& d, const std::vector<std::vector<int>>& into) : d_(d) {
     for (int n = 0; n < d.num_nodes(); ++n) node_at_[{d.node_lattice[n][0], d.node_lattice[n][1]}] = n;
-    for (int s = 0; s < d.num_states(); ++s)
-      for (int a = kMoveForward; a <= kMoveRight; ++a) {
-        const int t = d.next[s][a];
-        if (t >= 0 && d.node[t] != d.node[s]) moves_.insert(std::minmax(d.node[s], d.node[t]));
-      }
+    for (int n = 0; n < d.num_nodes(); ++n)
+      for (int p : into[size_t(n)]) moves_.insert(std::minmax(p, n));
   }
 
   /// Whether the straight segment between two nodes stays in the free region.
@@ -87,18 +85,9 @@ class FreeRegion {
 
 std::vector<double> FreeSpaceGeodesicTo(const dataset::Dataset& d, const std::vector<int>& target_nodes) {
   if (d.node_lattice.empty()) return GeodesicToAny(d, target_nodes);
-  const FreeRegion region(d);
   const int nodes = d.num_nodes();
-  std::vector<std::vector<int>> into(nodes);  // reverse moves between nodes
-  for (int s = 0; s < d.num_states(); ++s)
-    for (int a = kMoveForward; a <= kMoveRight; ++a) {
-      const int t = d.next[s][a];
-      if (t >= 0 && d.node[t] != d.node[s]) into[d.node[t]].push_back(d.node[s]);
-    }
-  for (auto& list : into) {
-    std::sort(list.begin(), list.end());
-    list.erase(std::unique(list.begin(), list.end()), list.end());
-  }
+  const std::vector<std::vector<int>> into = NodesMovingInto(d);
+  const FreeRegion region(d, into);
   auto length = [&](int a, int b) { return (d.node_position[a] - d.node_position[b]).norm(); };
   std::vector<double> dist(nodes, std::numeric_limits<double>::infinity());
   std::vector<int> parent(nodes, -1);

@@ -1,5 +1,6 @@
 #include "benchmark/scene_graph.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <queue>
@@ -55,15 +56,23 @@ std::vector<int> ActionsFromAny(const dataset::Dataset& d, const std::vector<int
 
 std::vector<double> GeodesicTo(const dataset::Dataset& d, int target_node) { return GeodesicToAny(d, {target_node}); }
 
-std::vector<double> GeodesicToAny(const dataset::Dataset& d, const std::vector<int>& target_nodes) {
-  const int nodes = d.num_nodes();
-  // Reverse translation edges between nodes.
-  std::vector<std::vector<int>> into(nodes);
+std::vector<std::vector<int>> NodesMovingInto(const dataset::Dataset& d) {
+  std::vector<std::vector<int>> into(size_t(d.num_nodes()));
   for (int s = 0; s < d.num_states(); ++s)
     for (int a = kMoveForward; a <= kMoveRight; ++a) {
-      int t = d.next[s][a];
-      if (t >= 0 && d.node[t] != d.node[s]) into[d.node[t]].push_back(d.node[s]);
+      const int t = d.next[s][a];
+      if (t >= 0 && d.node[t] != d.node[s]) into[size_t(d.node[t])].push_back(d.node[s]);
     }
+  for (auto& list : into) {
+    std::sort(list.begin(), list.end());
+    list.erase(std::unique(list.begin(), list.end()), list.end());
+  }
+  return into;
+}
+
+std::vector<double> GeodesicToAny(const dataset::Dataset& d, const std::vector<int>& target_nodes) {
+  const int nodes = d.num_nodes();
+  const std::vector<std::vector<int>> into = NodesMovingInto(d);
   std::vector<double> dist(nodes, std::numeric_limits<double>::infinity());
   using Item = std::pair<double, int>;
   std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
@@ -85,8 +94,6 @@ std::vector<double> GeodesicToAny(const dataset::Dataset& d, const std::vector<i
   }
   return dist;
 }
-
-const char* HeadingTestName(HeadingTest test) { return test == HeadingTest::kStrict ? "strict" : "inclusive"; }
 
 HeadingTest ParseHeadingTest(const std::string& name, const std::string& flag) {
   if (name == "strict") return HeadingTest::kStrict;

@@ -20,6 +20,10 @@ std::vector<int> ActionsToAny(const dataset::Dataset& data, const std::vector<in
 /// Fewest actions from the nearest of `sources` to every state, -1 where none reaches it.
 std::vector<int> ActionsFromAny(const dataset::Dataset& data, const std::vector<int>& sources);
 
+/// Per node, the nodes one translation away that move into it (sorted, each once): the
+/// reverse moves between locations that the geodesics search.
+std::vector<std::vector<int>> NodesMovingInto(const dataset::Dataset& data);
+
 /// Geodesic metres from every node to `target_node` along translations (edge length = distance
 /// between the node positions), infinity where unreachable.
 std::vector<double> GeodesicTo(const dataset::Dataset& data, int target_node);
@@ -34,8 +38,7 @@ std::vector<double> GeodesicToAny(const dataset::Dataset& data, const std::vecto
 /// right angles to the target's, which share nothing of its view).
 enum class HeadingTest { kStrict, kInclusive };
 
-/// "strict" or "inclusive", and back (an error names the flag and the choices).
-const char* HeadingTestName(HeadingTest test);
+/// The test named "strict" or "inclusive" (an error names the flag and the choices).
 HeadingTest ParseHeadingTest(const std::string& name, const std::string& flag);
 
 /// Inside the goal region of `target`: within `distance` m of its position (floor plane) and

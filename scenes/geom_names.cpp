@@ -13,6 +13,12 @@ std::string ObjectGeomName(int object_id, const std::string& category, int part)
 
 std::string WallGeomName(int wall) { return "wall" + std::to_string(wall); }
 std::string FloorGeomName(int room) { return "floor" + std::to_string(room); }
+std::string WindowBackdropGeomName(int window) { return "window" + std::to_string(window) + "_outside"; }
+std::string DoorBackdropGeomName(int door) { return "door" + std::to_string(door) + "_outside"; }
+bool IsBackdropGeom(const std::string& name) {
+  static const std::string kSuffix = "_outside";
+  return name.size() > kSuffix.size() && name.compare(name.size() - kSuffix.size(), kSuffix.size(), kSuffix) == 0;
+}
 std::string StructureGeomName(int part) { return "structure_p" + std::to_string(part); }
 
 int ObjectIdOfGeom(const std::string& name) {

@@ -10,6 +10,12 @@ namespace mjnav::scenes {
 std::string ObjectGeomName(int object_id, const std::string& category, int part);
 std::string WallGeomName(int wall);
 std::string FloorGeomName(int room);
+/// The bright backdrop behind window `k` or the exterior door `k` of a realistic house
+/// ("window3_outside"): outside the walls, wider than its opening.
+std::string WindowBackdropGeomName(int window);
+std::string DoorBackdropGeomName(int door);
+/// Whether a geom is such a backdrop (not a wall: plans leave it out).
+bool IsBackdropGeom(const std::string& geom_name);
 /// Parts of an imported mesh (structure: walls, floor, ceiling, built-in furniture).
 std::string StructureGeomName(int part);
 

@@ -168,7 +168,7 @@ RealisticStructure BuildRealisticStructure(const SceneSpec& spec) {
   };
   for (size_t k = 0; k < spec.windows.size(); ++k) {
     const Window& w = spec.windows[k];
-    backdrop("window" + std::to_string(k) + "_outside", w.center, w.along_x, w.outward, w.width,
+    backdrop(WindowBackdropGeomName(int(k)), w.center, w.along_x, w.outward, w.width,
              w.sill, w.top);
   }
   for (size_t k = 0; k < spec.doors.size(); ++k) {
@@ -177,7 +177,7 @@ RealisticStructure BuildRealisticStructure(const SceneSpec& spec) {
     Eigen::Vector2d outward = Eigen::Vector2d::Zero();
     const int axis = d.along_x ? 1 : 0;
     outward[axis] = d.center[axis] >= centre[axis] ? 1 : -1;
-    backdrop("door" + std::to_string(k) + "_outside", d.center, d.along_x, outward, d.width, 0,
+    backdrop(DoorBackdropGeomName(int(k)), d.center, d.along_x, outward, d.width, 0,
              d.height);
   }
   return out;

@@ -59,10 +59,9 @@ Canvas DrawSceneMap(const SceneSpec& spec, const NavGraph& graph, const mjModel*
   for (int g = 0; g < model->ngeom; ++g) {
     const char* name = mj_id2name(model, mjOBJ_GEOM, g);
     object_of_geom[g] = name ? ObjectIdOfGeom(name) : -1;
-    // The bright views behind windows and the exit ("window3_outside") stand outside the house,
-    // wider than their openings: not walls (drawn, they stuck out past the outline).
-    const std::string n = name ? name : "";
-    backdrop[size_t(g)] = n.size() > 8 && n.compare(n.size() - 8, 8, "_outside") == 0;
+    // The bright views behind windows and the exit stand outside the house, wider than their
+    // openings: not walls (drawn, they stuck out past the outline).
+    backdrop[size_t(g)] = name && IsBackdropGeom(name);
   }
   for (const ObstacleField::Polygon& p : field.polygons()) {
     if (backdrop[size_t(p.geom)]) continue;
