@@ -86,7 +86,9 @@ int main(int argc, char** argv) {
 
   // Flag errors read like every other error: one line, "mjnav: error: ...".
   app.failure_message([](const CLI::App* top, const CLI::Error& e) {
-    return std::string("mjnav: error: ") + OneLine(e.what()) + mjnav::cli::FlagSuggestion(*top, e) + " (see --help)\n";
+    // The suggestion repeats the flag as given: one printable line too (a newline, an escape).
+    return std::string("mjnav: error: ") + OneLine(e.what()) + OneLine(mjnav::cli::FlagSuggestion(*top, e), true) +
+           " (see --help)\n";
   });
 
   try {

@@ -1063,6 +1063,9 @@ def replace_cases():
     case("flag_mistyped", bench + ["--sucess-angle", "45", "--out", "{W}/out"], ["--sucess-angle", "did you mean --success-angle?"],
          setup=bench_inputs)
     case("flag_mistyped_required", ["scenes", "generate", "--ot", "{W}/out"], ["--out is required", "--ot: did you mean --out?"])
+    # The suggestion repeats the flag as typed: an escape in it is shown, not sent to the terminal.
+    case("flag_mistyped_escape", bench + ["--sucess-angl\x1be", "45", "--out", "{W}/out"],
+         ["\\x1b", "did you mean --success-angle?"], setup=bench_inputs)
     # Ctrl-C and SIGTERM while rendering (512 px: long enough to be caught at work): the partial
     # dataset and the output folder it made are removed, the line says how to resume.
     render = ["render", "{W}/scenes", "--out", "{W}/out/data", "--size", "512", "--jobs", "1"]
