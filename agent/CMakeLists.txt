@@ -12,7 +12,9 @@ add_library(mjnav_agent
   checkpoint.cpp
   compute_threads.cpp
   data_parallel.cpp
+  feature_distance.cpp
   gated_lstm_a3c.cpp
+  goal_checker.cpp
   i2a.cpp
   imagine.cpp
   model_config.cpp

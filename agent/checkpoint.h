@@ -7,6 +7,7 @@
 #include <utility>
 #include <vector>
 
+#include "agent/goal_checker.h"
 #include "agent/neonav_model.h"
 #include "core/json_io.h"
 
@@ -31,8 +32,13 @@ void WriteArchiveFile(const std::filesystem::path& file, torch::serialize::Outpu
 void LoadModules(const std::filesystem::path& file,
                  const std::vector<std::pair<const char*, torch::nn::Module*>>& modules);
 
-/// Loads the weights into modules built with the checkpoint's config.
-void LoadWeights(const std::filesystem::path& file, Encoder& encoder, NeoNavHeads& heads);
+/// Loads the weights into modules built with the checkpoint's config; `checker` too when given
+/// (a run trained with a goal checker).
+void LoadWeights(const std::filesystem::path& file, Encoder& encoder, NeoNavHeads& heads,
+                 GoalChecker* checker = nullptr);
+
+/// The goal checker of a config that has one, built to fit the encoder's features and K.
+GoalChecker MakeGoalChecker(const ModelConfig& config);
 
 /// A trained run ready to act: its config, input modality and modules (eval mode, on `device`).
 struct LoadedRun {
@@ -40,6 +46,8 @@ struct LoadedRun {
   std::string modality;
   Encoder encoder{nullptr};
   NeoNavHeads heads{nullptr};
+  GoalChecker checker{nullptr};  ///< when config.goal_checker > 0
+  double checker_threshold = 0.5;
 };
 /// Fails naming `run_dir` when it holds no checkpoint.pt.
 LoadedRun LoadRun(const std::filesystem::path& run_dir, torch::Device device = torch::kCPU);

@@ -45,24 +45,31 @@ void ModelConfig::Validate() const {
   MJNAV_CHECK(prior == "mop" || prior == "standard", "prior: '" << prior << "' (expected mop or standard)");
   MJNAV_CHECK(goal == "view" || goal == "label", "goal: '" << goal << "' (expected view or label)");
   MJNAV_CHECK(labels >= 1 && labels <= 1000, "labels: " << labels << " is out of range [1, 1000]");
+  MJNAV_CHECK(goal_checker >= 0 && goal_checker <= kMaxWidth, "goal_checker: " << goal_checker << " is not in [0, " << kMaxWidth << "]");
+  MJNAV_CHECK(goal_checker == 0 || goal == "view", "goal_checker: compares views with a target view; label goals have none");
+  MJNAV_CHECK(act == "argmax" || act == "sample", "act: '" << act << "' (expected argmax or sample)");
   for (double w : {alpha, beta, gamma})
     MJNAV_CHECK(std::isfinite(w) && w >= 0, "loss weights must be finite and not negative: " << w);
 }
 
 Json ModelConfig::ToJson() const {
-  return {{"preset", preset}, {"encoder", encoder}, {"views", views}, {"in_channels", in_channels},
+  Json j = {{"preset", preset}, {"encoder", encoder}, {"views", views}, {"in_channels", in_channels},
           {"image_size", image_size}, {"feature", feature}, {"view_fc", view_fc},
           {"q_layers", q_layers}, {"latent", latent}, {"prior_fc", prior_fc},
           {"gen_hidden", gen_hidden}, {"action_fc", action_fc},
           {"classifier_layers", classifier_layers}, {"generate", generate}, {"prior", prior},
           {"pixel_decoder", pixel_decoder}, {"goal", goal}, {"labels", labels}, {"alpha", alpha}, {"beta", beta},
           {"gamma", gamma}};
+  // Configs from before these read back the same.
+  if (goal_checker > 0) j["goal_checker"] = goal_checker;
+  if (act != "argmax") j["act"] = act;
+  return j;
 }
 
 ModelConfig ModelConfig::FromJson(const JsonField& f) {
   f.AllowOnly({"preset", "encoder", "views", "in_channels", "image_size", "feature", "view_fc",
                "q_layers", "latent", "prior_fc", "gen_hidden", "action_fc", "classifier_layers",
-               "generate", "prior", "pixel_decoder", "goal", "labels", "alpha", "beta", "gamma"});
+               "generate", "prior", "pixel_decoder", "goal", "labels", "alpha", "beta", "gamma", "goal_checker", "act"});
   ModelConfig c;
   c.preset = f["preset"].String();
   c.encoder = f["encoder"].String();
@@ -86,6 +93,8 @@ ModelConfig ModelConfig::FromJson(const JsonField& f) {
   // Checkpoints from before label goals have view goals.
   if (f.Has("goal")) c.goal = f["goal"].String();
   if (f.Has("labels")) c.labels = f["labels"].Int();
+  if (f.Has("goal_checker")) c.goal_checker = f["goal_checker"].Int();
+  if (f.Has("act")) c.act = f["act"].String();
   c.alpha = f["alpha"].Number();
   c.beta = f["beta"].Number();
   c.gamma = f["gamma"].Number();
@@ -103,9 +112,11 @@ std::string ModelConfig::AgentName() const {
   if (!generate) name += "-NoGen";
   if (generate && prior == "standard") name += "-NoMoP";
   if (goal == "label") name += "-Semantic";
+  if (goal_checker > 0) name += "+GC";
   name += " (";
   if (in_channels == 3) name += "RGB, ";
   if (in_channels == 5) name += "RGB-D, ";
+  if (act == "sample") name += "sampled, ";
   return name + preset + ")";
 }
 

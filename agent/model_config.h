@@ -32,6 +32,12 @@ struct ModelConfig {
   /// embedded by an FC to a feature in its place.
   std::string goal = "view";
   int labels = 5;
+  /// Width of the goal checker's layers (agent/goal_checker.h), which then decides stop; 0 =
+  /// none, the paper's NeoNav (its classifier's stop).
+  int goal_checker = 0;
+  /// How the benchmark takes its action: "argmax" (the most probable, the paper's) or "sample"
+  /// (drawn from the probabilities: a policy unsure on new targets explores instead of looping).
+  std::string act = "argmax";
   double alpha = 0.01;               ///< weight of the reconstruction loss
   double beta = 1e-4;                ///< weight of the KL term
   double gamma = 1.0;                ///< weight of the action cross-entropy
@@ -44,7 +50,8 @@ struct ModelConfig {
   static ModelConfig FromJson(const JsonField& f);
   /// The agent's name in tables: "NeoNav" or its ablation (NeoNav-FrontView, -NoGen, -NoMoP),
   /// -Semantic for label goals, then the input when not depth and the preset, e.g.
-  /// "NeoNav-NoGen (RGB, cpu)".
+  /// "NeoNav-NoGen (RGB, cpu)"; "+GC" after the ablation with a goal checker, "sampled" before the preset
+  /// when it acts by sampling.
   std::string AgentName() const;
   /// "" when equal, else "FIELD: A here, B there" for the first field that differs.
   std::string FirstDifference(const ModelConfig& other) const;

@@ -19,6 +19,8 @@ class NeoNavPolicy : public benchmark::Policy {
     config_ = run.config;
     name_ = config_.AgentName();
     heads_ = run.heads;
+    checker_ = run.checker;
+    threshold_ = run.checker_threshold;
     for (const auto& f : files) {
       dataset::Dataset d = dataset::ReadDataset(f);
       CheckModelViews(d, config_.views, f.string());
@@ -32,8 +34,25 @@ class NeoNavPolicy : public benchmark::Policy {
   std::string name() const override { return name_; }
   bool semantic_goals() const override { return config_.goal == "label"; }
   bool view_goals() const override { return config_.goal == "view"; }
+  bool stochastic() const override { return config_.act == "sample"; }
 
   std::vector<benchmark::ActionProbabilities> Act(const std::vector<benchmark::PolicyQuery>& queries) override {
+    return Decide(queries, nullptr);
+  }
+
+  std::vector<float> StopScores(const std::vector<benchmark::PolicyQuery>& queries) override {
+    if (!checker_) return Policy::StopScores(queries);
+    std::vector<float> scores;
+    Decide(queries, &scores);
+    return scores;
+  }
+
+ private:
+  /// The action probabilities; with a goal checker, stop is its decision: all of the
+  /// probability where it says "arrived", none elsewhere (the moves keep their proportions).
+  /// `checker_scores`, when given, receives the checker's probabilities.
+  std::vector<benchmark::ActionProbabilities> Decide(const std::vector<benchmark::PolicyQuery>& queries,
+                                                     std::vector<float>* checker_scores) {
     torch::NoGradGuard no_grad;
     const int64_t b = int64_t(queries.size()), k = config_.views;
     std::vector<benchmark::ActionProbabilities> out(b);
@@ -62,19 +81,36 @@ class NeoNavPolicy : public benchmark::Policy {
     }
     torch::Tensor goal = labels ? torch::from_blob(goal_labels.data(), {b, config_.labels}).clone().to(device_)
                                 : torch::stack(targets);
-    torch::Tensor p = heads_->Act(torch::stack(views).reshape({b, k, -1}), goal,
-                                  torch::from_blob(prev.data(), {b, 7}).clone().to(device_))
+    torch::Tensor at = torch::stack(views).reshape({b, k, -1});
+    torch::Tensor p = heads_->Act(at, goal, torch::from_blob(prev.data(), {b, 7}).clone().to(device_))
                           .to(torch::kCPU).contiguous();
     const float* data = p.data_ptr<float>();
     for (int64_t i = 0; i < b; ++i) std::copy(data + 7 * i, data + 7 * i + 7, out[i].begin());
+    if (!checker_) return out;
+    torch::Tensor arrived = torch::sigmoid(checker_->forward(at, goal)).to(torch::kCPU).contiguous();
+    const float* c = arrived.data_ptr<float>();
+    for (int64_t i = 0; i < b; ++i) {
+      if (checker_scores) checker_scores->push_back(c[i]);
+      benchmark::ActionProbabilities& a = out[i];
+      if (c[i] >= threshold_) {
+        a.fill(0.f);
+        a[kStop] = 1.f;
+        continue;
+      }
+      a[kStop] = 0.f;
+      float sum = 0.f;
+      for (int m = 0; m < kNumMoves; ++m) sum += a[m];
+      for (int m = 0; m < kNumMoves; ++m) a[m] = sum > 0.f ? a[m] / sum : 1.f / kNumMoves;
+    }
     return out;
   }
 
- private:
   torch::Device device_;
   std::string name_;
   ModelConfig config_;
   NeoNavHeads heads_{nullptr};
+  GoalChecker checker_{nullptr};  // decides stop when the run has one
+  double threshold_ = 0.5;
   std::vector<torch::Tensor> features_;              // per scene: [S, F]
   std::vector<std::vector<std::vector<int>>> views_; // per scene, per state: K states
 };

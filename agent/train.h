@@ -9,7 +9,8 @@
 //
 // RUN_DIR holds checkpoint.pt (weights, optimiser state and the full configuration, written
 // atomically after every epoch), run.json (the same configuration and progress, readable) and
-// log.csv (every loss term per step).
+// log.csv (every loss term per step). With a goal checker, stage 3 trains it on the frozen
+// features after stage 2 and sets its threshold (agent/goal_checker.h).
 
 #include <cstdint>
 #include <filesystem>
@@ -47,8 +48,16 @@ struct TrainOptions {
   /// A NeoNav run whose stage 1 (encoder and action classifier) this run starts from, skipping
   /// its own: the ablations and the runs of one modality share one pretrained encoder. "" = none.
   std::string encoder_run;
+  /// A finished NeoNav run whose weights (stages 1 and 2) this run starts from, to add what its
+  /// config adds (a goal checker, acting by sampling) without training the rest again; stage 2
+  /// continues only past that run's epochs. The model configs must agree otherwise. "" = none.
+  std::string start_run;
   /// Stage 1: samples per epoch, a fresh seeded draw each epoch (0 = every training sample).
   int stage1_samples = 0;
+  /// With a goal checker (model.goal_checker > 0): its training steps, after stage 2 ("stage 3").
+  int checker_steps = 6000;
+  /// Its threshold: the most recall at this precision on the calibration pairs (0: best F1).
+  double checker_precision = 0;
   int semantic_steps = 5;          ///< label goals: stop within this many actions of a view (the suite's)
   uint64_t seed = 0;
   /// Torch's intra-op threads. Part of the run's config: the summation order of the parallel
@@ -70,9 +79,13 @@ struct TrainReport {
   int stage1_epochs = 0;
   double stage1_validation_accuracy = 0;
   int stage2_epochs = 0;
+  int stage2_epochs_here = 0;  ///< of them trained by this call (not resumed or started from)
   double final_loss = 0;
   double train_accuracy = 0;  ///< of the last stage-2 epoch on its training samples
   int64_t samples = 0;        ///< training samples (all targets of all training scenes)
+  bool goal_checker = false;
+  double checker_threshold = 0, checker_precision = 0, checker_recall = 0, checker_auc = 0;
+  std::string checker_calibration;  ///< which pairs set the threshold
 };
 
 /// Runs (or resumes) training; progress on stderr, one line per epoch on stdout.

@@ -9,6 +9,7 @@
 #include "agent/checkpoint.h"
 #include "agent/compute_threads.h"
 #include "agent/data_parallel.h"
+#include "agent/goal_checker.h"
 #include "agent/model_inputs.h"
 #include "agent/neonav_model.h"
 #include "agent/optimizer_state.h"
@@ -39,7 +40,12 @@ Json TrainOptions::ToJson() const {
   // Runs from before these options resume: each is written only when set.
   if (stop_weight != 1.0) j["stop_weight"] = stop_weight;
   if (!encoder_run.empty()) j["encoder_run"] = encoder_run;
+  if (!start_run.empty()) j["start_run"] = start_run;
   if (stage1_samples > 0) j["stage1_samples"] = stage1_samples;
+  if (model.goal_checker > 0) {
+    j["checker_steps"] = checker_steps;
+    j["checker_precision"] = checker_precision;
+  }
   // The summation order depends on the ranks, as on --threads: resume with the same world size.
   if (ranks.world > 1) j["world_size"] = ranks.world;
   return j;
@@ -66,6 +72,9 @@ void TrainOptions::Validate() const {
               "--stop-weight: " << stop_weight << " is not in (0, 1000]");
   MJNAV_CHECK(dist_timeout_s >= 1 && dist_timeout_s <= 86400,
               "--dist-timeout: " << dist_timeout_s << " is not in [1, 86400] seconds");
+  MJNAV_CHECK(checker_precision >= 0 && checker_precision < 1, "--checker-precision: " << checker_precision << " is not in [0, 1)");
+  MJNAV_CHECK(checker_steps >= 1 && checker_steps <= 10000000, "--checker-steps: " << checker_steps << " is not in [1, 10000000]");
+  MJNAV_CHECK(encoder_run.empty() || start_run.empty(), "--encoder and --start-from: give one (--start-from takes the encoder too)");
   MJNAV_CHECK(stage1_samples >= 0, "--stage1-samples: " << stage1_samples << " is negative");
   MJNAV_CHECK(semantic_steps >= 0 && semantic_steps <= 1000, "--semantic-steps: " << semantic_steps << " is out of range");
   MJNAV_CHECK(model.goal != "label" || model.labels == int(benchmark::SemanticCategories().size()),
@@ -84,7 +93,7 @@ constexpr const char* kRunJson = "run.json";
 constexpr const char* kLog = "log.csv";
 constexpr const char* kLogHeader = "stage,epoch,step,loss,recon,kl,ce,pixel,accuracy\n";
 
-/// Where training stands: stage 1 or 2, epochs finished in it.
+/// Where training stands: stage 1 or 2 (3: the goal checker trained too), epochs finished in it.
 struct Progress {
   int stage = 1;
   int epoch = 0;
@@ -110,12 +119,19 @@ class Trainer {
       MJNAV_CHECK(torch::cuda::is_available(), "--device cuda: no CUDA device (this LibTorch is CPU-only, or no GPU)");
     encoder_->to(device_);
     heads_->to(device_);
+    if (o.model.goal_checker > 0) {
+      checker_ = MakeGoalChecker(o.model);
+      checker_->to(device_);
+    }
   }
 
   TrainReport Run();
 
  private:
   void LoadData();
+  /// The checker's pairs of training scene `k` of `scenes`: every 8th (of 8 or more) is held
+  /// out to set its threshold on scenes it has not seen.
+  void AddCheckerScene(const dataset::Dataset& d, int k, int scenes, int64_t offset, Rng& rng);
   void SaveCheckpoint(const torch::optim::Optimizer& optimizer, const Progress& p);
   bool LoadCheckpoint(torch::optim::Optimizer* optimizer, Progress& p);
   std::unique_ptr<torch::optim::Optimizer> MakeOptimizer(std::vector<torch::Tensor> params, double lr);
@@ -135,8 +151,13 @@ class Trainer {
   double Stage1Validation();
   double Stage2Epoch(torch::optim::Optimizer& optimizer, const Progress& p, Rng& rng, double* loss);
   void CacheFeatures();
+  /// Stage 3: the goal checker on the frozen features, and its threshold.
+  void TrainChecker();
+  Json CheckerJson() const;
   /// Stage 1 from another run (--encoder): its encoder, and the classifier stage 1 trained.
   void StartFromRun(const fs::path& run, Progress& p);
+  /// --start-from: every weight of a finished run, and its progress through stage 2.
+  void StartFromTrained(const fs::path& run, Progress& p);
 
   struct BatchIndex {
     torch::Tensor state;    // [B] global index of the current state
@@ -165,6 +186,12 @@ class Trainer {
   torch::Device device_;
   Encoder encoder_{nullptr};
   NeoNavHeads heads_{nullptr};
+  GoalChecker checker_{nullptr};
+  std::vector<GoalCheckerScene> checker_scenes_;  // the scenes the checker trains on
+  LabelledPairs calibration_;                     // natural pairs that set its threshold
+  LabelledPairs training_pairs_;                  // the same of the training scenes (fewer than 8)
+  std::string calibration_source_;
+  GoalCheckerReport checker_report_;
   fs::path run_;
   std::vector<TrainingSample> samples_;
   std::vector<std::vector<int>> sample_views_;  // per sample: K global view indices
@@ -206,6 +233,7 @@ void Trainer::LoadData() {
     const std::vector<TrainingSample> made =
         labels ? MakeLabelSamples(d, int(k), benchmark::SemanticCategories(), sampling, opt_.semantic_steps, rng)
                : MakeTrainingSamples(d, int(k), targets, sampling, rng);
+    if (checker_) AddCheckerScene(d, int(k), int(split.train.size()), total, rng);
     for (const TrainingSample& x : made) {
       std::vector<int> views = NodeViews(d, x.state, opt_.model.views);  // FrontView: view 0
       for (int& v : views) v += int(total);
@@ -217,6 +245,10 @@ void Trainer::LoadData() {
   if (opt_.model.goal == "label") {
     MJNAV_CHECK(!samples_.empty(), opt_.split_file << ": no training scene has a view of " << benchmark::SemanticCategoryList()
                                                    << " (the label goals NeoNav-Semantic trains on)");
+  }
+  if (checker_ && calibration_.target.empty()) {
+    calibration_ = std::move(training_pairs_);
+    calibration_source_ = "its training houses (fewer than 8: none held out)";
   }
   images_ = torch::cat(images, 0);
   MJNAV_CHECK(images_.size(2) == opt_.model.image_size && images_.size(3) == opt_.model.image_size,
@@ -232,6 +264,20 @@ void Trainer::LoadData() {
   train_.assign(order.begin() + held, order.end());
   std::sort(train_.begin(), train_.end());
   MJNAV_CHECK(!train_.empty(), opt_.split_file << ": no training samples (no target can be reached)");
+}
+
+void Trainer::AddCheckerScene(const dataset::Dataset& d, int k, int scenes, int64_t offset, Rng& rng) {
+  constexpr int kCalibrationTargets = 64, kCalibrationActions = 16;
+  const GoalRegionRule rule;  // the bench's defaults, as the stop labels
+  const bool held_out = scenes >= 8 && k % 8 == 7;
+  if (held_out) {
+    AppendNaturalPairs(d, opt_.model.views, offset, rule, kCalibrationTargets, kCalibrationActions, rng, calibration_);
+    calibration_source_ = "held-out training houses (every 8th)";
+    return;
+  }
+  checker_scenes_.push_back(MakeGoalCheckerScene(d, opt_.model.views, offset, rule));
+  if (scenes < 8)
+    AppendNaturalPairs(d, opt_.model.views, offset, rule, kCalibrationTargets, kCalibrationActions, rng, training_pairs_);
 }
 
 Trainer::BatchIndex Trainer::MakeBatch(const std::vector<int>& samples, size_t begin, size_t end,
@@ -397,7 +443,7 @@ void Trainer::StartFromRun(const fs::path& run, Progress& p) {
   Json meta = ReadCheckpointMeta(file);
   JsonField m(meta, file.string());
   MJNAV_CHECK(from.config.goal == "view", "--encoder " << run.string() << ": a label-goal run; give a NeoNav run of target views");
-  MJNAV_CHECK(m["stage"].Int() == 2, "--encoder " << run.string() << ": its stage 1 has not finished");
+  MJNAV_CHECK(m["stage"].Int() >= 2, "--encoder " << run.string() << ": its stage 1 has not finished");
   MJNAV_CHECK(from.modality == opt_.modality,
               "--encoder " << run.string() << ": trained on " << from.modality << ", this run takes " << opt_.modality);
   for (const char* field : {"encoder", "in_channels", "image_size", "feature", "action_fc", "preset"})
@@ -424,6 +470,51 @@ void Trainer::StartFromRun(const fs::path& run, Progress& p) {
   p.stage1_epochs = 0;
   p.stage1_accuracy = m["stage1_accuracy"].Number();
   if (leader()) std::printf("stage 1 from %s (validation accuracy %.3f there)\n", run.c_str(), p.stage1_accuracy);
+}
+
+void Trainer::StartFromTrained(const fs::path& run, Progress& p) {
+  const fs::path file = run / kCheckpoint;
+  MJNAV_CHECK(fs::exists(file), "--start-from " << run.string() << ": no checkpoint.pt (not a training run)");
+  Json meta = ReadCheckpointMeta(file);
+  JsonField m(meta, file.string());
+  MJNAV_CHECK(m["stage"].Int(1, 3) >= 2, "--start-from " << run.string() << ": its stage 1 has not finished");
+  ModelConfig from = ModelConfig::FromJson(m["model"]), mine = opt_.model;
+  from.goal_checker = mine.goal_checker = 0;  // what this run may add
+  from.act = mine.act = "argmax";
+  const std::string diff = mine.FirstDifference(from);
+  MJNAV_CHECK(diff.empty(), "--start-from " << run.string() << ": model config field " << diff);
+  JsonField options = m["options"];
+  const std::string modality = options.Has("modality") ? options["modality"].String() : "depth";
+  MJNAV_CHECK(modality == opt_.modality,
+              "--start-from " << run.string() << ": trained on " << modality << ", this run takes " << opt_.modality);
+  LoadWeights(file, encoder_, heads_);
+  p.stage = 2;
+  p.epoch = m["epoch"].Int(0, kMaxEpochs);
+  p.stage1_epochs = m["stage1_epochs"].Int(0, kMaxEpochs);
+  p.stage1_accuracy = m["stage1_accuracy"].Number();
+  if (leader())
+    std::printf("stages 1 and 2 from %s (%d stage-2 epochs there)\n", run.c_str(), p.epoch);
+}
+
+void Trainer::TrainChecker() {
+  GoalCheckerTraining t;
+  t.steps = opt_.checker_steps;
+  t.min_precision = opt_.checker_precision;
+  checker_report_ = TrainGoalChecker(checker_, features_, checker_scenes_, calibration_, opt_.model.views, t, opt_.seed,
+                                     leader());
+  if (leader())
+    std::printf("goal checker: %d steps (bce %.4f); threshold %.3f: precision %.3f, recall %.3f, AUC %.3f on %lld "
+                "pairs of %s\n",
+                t.steps, checker_report_.final_loss, checker_report_.threshold, checker_report_.precision,
+                checker_report_.recall, checker_report_.auc, static_cast<long long>(checker_report_.calibration_pairs),
+                calibration_source_.c_str());
+  std::fflush(stdout);
+}
+
+Json Trainer::CheckerJson() const {
+  const GoalCheckerReport& r = checker_report_;
+  return {{"threshold", r.threshold}, {"precision", r.precision}, {"recall", r.recall}, {"auc", r.auc},
+          {"calibration_pairs", r.calibration_pairs}, {"calibration", calibration_source_}, {"final_loss", r.final_loss}};
 }
 
 void Trainer::CacheFeatures() {
@@ -522,9 +613,14 @@ void Trainer::SaveCheckpoint(const torch::optim::Optimizer& optimizer, const Pro
                {"options", opt_.ToJson()}, {"stage", p.stage}, {"epoch", p.epoch},
                {"stage1_epochs", p.stage1_epochs}, {"stage1_accuracy", p.stage1_accuracy},
                {"software_version", MJNAV_VERSION}};
-  torch::serialize::OutputArchive archive, enc, heads, optim;
+  if (p.stage == 3) meta["goal_checker"] = CheckerJson();
+  torch::serialize::OutputArchive archive, enc, heads, optim, checker;
   encoder_->save(enc);
   heads_->save(heads);
+  if (checker_) {
+    checker_->save(checker);
+    archive.write("checker", checker);
+  }
   SaveOptimizerState(optimizer, optim);
   archive.write("encoder", enc);
   archive.write("heads", heads);
@@ -554,12 +650,22 @@ bool Trainer::LoadCheckpoint(torch::optim::Optimizer* optimizer, Progress& p) {
                               << " here, " << meta["options"].value(it.key(), Json()).dump()
                               << " in the checkpoint (--resume continues the same run)");
   CheckResumedWorldSize(meta["options"], opt_.ranks, file.string());
-  p.stage = m["stage"].Int(1, 2);
+  p.stage = m["stage"].Int(1, checker_ ? 3 : 2);
   p.epoch = m["epoch"].Int(0, kMaxEpochs);
   p.stage1_epochs = m["stage1_epochs"].Int(0, kMaxEpochs);
   p.stage1_accuracy = m["stage1_accuracy"].Number();
   if (!(p.stage1_accuracy >= 0 && p.stage1_accuracy <= 1)) m["stage1_accuracy"].Fail("must be in [0, 1]");
-  LoadWeights(file, encoder_, heads_);
+  LoadWeights(file, encoder_, heads_, checker_ ? &checker_ : nullptr);
+  if (p.stage == 3) {
+    JsonField c = m["goal_checker"];
+    checker_report_.threshold = c["threshold"].Number();
+    checker_report_.precision = c["precision"].Number();
+    checker_report_.recall = c["recall"].Number();
+    checker_report_.auc = c["auc"].Number();
+    checker_report_.calibration_pairs = c["calibration_pairs"].Int(0);
+    checker_report_.final_loss = c["final_loss"].Number();
+    calibration_source_ = c["calibration"].String();
+  }
   if (optimizer) {
     torch::serialize::InputArchive archive, optim;
     archive.load_from(file.string());
@@ -588,6 +694,8 @@ TrainReport Trainer::Run() {
   dp_ = std::make_unique<DataParallel>(opt_.ranks, group_config, std::chrono::seconds(opt_.dist_timeout_s));
   // Another run's stage 1 is loaded (and checked) before the run folder is touched too.
   if (!opt_.encoder_run.empty() && p.stage == 1 && p.epoch == 0) StartFromRun(opt_.encoder_run, p);
+  const bool started_from_trained = !opt_.start_run.empty() && p.stage == 1 && p.epoch == 0;
+  if (started_from_trained) StartFromTrained(opt_.start_run, p);
   dp_->BroadcastModules({encoder_.get(), heads_.get()}, "the initial weights from rank 0");
   std::optional<OutputDir> out;
   if (leader()) {  // rank 0 alone writes the run folder
@@ -650,7 +758,9 @@ TrainReport Trainer::Run() {
   if (opt_.joint)
     for (auto& t : encoder_->parameters()) params.push_back(t);
   auto optimizer = MakeOptimizer(params, opt_.stage2_lr);
-  if (resumed && p.stage == 2 && p.epoch > 0) LoadCheckpoint(optimizer.get(), p);
+  if (resumed && p.stage >= 2 && p.epoch > 0) LoadCheckpoint(optimizer.get(), p);
+  if (p.stage == 3 && p.epoch < opt_.stage2_epochs) p.stage = 2;  // more stage-2 epochs: the checker trains again
+  if (started_from_trained) SaveCheckpoint(*optimizer, p);  // the run holds its weights whatever follows
   if (!opt_.joint) CacheFeatures();
   double loss = 0, accuracy = 0;
   while (p.epoch < opt_.stage2_epochs) {
@@ -659,12 +769,25 @@ TrainReport Trainer::Run() {
     auto t0 = std::chrono::steady_clock::now();
     accuracy = Stage2Epoch(*optimizer, p, rng, &loss);
     ++p.epoch;
+    ++report.stage2_epochs_here;
     if (leader())
       std::printf("stage 2 epoch %d: loss %.4f, action accuracy %.3f, %.0f samples/s\n", p.epoch, loss,
                   accuracy, samples_.size() / SecondsSince(t0));
     std::fflush(stdout);
     SaveCheckpoint(*optimizer, p);
   }
+  if (checker_ && p.stage == 2) {
+    if (opt_.joint) CacheFeatures();  // the encoder the checker will see
+    TrainChecker();
+    p.stage = 3;
+    SaveCheckpoint(*optimizer, p);
+  }
+  report.goal_checker = bool(checker_);
+  report.checker_threshold = checker_report_.threshold;
+  report.checker_precision = checker_report_.precision;
+  report.checker_recall = checker_report_.recall;
+  report.checker_auc = checker_report_.auc;
+  report.checker_calibration = calibration_source_;
   report.stage2_epochs = p.epoch;
   report.final_loss = loss;
   report.train_accuracy = accuracy;

@@ -6,6 +6,7 @@ add_library(mjnav_benchmark
   habitat_episodes.cpp
   metrics.cpp
   scene_graph.cpp
+  stop_probe.cpp
   split.cpp
   tasks_file.cpp
   task_sampler.cpp

@@ -38,6 +38,14 @@ class Policy {
   virtual bool view_goals() const { return true; }
   /// One probability vector per query, in order.
   virtual std::vector<ActionProbabilities> Act(const std::vector<PolicyQuery>& queries) = 0;
+  /// How sure the policy is, per query, that it stands in the goal region (higher: surer); the
+  /// stop probe ranks states by it. By default the probability it gives `stop`; an agent whose
+  /// stop is a thresholded score (the goal checker) gives the score.
+  virtual std::vector<float> StopScores(const std::vector<PolicyQuery>& queries) {
+    std::vector<float> scores;
+    for (const ActionProbabilities& p : Act(queries)) scores.push_back(p[kStop]);
+    return scores;
+  }
 };
 
 }  // namespace mjnav::benchmark

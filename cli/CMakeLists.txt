@@ -2,6 +2,7 @@ add_executable(mjnav
   main.cpp
   neo_command.cpp
   bench_command.cpp
+  probe_stop_command.cpp
   bench_merge_command.cpp
   bench_results.cpp
   bench_shard.cpp

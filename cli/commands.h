@@ -28,5 +28,6 @@ void SetupScenesImportAvdCommand(CLI::App& scenes);
 void SetupBenchRenderCommand(CLI::App& app);
 void SetupStudyCommand(CLI::App& app);
 void SetupTorchScriptServeCommand(CLI::App& app);
+void SetupProbeStopCommand(CLI::App& app);
 
 }  // namespace mjnav::cli

@@ -75,6 +75,7 @@ int main(int argc, char** argv) {
   mjnav::cli::SetupTrainCommand(app);
   mjnav::cli::SetupNeoCommand(app);
   mjnav::cli::SetupBenchCommand(app);
+  mjnav::cli::SetupProbeStopCommand(app);
   mjnav::cli::SetupExportTasksCommand(app);
   mjnav::cli::SetupReportCommand(app);
   mjnav::cli::SetupStudyCommand(app);

@@ -28,6 +28,8 @@ struct TrainFlags {
   bool no_gen = false;
   std::string prior = "mop";
   bool pixel_decoder = false;
+  bool goal_checker = false;
+  std::string act = "argmax";
   bool force = false;
   // The actor-critic baselines'.
   std::string encoder;
@@ -90,6 +92,10 @@ void RunTrain(TrainFlags f, const CLI::App* cmd) {
   if (!f.options.resume && ResolveRanks(RankEnvironment()).rank == 0)
     for (const char* name : {"checkpoint.pt", "best.pt", "run.json", "log.csv"})
       RefuseToReplace(std::filesystem::path(f.options.out_dir) / name, "--out", f.force, "--resume to continue that run");
+  for (const char* flag : {"--goal-checker", "--start-from", "--act"})
+    MJNAV_CHECK(f.agent == "neonav" || !Given(cmd, flag), flag << ": a flag of --agent neonav, not of --agent " << f.agent);
+  for (const char* flag : {"--checker-steps", "--checker-precision"})
+    MJNAV_CHECK(f.goal_checker || !Given(cmd, flag), flag << ": give --goal-checker too");
   if (f.agent != "neonav" && f.agent != "neonav-semantic") return RunActorCritic(f, cmd);
   for (const char* flag : {"--model-updates", "--bc-updates", "--updates", "--chunk", "--envs", "--unroll", "--lr",
                            "--ac-lr"})
@@ -114,15 +120,25 @@ void RunTrain(TrainFlags f, const CLI::App* cmd) {
   o.model.generate = !f.no_gen;
   o.model.prior = f.prior;
   o.model.pixel_decoder = f.pixel_decoder;
+  if (f.goal_checker) o.model.goal_checker = 128;
+  o.model.act = f.act;
   o.ranks = ResolveRanks(RankEnvironment());
   agent::TrainReport r = agent::Train(o);
   if (o.ranks.rank != 0) return;  // rank 0 writes the run folder and reports
   const std::filesystem::path run = o.out_dir;
   results::WriteNeoNavTrainingCurves(run / "log.csv", run / "training_curves.svg", o.model.AgentName());
-  std::printf("done: %lld samples; stage 1 %d epochs (validation accuracy %.3f), stage 2 %d epochs "
-              "(loss %.4f, action accuracy %.3f); run in %s (training_curves.svg)\n",
-              static_cast<long long>(r.samples), r.stage1_epochs, r.stage1_validation_accuracy,
-              r.stage2_epochs, r.final_loss, r.train_accuracy, o.out_dir.c_str());
+  char stage2[96];
+  if (r.stage2_epochs_here > 0)
+    std::snprintf(stage2, sizeof stage2, "loss %.4f, action accuracy %.3f", r.final_loss, r.train_accuracy);
+  else
+    std::snprintf(stage2, sizeof stage2, "none trained by this call");
+  std::printf("done: %lld samples; stage 1 %d epochs (validation accuracy %.3f), stage 2 %d epochs (%s); run in %s "
+              "(training_curves.svg)\n",
+              static_cast<long long>(r.samples), r.stage1_epochs, r.stage1_validation_accuracy, r.stage2_epochs, stage2,
+              o.out_dir.c_str());
+  if (r.goal_checker)
+    std::printf("goal checker: stops at probability %.3f or more (precision %.3f, recall %.3f, AUC %.3f on %s)\n",
+                r.checker_threshold, r.checker_precision, r.checker_recall, r.checker_auc, r.checker_calibration.c_str());
 }
 
 }  // namespace
@@ -155,6 +171,10 @@ void SetupTrainCommand(CLI::App& app) {
                   "baselines: the NeoNav run whose (frozen) encoder gives every agent of the split the same view "
                   "features; with --joint it is the starting point (none: from scratch). NeoNav: start from that "
                   "run's stage 1 (encoder and action classifier) and skip its own (ablations share one encoder)");
+  cmd->add_option("--start-from", f->options.start_run,
+                  "NeoNav: a finished NeoNav run whose every weight (stages 1 and 2) this run starts from, to add a "
+                  "goal checker or --act sample without training the rest again (the model configs must agree "
+                  "otherwise); stage 2 goes on only past that run's epochs");
   cmd->add_option("--model-updates", f->model_updates, "I2A: environment-model updates (default: the schedule's)")
       ->check(CLI::Range(int64_t(0), agent::kMaxUpdates));
   cmd->add_option("--bc-updates", f->bc_updates, "baselines: behaviour-cloning updates (td-semantic: value regression on the expert's episodes; default: the schedule's)")
@@ -187,6 +207,23 @@ void SetupTrainCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_flag("--pixel-decoder", f->pixel_decoder,
                 "the paper's full generator: also decode z to a 64x64 image with a pixel loss");
+  cmd->add_flag("--goal-checker", f->goal_checker,
+                "NeoNav: train a goal checker after stage 2 (Enhanced-NeoNav's; docs/PROTOCOL.md): a binary head that "
+                "compares the current views with the target view, trained on balanced pairs of every view of the "
+                "training houses as a target; it decides stop, the classifier's stop is masked. Agent name NeoNav+GC");
+  cmd->add_option("--checker-steps", o.checker_steps, "goal checker: training steps of 256 pairs")
+      ->check(CLI::Range(1, 10000000))
+      ->capture_default_str();
+  cmd->add_option("--checker-precision", o.checker_precision,
+                  "goal checker: its threshold gives the most recall at this precision on natural (state, target) "
+                  "pairs of held-out training houses (0 = the best F1)")
+      ->check(FiniteRange(0.0, 0.999))
+      ->capture_default_str();
+  cmd->add_option("--act", f->act,
+                  "NeoNav: how it acts in the benchmark: argmax (the most probable action, the paper's) or sample "
+                  "(drawn from the classifier's probabilities); part of the run, named in its tables")
+      ->check(CLI::IsMember({"argmax", "sample"}))
+      ->capture_default_str();
   cmd->add_flag("--joint", o.joint, "NeoNav: stage 2 end to end (fine-tune the encoder; slow on CPU); baselines: "
                                    "train the encoder with the agent");
   cmd->add_option("--stop-label", o.stop_label,

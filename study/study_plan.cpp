@@ -153,12 +153,13 @@ class Planner {
               "--seed", std::to_string(seed), "--out", "{DIR}/run"};
     j.deps = DataDeps();
     j.deps.push_back(split_job_.at(split));
-    if (!a.encoder.empty()) {
-      const int e = train_job_.at({a.encoder, split, seed});
-      j.args.push_back("--encoder");
-      j.args.push_back(plan_.jobs[size_t(e)].dir + "/run");
-      j.deps.push_back(e);
-    }
+    for (const auto& [flag, from] : {std::pair<const char*, std::string>{"--encoder", a.encoder}, {"--start-from", a.start_from}})
+      if (!from.empty()) {
+        const int e = train_job_.at({from, split, seed});
+        j.args.push_back(flag);
+        j.args.push_back(plan_.jobs[size_t(e)].dir + "/run");
+        j.deps.push_back(e);
+      }
     for (const auto& f : FlagArgs(a.flags)) j.args.push_back(f);
     const int id = Add(j, a.name + "-s" + std::to_string(seed) + "-" + split, data_fingerprint_);
     train_job_[{a.name, split, seed}] = id;

@@ -270,6 +270,8 @@ struct Overall {
 };
 
 bool IsNeoNav(const std::string& a) { return a == "NeoNav (cpu)" || a == "NeoNav (paper)"; }
+/// NeoNav with a goal checker deciding stop (NeoNav+GC, any ablation or input).
+bool IsGoalChecked(const std::string& a) { return a.rfind("NeoNav", 0) == 0 && a.find("+GC") != std::string::npos; }
 bool IsBaseline(const std::string& a) {
   return a.rfind("TD-A3C", 0) == 0 || a.rfind("Gated-LSTM-A3C", 0) == 0 || a.rfind("I2A", 0) == 0;
 }
@@ -374,18 +376,33 @@ Claims TestClaims(const std::vector<BenchResult>& benches, const StudySpec& spec
     }
   }
   {
+    // The stop claims, for the paper's recipe and for each variant that adds a goal checker
+    // (docs/PROTOCOL.md, "The goal checker"), each claim naming the row it was tested on.
     const BenchResult* on = find("cross-scene", "on", main);
-    Score neo = AverageSr(on, IsNeoNav), random = AverageSr(on, [](const std::string& a) { return a == "Random Walk"; });
-    if (neo.found && random.found) {
-      const bool holds = neo.mean >= 3 * random.mean;
-      c.Add("NeoNav with stop at least 3x the random walk's SR (cross-scene)", holds ? "holds" : "does not hold",
-            Describe(neo) + " against " + Describe(random));
+    const BenchResult* target_on = find("cross-target", "on", main);
+    auto is_random = [](const std::string& a) { return a == "Random Walk"; };
+    std::vector<std::string> variants;
+    if (on)
       for (const auto& a : on->agents)
-        if (IsNeoNav(a.agent)) {
+        if ((IsNeoNav(a.agent) || IsGoalChecked(a.agent)) && std::find(variants.begin(), variants.end(), a.agent) == variants.end()) variants.push_back(a.agent);
+    Score random = AverageSr(on, is_random), random_target = AverageSr(target_on, is_random);
+    for (const std::string& v : variants) {
+      auto is_v = [&](const std::string& a) { return a == v; };
+      Score neo = AverageSr(on, is_v);
+      if (!neo.found || !random.found) continue;
+      c.Add(v + " with stop at least 3x the random walk's SR (cross-scene)",
+            neo.mean >= 3 * random.mean ? "holds" : "does not hold", Describe(neo) + " against " + Describe(random));
+      for (const auto& a : on->agents)
+        if (a.agent == v) {
           MeanStd p = MeanAndStd(a.cells.at("Average").precision);
-          c.Add("NeoNav's stop precision at least 50% (cross-scene)", !std::isnan(p.mean) && p.mean >= 0.5 ? "holds" : "does not hold",
+          c.Add(v + "'s stop precision at least 50% (cross-scene)", !std::isnan(p.mean) && p.mean >= 0.5 ? "holds" : "does not hold",
                 "stop precision " + (std::isnan(p.mean) ? std::string("undefined (no stop issued)") : Number(100 * p.mean) + "%"));
         }
+      Score neo_target = AverageSr(target_on, is_v);
+      if (neo_target.found && random_target.found)
+        c.Add(v + " with stop at least 3x the random walk's SR (cross-target)",
+              neo_target.mean >= 3 * random_target.mean ? "holds" : "does not hold",
+              Describe(neo_target) + " against " + Describe(random_target));
     }
   }
   return c;

@@ -139,7 +139,7 @@ StudySpec ParseStudy(const Json& j, const std::string& file, const std::vector<s
   JsonField agents = root["agents"];
   for (size_t i = 0; i < agents.Size(); ++i) {
     JsonField f = agents[i];
-    f.AllowOnly({"name", "agent", "seeds", "splits", "encoder", "flags"});
+    f.AllowOnly({"name", "agent", "seeds", "splits", "encoder", "start_from", "flags"});
     AgentSpec a;
     a.name = PlainName(f["name"]);
     if (a.name == "random" || a.name == "oracle" || !names.insert(a.name).second || a.name.empty())
@@ -161,18 +161,26 @@ StudySpec ParseStudy(const Json& j, const std::string& file, const std::vector<s
       if (!Contains(split_names, a.splits[k])) f["splits"][k].Fail("'" + a.splits[k] + "' is not a split of the study");
     if (f.Has("flags")) {
       a.flags = Flags(f["flags"]);
-      RefuseFlags(f["flags"], {"--data", "--split", "--out", "--seed", "--resume", "--agent", "--encoder"});
+      RefuseFlags(f["flags"], {"--data", "--split", "--out", "--seed", "--resume", "--agent", "--encoder", "--start-from"});
     }
-    if (f.Has("encoder")) {
-      a.encoder = f["encoder"].String();
-      auto e = std::find_if(s.agents.begin(), s.agents.end(), [&](const AgentSpec& b) { return b.name == a.encoder; });
-      if (e == s.agents.end()) f["encoder"].Fail("'" + a.encoder + "' is not an earlier agent of the study");
-      if (e->agent != "neonav") f["encoder"].Fail("'" + a.encoder + "' is not a NeoNav agent (the encoder comes from one)");
+    // An earlier NeoNav agent of the same seeds and splits whose runs this one starts from.
+    auto earlier_neonav = [&](const char* key, const std::string& what) {
+      const std::string name = f[key].String();
+      auto e = std::find_if(s.agents.begin(), s.agents.end(), [&](const AgentSpec& b) { return b.name == name; });
+      if (e == s.agents.end()) f[key].Fail("'" + name + "' is not an earlier agent of the study");
+      if (e->agent != "neonav") f[key].Fail("'" + name + "' is not a NeoNav agent (" + what + " comes from one)");
       for (uint64_t seed : a.seeds)
         if (std::find(e->seeds.begin(), e->seeds.end(), seed) == e->seeds.end())
-          f["encoder"].Fail("'" + a.encoder + "' has no run of seed " + std::to_string(seed));
+          f[key].Fail("'" + name + "' has no run of seed " + std::to_string(seed));
       for (const auto& sp : a.splits)
-        if (!Contains(e->splits, sp)) f["encoder"].Fail("'" + a.encoder + "' is not trained on split '" + sp + "'");
+        if (!Contains(e->splits, sp)) f[key].Fail("'" + name + "' is not trained on split '" + sp + "'");
+      return name;
+    };
+    if (f.Has("encoder")) a.encoder = earlier_neonav("encoder", "the encoder");
+    if (f.Has("start_from")) {
+      if (a.agent != "neonav") f["start_from"].Fail("only a neonav agent starts from a NeoNav run's weights");
+      if (!a.encoder.empty()) f["start_from"].Fail("give encoder or start_from, not both (start_from takes the encoder too)");
+      a.start_from = earlier_neonav("start_from", "every weight");
     }
     s.agents.push_back(a);
   }

@@ -39,6 +39,9 @@ struct AgentSpec {
   std::vector<std::string> splits;  ///< the splits it trains on (default: the first)
   /// The agent of the study whose run (same seed, same split) gives its frozen encoder.
   std::string encoder;
+  /// The NeoNav agent of the study whose finished run (same seed, same split) gives every weight
+  /// this one starts from (mjnav train --start-from): a goal checker added to the same NeoNav.
+  std::string start_from;
   /// More `mjnav train` flags: {"--schedule": "cpu", "--no-gen": true, "--views": 1}.
   Json flags = Json::object();
 };

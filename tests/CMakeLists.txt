@@ -62,6 +62,7 @@ mjnav_add_test_executable(agent_tests
   test_main.cpp
   agent/actor_critic_test.cpp
   agent/neonav_model_test.cpp
+  agent/goal_checker_test.cpp
   agent/trainer_test.cpp
 )
 target_link_libraries(agent_tests PRIVATE mjnav::agent mjnav::dataset mjnav::core ${TORCH_LIBRARIES})
@@ -75,6 +76,7 @@ mjnav_add_test_executable(benchmark_tests
   benchmark/free_space_geodesic_test.cpp
   benchmark/task_sampler_test.cpp
   benchmark/suites_test.cpp
+  benchmark/stop_probe_test.cpp
 )
 target_link_libraries(benchmark_tests PRIVATE mjnav::benchmark mjnav::dataset mjnav::core)
 

@@ -390,6 +390,29 @@ def cli_cases():
                         ("--device", "tpu"), ("--stop-label", "x"), ("--prior", "x")]:
         case("flag_train%s_%s" % (flag.replace("-", "_"), value), train + [flag, value], [flag],
              setup=bench_inputs)
+    for flag, value in [("--checker-precision", "1.5"), ("--checker-precision", "nan"), ("--checker-steps", "0"),
+                        ("--act", "greedy")]:
+        case("flag_train%s_%s" % (flag.replace("-", "_"), value), train + ["--goal-checker", flag, value], [flag],
+             setup=bench_inputs)
+    case("train_checker_steps_without_checker", train + ["--checker-steps", "10"],
+         ["--checker-steps: give --goal-checker too"], setup=bench_inputs)
+    case("train_start_from_missing", train + ["--start-from", "{W}/nonexistent"],
+         ["--start-from", "nonexistent: no checkpoint.pt"], setup=bench_inputs)
+    case("train_start_from_other_config", train + ["--start-from", "{W}/run", "--views", "1"],
+         ["--start-from", "model config field views"], setup=lambda w: (bench_inputs(w), copy("run", w)))
+    probe = ["probe-stop", "--data", "{W}/data", "--split", "{W}/split.json", "--agent", "neonav:{W}/run"]
+    def probe_inputs(w):
+        bench_inputs(w)
+        copy("run", w)
+    for flag, value in [("--targets", "all"), ("--per-scene", "0"), ("--max-actions", "-1"),
+                        ("--goal-heading", "loose"), ("--seed", "-1")]:
+        case("flag_probe%s_%s" % (flag.replace("-", "_"), value), probe + [flag, value], [flag], setup=probe_inputs)
+    case("probe_agent_without_run", probe[:-1] + ["neonav"], ["--agent neonav", "KIND:RUN_DIR"], setup=probe_inputs)
+    case("probe_agent_unknown_kind", probe[:-1] + ["bogus:{W}/run"], ["--agent bogus", "expected neonav, feature-distance"],
+         setup=probe_inputs)
+    case("probe_agent_missing_run", probe[:-1] + ["neonav:{W}/nonexistent"], ["nonexistent: no checkpoint.pt"],
+         setup=probe_inputs)
+    case("probe_out_exists", probe + ["--out", "{W}/split.json"], ["split.json", "--force"], setup=probe_inputs)
     split = ["split", "make", "{W}/data", "--out", "{W}/out/split.json"]
     for flag, value in [("--train", "-1"), ("--test", "-1"), ("--targets-per-scene", "0"),
                         ("--seed", "-5"), ("--train", "1e9")]:
