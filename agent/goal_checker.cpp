@@ -150,7 +150,8 @@ GoalCheckerReport TrainGoalChecker(GoalChecker& checker, const torch::Tensor& fe
       const auto& alike = s.looking_alike[size_t(t)];
       const double u = Uniform01(rng);
       int64_t x;
-      if (u < 0.5) {
+      // A scene whose every state is in this target's region has only positives to give.
+      if (u < 0.5 || inside.size() == size_t(s.states)) {
         x = Pick(inside, rng);  // never empty: the target is in its own region
         label[size_t(i)] = 1;
       } else if (u < 0.5 + o.alike_share && !alike.empty()) {

@@ -183,7 +183,7 @@ TEST_CASE("a NeoNav run with a goal checker: stage 3, its name, and stop as the 
   CHECK_THROWS_WITH(Train(other), Catch::Contains("--encoder and --start-from: give one"));
 }
 
-TEST_CASE("a model config with a goal checker and sampling names them and reads back; without, writes neither") {
+TEST_CASE("a model config names its goal checker and sampling and reads them back and one without writes neither") {
   ModelConfig c = ModelConfig::Preset("cpu");
   CHECK_FALSE(c.ToJson().contains("goal_checker"));
   CHECK_FALSE(c.ToJson().contains("act"));

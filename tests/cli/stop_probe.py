@@ -21,11 +21,13 @@ import subprocess
 import sys
 
 MJNAV, WORK = os.path.abspath(sys.argv[1]), os.path.abspath(sys.argv[2])
-# The study's NeoNav recipe (studies/paper-cpu.json) with 100 stage-2 epochs: memorising the stop
-# class takes about 80 on two houses (80 gave 95.8% recall at 70.3% precision here, too close to
-# the bar; the study's 2 leave it never stopping: docs/PROTOCOL.md, "Learning to stop"); and the
-# study's goal-checker variant on top of it.
-RECIPE = ["--schedule", "cpu", "--stage1-samples", "20000", "--epochs1", "1", "--epochs2", "100", "--stop-weight", "2"]
+# The study's NeoNav recipe (studies/paper-cpu.json) with 80 stage-2 epochs, what memorising the
+# stop class takes on two houses (the study's 2 leave it never stopping), and the paper's
+# unweighted cross-entropy: the study's stop weight 2 keeps the precision at the bar (80 epochs:
+# 95.8% recall, 70.3% precision; 100: 89.3%, 68.6%), weight 1 clears it (90.3%, 89.1%); both
+# measured on these houses (docs/PROTOCOL.md, "Learning to stop"). Then the study's goal-checker
+# variant on top of it.
+RECIPE = ["--schedule", "cpu", "--stage1-samples", "20000", "--epochs1", "1", "--epochs2", "80", "--stop-weight", "1"]
 CHECKER = ["--goal-checker", "--act", "sample", "--checker-steps", "8000", "--checker-precision", "0.6"]
 
 

@@ -108,6 +108,32 @@ TEST_CASE("bad study files are refused naming the field") {
   j = Tiny();
   j["suites"][0]["suite"] = "cross-galaxy";
   refused(j, "suites[0].suite: unknown suite 'cross-galaxy'");
+  j = Tiny();
+  j["agents"][1]["start_from"] = "neo";
+  refused(j, "agents[1].start_from: only a neonav agent starts from a NeoNav run's weights");
+  j = Tiny();
+  j["agents"].push_back({{"name", "gc"}, {"agent", "neonav"}, {"start_from", "td"}});
+  refused(j, "agents[2].start_from: 'td' is not a NeoNav agent (every weight comes from one)");
+  j = Tiny();
+  j["agents"].push_back({{"name", "gc"}, {"agent", "neonav"}, {"start_from", "neo"}, {"encoder", "neo"}});
+  refused(j, "agents[2].start_from: give encoder or start_from, not both");
+  j = Tiny();
+  j["agents"].push_back({{"name", "gc"}, {"agent", "neonav"}, {"flags", {{"--start-from", "x"}}}});
+  refused(j, "agents[2].flags.--start-from: is set by the study");
+}
+
+TEST_CASE("an agent that starts from another's runs gets --start-from its run of the same seed and split") {
+  Json j = Tiny();
+  j["agents"].push_back(ParseJson(R"({"name": "gc", "agent": "neonav", "seeds": [1], "start_from": "neo",
+                                      "flags": {"--goal-checker": true}})", "gc"));
+  const Plan plan = MakePlan(ParseStudy(j, "t.json", kAgents), ".");
+  const Job& gc = plan.jobs[size_t(Find(plan, "train gc seed 1 on main"))];
+  const int neo = Find(plan, "train neo seed 1 on main");
+  auto at = std::find(gc.args.begin(), gc.args.end(), "--start-from");
+  REQUIRE(at != gc.args.end());
+  CHECK(*(at + 1) == plan.jobs[size_t(neo)].dir + "/run");
+  CHECK(std::find(gc.deps.begin(), gc.deps.end(), neo) != gc.deps.end());
+  CHECK(std::find(gc.args.begin(), gc.args.end(), "--encoder") == gc.args.end());
 }
 
 TEST_CASE("our agents' table names map to the paper's rows") {
@@ -119,6 +145,7 @@ TEST_CASE("our agents' table names map to the paper's rows") {
   CHECK(PaperRowName("NeoNav-Semantic (cpu)") == "Ours (Depth)");
   CHECK(PaperRowName("TD-Semantic (masks, cpu)") == "TD-Semantic (Object)");
   CHECK(PaperRowName("Oracle (fewest actions)").empty());
+  CHECK(PaperRowName("NeoNav+GC (sampled, cpu)").empty());  // an extension: no paper row
   REQUIRE(PaperTableFor("cross-scene", "on") != nullptr);
   CHECK(PaperTableFor("cross-scene", "on")->rows.at("Ours").back() == "19.9 / 5.9");
   CHECK(PaperTableFor("cross-target", "on") == nullptr);
