@@ -114,7 +114,11 @@ void RunProbe(const ProbeFlags& f) {
   std::printf("recall: in-region states where stop is the first choice; precision: of the states where it is, "
               "those in the region; AUC: the stop score ranking in-region states first\n");
   if (!f.out.empty()) {
+    // As `split make`: a folder it had to create goes again if writing fails.
+    const fs::path parent = fs::path(f.out).parent_path();
+    OutputDir out(parent.empty() ? fs::path(".") : parent, "--out");
     WriteJsonFile(f.out, j);
+    out.Keep();
     std::printf("wrote %s\n", f.out.c_str());
   }
 }
