@@ -383,8 +383,10 @@ Claims TestClaims(const std::vector<BenchResult>& benches, const StudySpec& spec
     auto is_random = [](const std::string& a) { return a == "Random Walk"; };
     std::vector<std::string> variants;
     if (on)
-      for (const auto& a : on->agents)
-        if ((IsNeoNav(a.agent) || IsGoalChecked(a.agent)) && std::find(variants.begin(), variants.end(), a.agent) == variants.end()) variants.push_back(a.agent);
+      for (const auto& a : on->agents) {
+        const bool listed = std::find(variants.begin(), variants.end(), a.agent) != variants.end();
+        if ((IsNeoNav(a.agent) || IsGoalChecked(a.agent)) && !listed) variants.push_back(a.agent);
+      }
     Score random = AverageSr(on, is_random), random_target = AverageSr(target_on, is_random);
     for (const std::string& v : variants) {
       auto is_v = [&](const std::string& a) { return a == v; };
