@@ -44,7 +44,9 @@ set_tests_properties(cli.bad_input_corpus PROPERTIES TIMEOUT 1800)
 # targets), the goal checker's probe on new targets against the feature-distance rule, refusals.
 add_test(NAME cli.stop_probe
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/stop_probe.py $<TARGET_FILE:mjnav> ${OUT}/stop_probe)
-set_tests_properties(cli.stop_probe PROPERTIES TIMEOUT 1200 COST 600)  # about 10 min: started early
+# About 7 min alone; beside the corpus (its own 2 jobs) it passed 20 min, so it keeps the default
+# order (it runs near the end, mostly alone) and a wide timeout.
+set_tests_properties(cli.stop_probe PROPERTIES TIMEOUT 2400)
 add_test(NAME cli.train_reproducible
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/train_reproducible.sh $<TARGET_FILE:mjnav> ${OUT}/reproducible)
 add_test(NAME cli.render_pipeline
