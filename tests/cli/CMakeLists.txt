@@ -40,13 +40,6 @@ mjnav_cli_failure(import_avd_not_a_scan "no_scene_xml: no annotations.json"
 add_test(NAME cli.bad_input_corpus
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/corpus/corpus.py $<TARGET_FILE:mjnav> ${OUT}/corpus)
 set_tests_properties(cli.bad_input_corpus PROPERTIES TIMEOUT 1800)
-# Agents that know they have arrived: the memorisation gate (NeoNav stops on its own training
-# targets), the goal checker's probe on new targets against the feature-distance rule, refusals.
-add_test(NAME cli.stop_probe
-         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/stop_probe.py $<TARGET_FILE:mjnav> ${OUT}/stop_probe)
-# About 7 min alone; beside the corpus (its own 2 jobs) it passed 20 min, so it keeps the default
-# order (it runs near the end, mostly alone) and a wide timeout.
-set_tests_properties(cli.stop_probe PROPERTIES TIMEOUT 2400)
 add_test(NAME cli.train_reproducible
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/train_reproducible.sh $<TARGET_FILE:mjnav> ${OUT}/reproducible)
 add_test(NAME cli.render_pipeline
@@ -110,3 +103,10 @@ set_tests_properties(cli.distributed_train PROPERTIES TIMEOUT 900)
 add_test(NAME cli.slurm
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/slurm.py $<TARGET_FILE:mjnav> ${OUT}/slurm)
 set_tests_properties(cli.slurm PROPERTIES TIMEOUT 1200 SKIP_RETURN_CODE 77)
+# Agents that know they have arrived: the memorisation gate (NeoNav stops on its own training
+# targets), the goal checker's probe on new targets against the feature-distance rule, refusals.
+add_test(NAME cli.stop_probe
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/stop_probe.py $<TARGET_FILE:mjnav> ${OUT}/stop_probe)
+# About 7 min alone; beside the corpus (its own 2 jobs) it passed 20 min, so it is registered
+# last (ctest starts it after the corpus) and has a wide timeout.
+set_tests_properties(cli.stop_probe PROPERTIES TIMEOUT 2400)
