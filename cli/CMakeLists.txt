@@ -31,4 +31,4 @@ add_executable(mjnav
   validators.cpp
 )
 find_package(OpenSSL REQUIRED)
-target_link_libraries(mjnav PRIVATE OpenSSL::Crypto mjnav::study mjnav::results mjnav::agent mjnav::benchmark mjnav::renderer mjnav::dataset mjnav::scenes mjnav::core CLI11::CLI11 mujoco::mujoco)
+target_link_libraries(mjnav PRIVATE OpenSSL::Crypto mjnav::study mjnav::results mjnav::bench mjnav::agent mjnav::benchmark mjnav::renderer mjnav::dataset mjnav::scenes mjnav::core CLI11::CLI11 mujoco::mujoco)

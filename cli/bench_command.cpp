@@ -10,10 +10,10 @@
 #include <memory>
 #include <sstream>
 
-#include "agent/baseline_config.h"
-#include "agent/baseline_policy.h"
-#include "agent/neonav_policy.h"
-#include "agent/torchscript_policy.h"
+#include "agent/actor_critic/baseline_config.h"
+#include "agent/actor_critic/baseline_policy.h"
+#include "agent/neonav/neonav_policy.h"
+#include "agent/torchscript/torchscript_policy.h"
 #include "benchmark/basic_policies.h"
 #include "benchmark/episodes.h"
 #include "benchmark/split.h"

@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <memory>
 
-#include "agent/neonav_policy.h"
+#include "agent/neonav/neonav_policy.h"
 #include "benchmark/basic_policies.h"
 #include "benchmark/episodes.h"
 #include "benchmark/split.h"

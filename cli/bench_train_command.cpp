@@ -2,15 +2,15 @@
 
 #include <memory>
 
-#include "agent/baseline_config.h"
-#include "agent/bench_train.h"
+#include "agent/actor_critic/baseline_config.h"
+#include "bench/bench_train.h"
 #include "cli/commands.h"
 #include "cli/validators.h"
 
 namespace mjnav::cli {
 
 void SetupBenchTrainCommand(CLI::App& app) {
-  auto o = std::make_shared<agent::BenchTrainOptions>();
+  auto o = std::make_shared<bench::BenchTrainOptions>();
   CLI::App* cmd = app.add_subcommand(
       "bench-train",
       "Time NeoNav and the learned baselines for the cpu and paper presets: NeoNav's stage-1 images/s,\n"
@@ -28,8 +28,8 @@ void SetupBenchTrainCommand(CLI::App& app) {
       ->check(CLI::IsMember({"neonav", "baselines", "all"}))
       ->capture_default_str();
   cmd->callback([o] {
-    if (o->part != "baselines") agent::BenchTrain(*o);
-    if (o->part != "neonav") agent::BenchBaselines(*o);
+    if (o->part != "baselines") bench::BenchTrain(*o);
+    if (o->part != "neonav") bench::BenchBaselines(*o);
   });
 }
 

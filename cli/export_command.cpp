@@ -5,7 +5,7 @@
 #include <memory>
 #include <regex>
 
-#include "agent/view_features.h"
+#include "agent/neonav/view_features.h"
 #include "cli/commands.h"
 #include "cli/validators.h"
 #include "core/atomic_file.h"

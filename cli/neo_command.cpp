@@ -3,7 +3,7 @@
 #include <cstdio>
 #include <memory>
 
-#include "agent/imagine.h"
+#include "agent/neonav/imagine.h"
 #include "cli/commands.h"
 #include "core/canvas.h"
 #include "core/nav_graph.h"

@@ -7,10 +7,10 @@
 #include <memory>
 #include <set>
 
-#include "agent/baseline_config.h"
-#include "agent/baseline_policy.h"
-#include "agent/feature_distance.h"
-#include "agent/neonav_policy.h"
+#include "agent/actor_critic/baseline_config.h"
+#include "agent/actor_critic/baseline_policy.h"
+#include "agent/neonav/feature_distance.h"
+#include "agent/neonav/neonav_policy.h"
 #include "benchmark/split.h"
 #include "benchmark/stop_probe.h"
 #include "cli/commands.h"

@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <memory>
 
-#include "agent/baseline_config.h"
+#include "agent/actor_critic/baseline_config.h"
 #include "cli/commands.h"
 #include "cli/validators.h"
 #include "core/atomic_file.h"

@@ -1,11 +1,11 @@
 // mjnav torchscript-serve: the process a TorchScript agent runs in during `mjnav bench`
-// (agent/torchscript_policy.h). Started by bench, never by hand: hidden from --help.
+// (agent/torchscript/torchscript_policy.h). Started by bench, never by hand: hidden from --help.
 
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
 
-#include "agent/torchscript_policy.h"
+#include "agent/torchscript/torchscript_policy.h"
 #include "cli/commands.h"
 
 namespace mjnav::cli {

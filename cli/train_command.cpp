@@ -1,20 +1,20 @@
-// mjnav train: NeoNav's two training stages (agent/train.h) or an actor-critic baseline's
-// phases (agent/actor_critic_train.h) on rendered datasets.
+// mjnav train: NeoNav's two training stages (agent/neonav/train.h) or an actor-critic baseline's
+// phases (agent/actor_critic/actor_critic_train.h) on rendered datasets.
 
 #include <cstdio>
 #include <filesystem>
 #include <memory>
 
-#include "agent/actor_critic_train.h"
-#include "agent/baseline_config.h"
-#include "agent/train.h"
+#include "agent/actor_critic/actor_critic_train.h"
+#include "agent/actor_critic/baseline_config.h"
+#include "agent/neonav/train.h"
 #include "benchmark/task_sampler.h"
 #include "cli/commands.h"
 #include "cli/validators.h"
-#include "results/training_curves.h"
-#include "core/error.h"
 #include "core/atomic_file.h"
+#include "core/error.h"
 #include "core/ranks.h"
+#include "results/training_curves.h"
 
 namespace mjnav::cli {
 namespace {

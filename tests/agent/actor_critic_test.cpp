@@ -11,12 +11,12 @@
 #include <numeric>
 #include <sstream>
 
-#include "agent/actor_critic_net.h"
-#include "agent/actor_critic_train.h"
-#include "agent/baseline_policy.h"
-#include "agent/baseline_run.h"
-#include "agent/train.h"
-#include "agent/training_envs.h"
+#include "agent/actor_critic/actor_critic_net.h"
+#include "agent/actor_critic/actor_critic_train.h"
+#include "agent/actor_critic/baseline_policy.h"
+#include "agent/actor_critic/baseline_run.h"
+#include "agent/actor_critic/training_envs.h"
+#include "agent/neonav/train.h"
 #include "benchmark/episodes.h"
 #include "benchmark/metrics.h"
 #include "benchmark/scene_graph.h"

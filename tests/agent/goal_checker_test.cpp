@@ -6,11 +6,12 @@
 #include <cmath>
 #include <filesystem>
 
-#include "agent/checkpoint.h"
-#include "agent/goal_checker.h"
-#include "agent/neonav_policy.h"
-#include "agent/train.h"
-#include "agent/training_samples.h"
+#include "agent/common/checkpoint.h"
+#include "agent/common/training_samples.h"
+#include "agent/neonav/goal_checker.h"
+#include "agent/neonav/neonav_policy.h"
+#include "agent/neonav/neonav_run.h"
+#include "agent/neonav/train.h"
 #include "benchmark/scene_graph.h"
 #include "benchmark/stop_probe.h"
 #include "support/lattice_dataset.h"

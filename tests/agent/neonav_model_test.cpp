@@ -5,7 +5,7 @@
 
 #include <sstream>
 
-#include "agent/neonav_model.h"
+#include "agent/neonav/neonav_model.h"
 
 namespace mjnav::agent {
 namespace {
@@ -37,7 +37,7 @@ TEST_CASE("shapes for every preset and K", "[torch]") {
     for (int k : {1, 4, 6}) {
       ModelConfig c = ModelConfig::Preset(preset);
       c.views = k;
-      Encoder encoder(c);
+      Encoder encoder(c.encoder, c.in_channels, c.feature);
       encoder->eval();
       torch::Tensor f = encoder->forward(torch::rand({3, c.in_channels, 64, 64}));
       CHECK(f.sizes() == torch::IntArrayRef({3, c.feature}));

@@ -7,11 +7,12 @@
 #include <filesystem>
 #include <fstream>
 
-#include "agent/checkpoint.h"
-#include "agent/imagine.h"
-#include "agent/neonav_policy.h"
-#include "agent/training_samples.h"
-#include "agent/train.h"
+#include "agent/common/checkpoint.h"
+#include "agent/common/training_samples.h"
+#include "agent/neonav/imagine.h"
+#include "agent/neonav/neonav_policy.h"
+#include "agent/neonav/neonav_run.h"
+#include "agent/neonav/train.h"
 #include "benchmark/episodes.h"
 #include "benchmark/scene_graph.h"
 #include "benchmark/split.h"
@@ -166,7 +167,7 @@ TEST_CASE("a resumed run ends with the same weights as one run straight through"
   ModelConfig c = full.model;
   c.views = 4;
   c.in_channels = 2;
-  Encoder ea(c), eb(c);
+  Encoder ea(c.encoder, c.in_channels, c.feature), eb(c.encoder, c.in_channels, c.feature);
   NeoNavHeads ha(c), hb(c);
   LoadWeights(dir / "full" / "checkpoint.pt", ea, ha);
   LoadWeights(dir / "part" / "checkpoint.pt", eb, hb);

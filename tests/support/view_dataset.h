@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "agent/train.h"
+#include "agent/neonav/train.h"
 #include "benchmark/split.h"
 #include "core/nav_graph.h"
 #include "dataset/dataset.h"

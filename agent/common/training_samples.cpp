@@ -1,0 +1,132 @@
+#include "agent/common/training_samples.h"
+
+#include <functional>
+
+#include "benchmark/scene_graph.h"
+#include "core/error.h"
+
+namespace mjnav::agent {
+
+void CheckModelViews(const dataset::Dataset& data, int k, const std::string& where) {
+  MJNAV_CHECK(k >= 1 && data.grid.views % k == 0,
+              where << ": " << data.grid.views << " views per node cannot feed a model of " << k
+                    << " views (K must divide " << data.grid.views << "; train with --views)");
+}
+
+std::vector<int> NodeViews(const dataset::Dataset& data, int state, int k) {
+  CheckModelViews(data, k, data.scene);
+  const int stride = data.grid.views / k;
+  std::vector<int> views = {state};
+  int s = state;
+  for (int i = 1; i < data.grid.views; ++i) {
+    s = data.next[s][kRotateCcw];
+    MJNAV_CHECK(s >= 0 && data.node[s] == data.node[state],
+                data.scene << ": state " << state << ": rotate_ccw does not stay at its node");
+    if (i % stride == 0) views.push_back(s);
+  }
+  return views;
+}
+
+std::vector<int64_t> AllNodeViews(const dataset::Dataset& data, int k, int64_t offset) {
+  std::vector<int64_t> all;
+  all.reserve(size_t(data.num_states()) * size_t(k));
+  for (int s = 0; s < data.num_states(); ++s)
+    for (int v : NodeViews(data, s, k)) all.push_back(offset + v);
+  return all;
+}
+
+uint8_t MovesCloser(const dataset::Dataset& data, const std::vector<int>& steps, int state,
+                    std::array<int, kNumActions>* next_view) {
+  uint8_t optimal = 0;
+  for (int a = 0; a < kNumMoves; ++a) {
+    const int t = data.next[state][a];
+    if (t >= 0 && steps[t] >= 0 && steps[t] == steps[state] - 1) {
+      optimal |= uint8_t(1u << a);
+      if (next_view) (*next_view)[a] = t;
+    }
+  }
+  return optimal;
+}
+
+uint8_t OptimalActions(const dataset::Dataset& data, const std::vector<int>& steps, int state, int target,
+                       const SampleOptions& options, std::array<int, kNumActions>* next_view) {
+  if (next_view) next_view->fill(-1);
+  const bool stop_here = state == target || (options.stop_in_goal_region &&
+                                             benchmark::InGoalRegion(data, state, target, options.stop_radius_m,
+                                                                     options.stop_angle_deg));
+  if (!stop_here) return MovesCloser(data, steps, state, next_view);
+  if (next_view) (*next_view)[kStop] = state;
+  return uint8_t(1u << kStop);
+}
+
+namespace {
+
+/// The samples towards one goal: `steps` are the fewest actions to it per state, `stop_here`
+/// says where stop is the label.
+void AppendSamples(const dataset::Dataset& data, int scene, const std::vector<int>& steps,
+                   const std::function<bool(int)>& stop_here, int target, int label, const SampleOptions& options,
+                   Rng& rng, std::vector<TrainingSample>& out) {
+  const int n = data.num_states();
+  // Shortest-path predecessors of each state: (p, a) with next[p][a] = s, steps[p] = steps[s] + 1.
+  std::vector<std::vector<std::pair<int, int>>> before(static_cast<size_t>(n));
+  for (int p = 0; p < n; ++p) {
+    if (steps[p] <= 0) continue;
+    for (int a = 0; a < kNumMoves; ++a) {
+      int s = data.next[p][a];
+      if (s >= 0 && steps[s] == steps[p] - 1) before[size_t(s)].push_back({p, a});
+    }
+  }
+  for (int s = 0; s < n; ++s) {
+    if (steps[s] < 0) continue;
+    TrainingSample x;
+    x.scene = scene;
+    x.state = s;
+    x.target = target;
+    x.label = label;
+    x.next_view.fill(-1);
+    if (stop_here(s)) {
+      x.optimal = uint8_t(1u << kStop);
+      x.next_view[kStop] = s;
+    } else {
+      x.optimal = MovesCloser(data, steps, s, &x.next_view);
+    }
+    const bool start = Uniform01(rng) < options.start_fraction;
+    if (!start && !before[size_t(s)].empty())
+      x.prev_action = before[size_t(s)][size_t(UniformInt(rng, int(before[size_t(s)].size())))].second;
+    out.push_back(x);
+  }
+}
+
+}  // namespace
+
+std::vector<TrainingSample> MakeTrainingSamples(const dataset::Dataset& data, int scene,
+                                                const std::vector<int>& targets,
+                                                const SampleOptions& options, Rng& rng) {
+  std::vector<TrainingSample> out;
+  for (int g : targets) {
+    MJNAV_CHECK(g >= 0 && g < data.num_states(), data.scene << ": target state " << g << " out of range");
+    std::vector<int> steps = benchmark::ActionsTo(data, g);
+    auto stop_here = [&](int s) {
+      return s == g || (options.stop_in_goal_region &&
+                        benchmark::InGoalRegion(data, s, g, options.stop_radius_m, options.stop_angle_deg));
+    };
+    AppendSamples(data, scene, steps, stop_here, g, -1, options, rng, out);
+  }
+  return out;
+}
+
+std::vector<TrainingSample> MakeLabelSamples(const dataset::Dataset& data, int scene,
+                                             const std::vector<std::string>& categories,
+                                             const SampleOptions& options, int semantic_steps, Rng& rng) {
+  std::vector<TrainingSample> out;
+  for (size_t c = 0; c < categories.size(); ++c) {
+    const std::vector<int> views = dataset::CategoryViews(data, categories[c]);
+    if (views.empty()) continue;
+    std::vector<int> steps = benchmark::ActionsToAny(data, views);
+    auto stop_here = [&](int s) { return options.stop_in_goal_region ? steps[s] <= semantic_steps : steps[s] == 0; };
+    AppendSamples(data, scene, steps, stop_here, -1, int(c), options, rng, out);
+  }
+  return out;
+}
+
+}  // namespace mjnav::agent
