@@ -3,6 +3,9 @@
 # Torch headers stay inside this library's .cpp files (and its tests); a precompiled header keeps
 # its translation units tolerable to compile.
 add_library(mjnav_agent
+  agent_registry.cpp
+  policy_factory.cpp
+  actor_critic/actor_critic_agents.cpp
   common/checkpoint.cpp
   common/compute_threads.cpp
   common/data_parallel.cpp

@@ -14,6 +14,7 @@
 #include "agent/actor_critic/actor_critic_train.h"
 #include "agent/actor_critic/baseline_config.h"
 #include "agent/actor_critic/baseline_policy.h"
+#include "agent/agent_registry.h"
 #include "bench/bench_train.h"
 #include "benchmark/split.h"
 #include "core/nav_graph.h"
@@ -125,7 +126,7 @@ void BenchBaselines(const BenchTrainOptions& o) {
   std::fflush(stdout);
   for (const char* preset : {"cpu", "paper"}) {
     if (o.preset != "all" && o.preset != preset) continue;
-    for (const std::string& agent : ActorCriticAgents()) {
+    for (const std::string& agent : AgentNames(true)) {
       if (!o.agents.empty() && std::find(o.agents.begin(), o.agents.end(), agent) == o.agents.end()) continue;
       const ActorCriticSchedule s = ActorCriticSchedule::For(agent, preset == std::string("paper") ? "paper" : "cpu");
       const int64_t updates = std::max<int64_t>(5, int64_t(o.seconds * (preset == std::string("paper") ? 4 : 15)));

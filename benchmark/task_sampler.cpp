@@ -207,4 +207,21 @@ std::vector<Task> SemanticSuite(const std::vector<const dataset::Dataset*>& scen
   return all;
 }
 
+std::vector<Task> MakeSuite(const std::string& suite, const Split& split, const SplitScenes& scenes,
+                            const SamplerParams& params) {
+  if (suite == "reversed") return ReversedSuite(scenes.pointers(), params);
+  if (suite == "semantic") return SemanticSuite(scenes.pointers(), params);
+  if (suite == "cross-target") {
+    std::vector<std::vector<int>> trained;
+    for (const auto& name : scenes.names) {
+      trained.emplace_back();
+      auto it = split.targets.find(name);
+      if (it != split.targets.end())
+        for (const auto& t : it->second) trained.back().push_back(t.state);
+    }
+    return CrossTargetSuite(scenes.pointers(), trained, params);
+  }
+  return CrossSceneSuite(scenes.pointers(), params);
+}
+
 }  // namespace mjnav::benchmark

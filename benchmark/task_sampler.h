@@ -84,4 +84,9 @@ std::string SemanticCategoryList();
 const std::vector<std::pair<int, int>>& CrossTargetBins();
 std::string BinName(const std::pair<int, int>& bin);
 
+/// The tasks of `suite` (SuiteNames()) on the scenes of `split` it takes (ScenesOfSuite):
+/// cross-target's start from the split's trained targets of each scene.
+std::vector<Task> MakeSuite(const std::string& suite, const Split& split, const SplitScenes& scenes,
+                            const SamplerParams& params);
+
 }  // namespace mjnav::benchmark

@@ -10,11 +10,8 @@
 #include <memory>
 #include <sstream>
 
-#include "agent/actor_critic/baseline_config.h"
-#include "agent/actor_critic/baseline_policy.h"
-#include "agent/neonav/neonav_policy.h"
-#include "agent/torchscript/torchscript_policy.h"
-#include "benchmark/basic_policies.h"
+#include "agent/agent_registry.h"
+#include "agent/policy_factory.h"
 #include "benchmark/episodes.h"
 #include "benchmark/split.h"
 #include "benchmark/task_sampler.h"
@@ -45,89 +42,10 @@ struct BenchFlags {
   agent::TorchScriptLimits torchscript;  // not a setting of the results: shards may differ in it
 };
 
-/// An agent as given to --agent: random, oracle, or NeoNav runs (one per training seed).
-struct AgentSpec {
-  std::string label;
-  std::string kind;               // random, oracle, neonav, td-a3c, ...
-  std::vector<std::string> runs;  // empty for random and oracle
-};
-
-/// What --agent takes: random, oracle, or KIND:RUN_DIR[,RUN_DIR...] for a learned agent.
-std::string AgentChoices() {
-  std::string s = "random, oracle";
-  for (const auto& k : agent::LearnedAgents()) s += ", " + k + ":RUN_DIR[,RUN_DIR...]";
-  return s + ", torchscript:MODEL.pt[,MODEL.pt...]";
-}
-
-std::vector<AgentSpec> ParseAgents(const std::vector<std::string>& agents) {
-  MJNAV_CHECK(!agents.empty(), "--agent: give at least one (" << AgentChoices() << ")");
-  std::vector<AgentSpec> specs;
-  for (const auto& a : agents) {
-    if (a == "random" || a == "oracle") {
-      specs.push_back({a, a, {}});
-      continue;
-    }
-    const size_t colon = a.find(':');
-    const std::string kind = a.substr(0, colon);
-    const auto& kinds = agent::LearnedAgents();
-    MJNAV_CHECK(colon != std::string::npos && colon + 1 < a.size() &&
-                    (kind == "torchscript" || std::find(kinds.begin(), kinds.end(), kind) != kinds.end()),
-                "--agent " << a << ": expected " << AgentChoices());
-    AgentSpec s{a, kind, {}};
-    std::stringstream in(a.substr(colon + 1));
-    for (std::string run; std::getline(in, run, ',');) {
-      if (kind == "torchscript") {
-        MJNAV_CHECK(fs::is_regular_file(run), "--agent " << a << ": " << run << ": no such file (a TorchScript module)");
-        s.runs.push_back(run);
-        continue;
-      }
-      const bool trained = kind.rfind("neonav", 0) == 0 ? fs::exists(fs::path(run) / "checkpoint.pt")
-                                            : fs::exists(fs::path(run) / "best.pt") || fs::exists(fs::path(run) / "checkpoint.pt");
-      MJNAV_CHECK(trained, "--agent " << a << ": " << run << ": no checkpoint.pt");
-      s.runs.push_back(run);
-    }
-    specs.push_back(s);
-  }
-  return specs;
-}
-
-std::unique_ptr<benchmark::Policy> MakePolicy(const AgentSpec& spec, const std::string& run,
-                                              const benchmark::SplitScenes& scenes, const BenchSettings& s,
-                                              const agent::TorchScriptLimits& torchscript) {
-  if (spec.kind == "random") return benchmark::MakeRandomPolicy();
-  if (spec.kind == "oracle") return benchmark::MakeOraclePolicy(scenes.pointers(), s.episodes.semantic_steps);
-  if (spec.kind == "neonav" || spec.kind == "neonav-semantic") {
-    auto policy = agent::LoadNeoNavPolicy(run, scenes.files);
-    MJNAV_CHECK(policy->semantic_goals() == (spec.kind == "neonav-semantic"),
-                "--agent " << spec.label << ": " << run << " is " << policy->name() << " (give it as "
-                           << (policy->semantic_goals() ? "neonav-semantic" : "neonav") << ":RUN)");
-    return policy;
-  }
-  if (spec.kind == "torchscript") return agent::LoadTorchScriptPolicy(run, scenes.files, "cpu", torchscript);
-  return agent::LoadBaselinePolicy(run, scenes.files, spec.kind);
-}
-
-std::vector<benchmark::Task> MakeSuite(const std::string& suite, const benchmark::Split& split,
-                                       const benchmark::SplitScenes& scenes, const benchmark::SamplerParams& params) {
-  if (suite == "reversed") return benchmark::ReversedSuite(scenes.pointers(), params);
-  if (suite == "semantic") return benchmark::SemanticSuite(scenes.pointers(), params);
-  if (suite == "cross-target") {
-    std::vector<std::vector<int>> trained;
-    for (const auto& name : scenes.names) {
-      trained.emplace_back();
-      auto it = split.targets.find(name);
-      if (it != split.targets.end())
-        for (const auto& t : it->second) trained.back().push_back(t.state);
-    }
-    return benchmark::CrossTargetSuite(scenes.pointers(), trained, params);
-  }
-  return benchmark::CrossSceneSuite(scenes.pointers(), params);
-}
-
 void RunBench(BenchFlags f) {
   const auto started = std::chrono::steady_clock::now();
   const Shard shard = ResolveShard(f.shard, SlurmArrayEnvironment());
-  std::vector<AgentSpec> specs = ParseAgents(f.agents);
+  std::vector<agent::AgentSpec> specs = agent::ParseAgentSpecs(f.agents);
   RefuseToReplace(f.out, "--out", f.force);
   MJNAV_CHECK(f.s.scene_dir.empty() || fs::is_directory(f.s.scene_dir),
               "--scene-dir " << f.s.scene_dir << ": no such folder (the folder of the scene folders the data was rendered from)");
@@ -145,14 +63,14 @@ void RunBench(BenchFlags f) {
       benchmark::LoadSplitScenes(split, s.split, s.data, benchmark::ScenesOfSuite(s.suite));
   const std::vector<benchmark::Task> tasks = !s.tasks_file.empty()
                                                  ? benchmark::ReadTasksFile(s.tasks_file, scenes.names, scenes.pointers())
-                                                 : MakeSuite(s.suite, split, scenes, s.sampler);
+                                                 : benchmark::MakeSuite(s.suite, split, scenes, s.sampler);
   const bool semantic = s.suite == "semantic";
   // Every agent is built (its checkpoints loaded and checked) before anything is written.
   std::vector<std::vector<std::unique_ptr<benchmark::Policy>>> policies;
   for (const auto& spec : specs) {
     policies.emplace_back();
     for (const auto& run : spec.runs.empty() ? std::vector<std::string>{""} : spec.runs) {
-      policies.back().push_back(MakePolicy(spec, run, scenes, s, f.torchscript));
+      policies.back().push_back(agent::MakePolicy(spec, run, scenes, s.episodes.semantic_steps, f.torchscript));
       const benchmark::Policy& policy = *policies.back().back();
       MJNAV_CHECK(!semantic || policy.semantic_goals(),
                   "--agent " << spec.label << ": " << policy.name()
@@ -177,7 +95,7 @@ void RunBench(BenchFlags f) {
 
   std::vector<BenchAgent> agents;
   for (size_t a = 0; a < specs.size(); ++a) {
-    const AgentSpec& spec = specs[a];
+    const agent::AgentSpec& spec = specs[a];
     results::AgentEpisodes mine_of{"", spec.runs.empty() ? std::vector<std::string>{""} : spec.runs, {}, {}};
     for (size_t r = 0; r < mine_of.runs.size(); ++r) {
       const std::string& run = mine_of.runs[r];
@@ -212,7 +130,7 @@ void RunBench(BenchFlags f) {
   Json info = BenchRunInfo(s, f.command, scenes, SecondsSince(started));
   // The module files run, by digest: which file gave the numbers (a module has no run folder).
   info["models"] = Json::array();
-  for (const AgentSpec& spec : specs)
+  for (const agent::AgentSpec& spec : specs)
     if (spec.kind == "torchscript")
       for (const std::string& run : spec.runs)
         info["models"].push_back({{"agent", spec.label}, {"file", fs::absolute(run).string()}, {"sha256", FileSha256(run)}});
@@ -235,9 +153,9 @@ void SetupBenchCommand(CLI::App& app) {
   required.push_back(cmd->add_option("--data", f->s.data, "folder of dataset files (required)"));
   required.push_back(cmd->add_option("--split", f->s.split, "split.json (required)"));
   required.push_back(cmd->add_option("--agent", f->agents,
-                  "required: random, oracle, or KIND:RUN_DIR[,RUN_DIR...] with KIND neonav, neonav-semantic, td-a3c, td-a3c-u, "
-                  "gated-lstm-a3c, i2a or td-semantic (several runs = seeds), or torchscript:MODEL.pt[,MODEL.pt...] for a "
-                  "TorchScript module of your own (README \"Bring your own agent\"); repeatable"));
+                  "required: random, oracle, or KIND:RUN_DIR[,RUN_DIR...] with KIND " + agent::AgentNamesHelp(false) +
+                      " (several runs = seeds), or torchscript:MODEL.pt[,MODEL.pt...] for a TorchScript module of your "
+                      "own (README \"Bring your own agent\"); repeatable"));
   cmd->add_option("--suite", f->s.suite,
                   "cross-scene (target views in the test scenes by category), cross-target (novel target views "
                   "in the training scenes by actions from the nearest trained target), reversed (cross-scene "

@@ -3,6 +3,7 @@
 #include <memory>
 
 #include "agent/actor_critic/baseline_config.h"
+#include "agent/agent_registry.h"
 #include "bench/bench_train.h"
 #include "cli/commands.h"
 #include "cli/validators.h"
@@ -23,7 +24,7 @@ void SetupBenchTrainCommand(CLI::App& app) {
       ->check(CLI::IsMember({"cpu", "paper", "all"}))
       ->capture_default_str();
   cmd->add_option("--agent", o->agents, "baselines to time (repeatable; default every one)")
-      ->check(CLI::IsMember(agent::ActorCriticAgents()));
+      ->check(CLI::IsMember(agent::AgentNames(true)));
   cmd->add_option("--part", o->part, "neonav, baselines or all")
       ->check(CLI::IsMember({"neonav", "baselines", "all"}))
       ->capture_default_str();

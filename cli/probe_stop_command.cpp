@@ -9,6 +9,7 @@
 
 #include "agent/actor_critic/baseline_config.h"
 #include "agent/actor_critic/baseline_policy.h"
+#include "agent/agent_registry.h"
 #include "agent/neonav/feature_distance.h"
 #include "agent/neonav/neonav_policy.h"
 #include "benchmark/split.h"
@@ -62,8 +63,8 @@ std::unique_ptr<benchmark::Policy> ProbedPolicy(const std::string& kind, const s
                                                 const std::vector<fs::path>& files) {
   if (kind == "neonav") return agent::LoadNeoNavPolicy(run, files);
   if (kind == "feature-distance") return agent::LoadFeatureDistanceScorer(run, files);
-  const auto& kinds = agent::LearnedAgents();
-  MJNAV_CHECK(std::find(kinds.begin(), kinds.end(), kind) != kinds.end() && kind != "neonav-semantic",
+  const agent::AgentEntry* row = agent::FindAgent(kind);
+  MJNAV_CHECK(row && row->actor_critic,
               "--agent " << kind << ":" << run << ": expected neonav, feature-distance or a baseline of target views");
   return agent::LoadBaselinePolicy(run, files, kind);
 }

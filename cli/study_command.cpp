@@ -9,6 +9,7 @@
 #include <memory>
 
 #include "agent/actor_critic/baseline_config.h"
+#include "agent/agent_registry.h"
 #include "cli/commands.h"
 #include "cli/validators.h"
 #include "core/atomic_file.h"
@@ -86,7 +87,7 @@ void SubmitStudy(const StudyFlags& f, const study::StudySpec& spec, const study:
 void RunStudy(const StudyFlags& f) {
   const auto started = std::chrono::steady_clock::now();
   MJNAV_CHECK(fs::is_regular_file(f.file), f.file << ": no such study file");
-  const study::StudySpec spec = study::ReadStudy(f.file, agent::LearnedAgents());
+  const study::StudySpec spec = study::ReadStudy(f.file, agent::Agents());
   const study::Plan plan = study::MakePlan(spec, fs::absolute(f.file).parent_path().string());
   if (f.dry_run && !f.slurm) {
     for (size_t i = 0; i < plan.jobs.size(); ++i) {

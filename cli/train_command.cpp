@@ -7,6 +7,7 @@
 
 #include "agent/actor_critic/actor_critic_train.h"
 #include "agent/actor_critic/baseline_config.h"
+#include "agent/agent_registry.h"
 #include "agent/neonav/train.h"
 #include "benchmark/task_sampler.h"
 #include "cli/commands.h"
@@ -156,11 +157,8 @@ void SetupTrainCommand(CLI::App& app) {
       "encoder (--encoder). Checkpoints as it goes; --resume continues");
   cmd->add_option("--data", o.data_dir, "folder of dataset files (mjnav render)")->required();
   cmd->add_option("--split", o.split_file, "split.json (mjnav split make)")->required();
-  cmd->add_option("--agent", f->agent,
-                  "neonav, neonav-semantic (NeoNav with a category label as the goal), td-a3c, td-a3c-u (no "
-                  "supervision), gated-lstm-a3c, i2a or td-semantic (a category label as the goal, its own "
-                  "convolutions on the images, regressing action values)")
-      ->check(CLI::IsMember(agent::LearnedAgents()))
+  cmd->add_option("--agent", f->agent, agent::AgentNamesHelp())
+      ->check(CLI::IsMember(agent::AgentNames()))
       ->capture_default_str();
   cmd->add_option("--schedule", f->schedule,
                   "paper (the published recipe: long) or cpu (short, for the demo split in minutes); flags given "

@@ -195,7 +195,7 @@ class Planner {
     }
     for (const auto& f : FlagArgs(u.flags)) j.args.push_back(f);
     const int id = Add(j, u.suite + "-stop-" + stop + "-" + split, data_fingerprint_);
-    plan_.benches.push_back({id, u.suite, stop, split, spec_.Split(split).train});
+    plan_.benches.push_back({id, u.suite, stop, split, spec_.Split(split).train, u.agents});
   }
 
   const StudySpec& spec_;

@@ -36,6 +36,7 @@ struct BenchJob {
   std::string stop;
   std::string split;
   int train_scenes = 0;
+  std::vector<std::string> agents;  ///< the study's names of its agents (random, oracle or AgentSpec::name), in its order
 };
 
 struct Plan {

@@ -31,6 +31,7 @@ struct Cell {
 
 struct AgentResult {
   std::string agent;
+  bool baseline = false;  ///< its registry row's (through the study's agent)
   int seeds = 0;
   std::map<std::string, Cell> cells;
 };
@@ -49,7 +50,7 @@ std::string Houses(int n) { return std::to_string(n) + (n == 1 ? " house" : " ho
 
 double NumberOrNan(const Json& j) { return j.is_number() ? j.get<double>() : std::nan(""); }
 
-BenchResult ReadBench(const fs::path& study_dir, const Plan& plan, const BenchJob& b) {
+BenchResult ReadBench(const fs::path& study_dir, const Plan& plan, const BenchJob& b, const StudySpec& spec) {
   BenchResult r;
   r.job = b;
   r.dir = plan.jobs[size_t(b.job)].dir + "/bench";
@@ -57,10 +58,16 @@ BenchResult ReadBench(const fs::path& study_dir, const Plan& plan, const BenchJo
   const Json j = ReadJsonFile(file);
   JsonField root(j, file.string());
   for (size_t i = 0; i < root["groups"].Size(); ++i) r.groups.push_back(root["groups"][i].String());
+  // The bench lists its agents in the order of its --agent flags: the study's order.
+  if (root["agents"].Size() != b.agents.size())
+    root["agents"].Fail("has " + std::to_string(root["agents"].Size()) + " agents, the study's bench " +
+                        std::to_string(b.agents.size()));
   for (size_t a = 0; a < root["agents"].Size(); ++a) {
     JsonField agent = root["agents"][a];
     AgentResult out;
     out.agent = agent["agent"].String();
+    const std::string& name = b.agents[a];
+    out.baseline = name != "random" && name != "oracle" && spec.Agent(name).baseline;
     out.seeds = int(agent["runs"].Size());
     for (size_t k = 0; k < agent["runs"].Size(); ++k)
       for (const auto& g : r.groups) {
@@ -272,9 +279,6 @@ struct Overall {
 bool IsNeoNav(const std::string& a) { return a == "NeoNav (cpu)" || a == "NeoNav (paper)"; }
 /// NeoNav with a goal checker deciding stop (NeoNav+GC, any ablation or input).
 bool IsGoalChecked(const std::string& a) { return a.rfind("NeoNav", 0) == 0 && a.find("+GC") != std::string::npos; }
-bool IsBaseline(const std::string& a) {
-  return a.rfind("TD-A3C", 0) == 0 || a.rfind("Gated-LSTM-A3C", 0) == 0 || a.rfind("I2A", 0) == 0;
-}
 std::function<bool(const std::string&)> StartsWith(const std::string& prefix) {
   return [prefix](const std::string& a) { return a.rfind(prefix, 0) == 0; };
 }
@@ -308,7 +312,7 @@ Claims TestClaims(const std::vector<BenchResult>& benches, const StudySpec& spec
     bool any = false;
     std::string evidence = Describe(neo) + " against";
     for (const auto& a : b->agents) {
-      if (!IsBaseline(a.agent)) continue;
+      if (!a.baseline) continue;
       Score base = AverageSr(b, [&](const std::string& n) { return n == a.agent; });
       evidence += std::string(any ? ";" : "") + " " + Describe(base) + ": ";
       all.Add(Verdict(neo, base, 5, &evidence));
@@ -443,7 +447,7 @@ std::string Duration(double s) {
 
 void WriteStudyReport(const StudySpec& spec, const Plan& plan, const fs::path& study_dir, const StudyRunInfo& info) {
   std::vector<BenchResult> benches;
-  for (const auto& b : plan.benches) benches.push_back(ReadBench(study_dir, plan, b));
+  for (const auto& b : plan.benches) benches.push_back(ReadBench(study_dir, plan, b, spec));
   std::stable_sort(benches.begin(), benches.end(), [](const BenchResult& x, const BenchResult& y) {
     return std::make_tuple(SuiteOrder(x.job.suite), x.job.stop != "on", -x.job.train_scenes) <
            std::make_tuple(SuiteOrder(y.job.suite), y.job.stop != "on", -y.job.train_scenes);

@@ -88,7 +88,7 @@ const AgentSpec& StudySpec::Agent(const std::string& n) const {
   MJNAV_FAIL("study " << name << ": no agent named '" << n << "'");
 }
 
-StudySpec ParseStudy(const Json& j, const std::string& file, const std::vector<std::string>& learned_agents) {
+StudySpec ParseStudy(const Json& j, const std::string& file, const std::vector<agent::AgentEntry>& registry) {
   JsonField root(j, file);
   root.AllowOnly({"name", "description", "seed", "scenes", "render", "splits", "agents", "suites"});
   StudySpec s;
@@ -145,11 +145,14 @@ StudySpec ParseStudy(const Json& j, const std::string& file, const std::vector<s
     if (a.name == "random" || a.name == "oracle" || !names.insert(a.name).second || a.name.empty())
       f["name"].Fail("'" + a.name + "' is empty, random, oracle or the name of a split or an earlier agent");
     a.agent = f["agent"].String();
-    if (!Contains(learned_agents, a.agent)) {
+    auto row = std::find_if(registry.begin(), registry.end(), [&](const agent::AgentEntry& e) { return e.name == a.agent; });
+    if (row == registry.end()) {
       std::string known;
-      for (const auto& k : learned_agents) known += (known.empty() ? "" : ", ") + k;
+      for (const auto& e : registry) known += (known.empty() ? "" : ", ") + e.name;
       f["agent"].Fail("unknown agent '" + a.agent + "' (expected one of " + known + ")");
     }
+    a.baseline = row->baseline;
+    a.label_goals = row->goal == agent::GoalKind::kLabel;
     if (f.Has("seeds")) {
       a.seeds.clear();
       for (size_t k = 0; k < f["seeds"].Size(); ++k) a.seeds.push_back(f["seeds"][k].UInt64());
@@ -210,7 +213,7 @@ StudySpec ParseStudy(const Json& j, const std::string& file, const std::vector<s
       if (n == "random" || n == "oracle") continue;
       auto a = std::find_if(s.agents.begin(), s.agents.end(), [&](const AgentSpec& b) { return b.name == n; });
       if (a == s.agents.end()) f["agents"][k].Fail("'" + n + "' is not an agent of the study (nor random or oracle)");
-      const bool label_goals = a->agent == "td-semantic" || a->agent == "neonav-semantic";
+      const bool label_goals = a->label_goals;
       if (label_goals != (u.suite == "semantic"))
         f["agents"][k].Fail("'" + n + "' (" + a->agent + ") " +
                             (label_goals ? "takes category labels: only the semantic suite" : "takes target views: not the semantic suite"));
@@ -226,8 +229,8 @@ StudySpec ParseStudy(const Json& j, const std::string& file, const std::vector<s
   return s;
 }
 
-StudySpec ReadStudy(const std::filesystem::path& file, const std::vector<std::string>& learned_agents) {
-  return ParseStudy(ReadJsonFile(file), file.string(), learned_agents);
+StudySpec ReadStudy(const std::filesystem::path& file, const std::vector<agent::AgentEntry>& registry) {
+  return ParseStudy(ReadJsonFile(file), file.string(), registry);
 }
 
 }  // namespace mjnav::study

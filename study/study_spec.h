@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "agent/agent_registry.h"
 #include "core/json_io.h"
 
 namespace mjnav::study {
@@ -35,6 +36,8 @@ struct SplitSpec {
 struct AgentSpec {
   std::string name;    ///< the study's name for it ("neonav-nogen"), used by suites and encoder
   std::string agent;   ///< mjnav train --agent
+  bool baseline = false;     ///< its registry row's: one of the paper's baselines
+  bool label_goals = false;  ///< its registry row's: a category label as the goal
   std::vector<uint64_t> seeds = {0};
   std::vector<std::string> splits;  ///< the splits it trains on (default: the first)
   /// The agent of the study whose run (same seed, same split) gives its frozen encoder.
@@ -71,10 +74,11 @@ struct StudySpec {
 /// Reads and checks a study file: unknown fields, unknown agents, suites naming agents or
 /// splits that do not exist, splits larger than the scenes, an encoder agent that is not
 /// trained on the same splits with the same seeds: each refused naming the field.
-/// `learned_agents`: what `mjnav train --agent` takes (agent::LearnedAgents(), given by the
-/// caller so that this library needs no torch).
-StudySpec ReadStudy(const std::filesystem::path& file, const std::vector<std::string>& learned_agents);
-StudySpec ParseStudy(const Json& j, const std::string& file, const std::vector<std::string>& learned_agents);
+/// `registry`: the agents `mjnav train --agent` takes (agent::Agents(), given by the caller so
+/// that this library links no torch); each agent's goal kind and whether it is a baseline come
+/// from its row.
+StudySpec ReadStudy(const std::filesystem::path& file, const std::vector<agent::AgentEntry>& registry);
+StudySpec ParseStudy(const Json& j, const std::string& file, const std::vector<agent::AgentEntry>& registry);
 
 /// How many scenes the source gives (generate's count, the folders, the dataset files).
 int SceneCount(const SceneSource& source);

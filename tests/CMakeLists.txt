@@ -61,11 +61,12 @@ target_link_libraries(dataset_tests PRIVATE mjnav::dataset mjnav::core ${HDF5_CX
 mjnav_add_test_executable(agent_tests
   test_main.cpp
   agent/actor_critic_test.cpp
+  agent/agent_registry_test.cpp
   agent/neonav_model_test.cpp
   agent/goal_checker_test.cpp
   agent/trainer_test.cpp
 )
-target_link_libraries(agent_tests PRIVATE mjnav::agent mjnav::dataset mjnav::core ${TORCH_LIBRARIES})
+target_link_libraries(agent_tests PRIVATE mjnav::study mjnav::agent mjnav::dataset mjnav::core ${TORCH_LIBRARIES})
 target_include_directories(agent_tests SYSTEM PRIVATE ${TORCH_INCLUDE_DIRS})
 target_compile_options(agent_tests PRIVATE ${TORCH_CXX_FLAGS_LIST})
 target_precompile_headers(agent_tests REUSE_FROM mjnav_agent)

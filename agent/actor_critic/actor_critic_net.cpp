@@ -1,5 +1,6 @@
 #include "agent/actor_critic/actor_critic_net.h"
 
+#include "agent/agent_registry.h"
 #include "core/error.h"
 
 namespace mjnav::agent {
@@ -11,11 +12,9 @@ torch::Tensor ActorCriticNet::EnvironmentModelLoss(const torch::Tensor&, const t
 
 std::shared_ptr<ActorCriticNet> MakeActorCriticNet(const BaselineConfig& config) {
   config.Validate();
-  if (config.agent == "td-a3c" || config.agent == "td-a3c-u") return MakeTdA3c(config);
-  if (config.agent == "gated-lstm-a3c") return MakeGatedLstmA3c(config);
-  if (config.agent == "i2a") return MakeI2a(config);
-  if (config.agent == "td-semantic") return MakeTdSemantic(config);
-  MJNAV_FAIL("agent: unknown actor-critic agent '" << config.agent << "'");
+  const AgentEntry* row = FindAgent(config.agent);
+  MJNAV_CHECK(row && row->actor_critic, "agent: unknown actor-critic agent '" << config.agent << "'");
+  return row->make_net(config);
 }
 
 }  // namespace mjnav::agent

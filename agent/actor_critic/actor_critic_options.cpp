@@ -4,6 +4,7 @@
 
 #include "agent/actor_critic/actor_critic_train.h"
 #include "agent/common/model_inputs.h"
+#include "agent/agent_registry.h"
 #include "agent/neonav/model_config.h"
 #include "core/error.h"
 
@@ -14,24 +15,23 @@ ActorCriticSchedule ActorCriticSchedule::For(const std::string& agent, const std
   MJNAV_CHECK(name == "paper" || name == "cpu", "--schedule: '" << name << "' (expected paper or cpu)");
   ActorCriticSchedule s;
   s.name = name;
-  const bool unsupervised = agent == "td-a3c-u";
   if (name == "paper") {
-    // The supplement: BC ~5e4 iterations, then 3e5 updates of 6 episodes x 10 steps (TD-A3C-U:
-    // 1e6, no supervision), lr 1e-4. I2A's environment model: as many updates as BC.
-    s.model_updates = agent == "i2a" ? 50000 : 0;
-    s.bc_updates = unsupervised ? 0 : 50000;
-    s.updates = unsupervised ? 1000000 : 300000;
+    // The supplement: BC ~5e4 iterations, then 3e5 updates of 6 episodes x 10 steps, lr 1e-4.
+    s.model_updates = 0;
+    s.bc_updates = 50000;
+    s.updates = 300000;
   } else {
     // Minutes on the demo split: more episodes per update and a faster rate for behaviour
     // cloning; actor-critic at the paper's rate, which keeps what cloning learnt (docs/PROTOCOL.md).
-    s.model_updates = agent == "i2a" ? 400 : 0;
-    s.bc_updates = unsupervised ? 0 : 600;
-    s.updates = unsupervised ? 2000 : 600;
+    s.model_updates = 0;
+    s.bc_updates = 600;
+    s.updates = 600;
     s.envs = 16;
     s.lr = 1e-3;
     s.chunk = 100;
   }
-  if (unsupervised) s.alpha_gt = 0;
+  // The agent's own (TD-A3C-U: no supervision; I2A: its environment model's updates).
+  if (const auto* row = FindAgent(agent); row->schedule) row->schedule(s);
   return s;
 }
 

@@ -1,58 +1,45 @@
 #include "agent/actor_critic/baseline_config.h"
 
-#include <algorithm>
 #include <cmath>
 
+#include "agent/agent_registry.h"
 #include "core/error.h"
 
 namespace mjnav::agent {
 
-const std::vector<std::string>& ActorCriticAgents() {
-  static const std::vector<std::string> agents = {"td-a3c", "td-a3c-u", "gated-lstm-a3c", "i2a", "td-semantic"};
-  return agents;
+namespace {
+
+/// The registry row of an actor-critic agent, or nullptr.
+const AgentEntry* ActorCriticRow(const std::string& agent) {
+  const AgentEntry* row = FindAgent(agent);
+  return row && row->actor_critic ? row : nullptr;
 }
 
-const std::vector<std::string>& LearnedAgents() {
-  static const std::vector<std::string> agents = [] {
-    std::vector<std::string> all = {"neonav", "neonav-semantic"};
-    for (const auto& a : ActorCriticAgents()) all.push_back(a);
-    return all;
-  }();
-  return agents;
-}
+}  // namespace
 
 BaselineConfig BaselineConfig::Preset(const std::string& agent, const std::string& preset) {
-  const auto& known = ActorCriticAgents();
-  MJNAV_CHECK(std::find(known.begin(), known.end(), agent) != known.end(),
-              "--agent: unknown actor-critic agent '" << agent << "'");
+  const AgentEntry* row = ActorCriticRow(agent);
+  MJNAV_CHECK(row, "--agent: unknown actor-critic agent '" << agent << "'");
   MJNAV_CHECK(preset == "cpu" || preset == "paper", "--preset: unknown preset '" << preset << "' (expected cpu or paper)");
   BaselineConfig c;
   c.agent = agent;
   c.preset = preset;
   if (preset == "paper") {
-    // Zhu et al.: siamese FC 512, fusion 512, scene FC 512; House3D: features and LSTM 256;
-    // I2A: rollout GRU 256.
-    c.embed = agent == "gated-lstm-a3c" ? 256 : 512;
+    // Zhu et al.: siamese FC 512, fusion 512, scene FC 512, LSTM 256; I2A: rollout GRU 256.
+    c.embed = 512;
     c.fusion = 512;
-    c.head = agent == "gated-lstm-a3c" ? 256 : 512;
+    c.head = 512;
     c.lstm = 256;
     c.rollout_depth = 5;
     c.rollout_hidden = 256;
     c.model_hidden = 512;
   }
-  if (agent == "td-semantic") {
-    // Mousavian et al.: each input's convolutions and the goal to FC 128, then 2 x FC 2048 and an
-    // LSTM 2048 (cpu: 256 each).
-    c.in_channels = 6;
-    c.embed = 128;
-    c.fusion = c.lstm = preset == "paper" ? 2048 : 256;
-  }
+  if (row->preset_widths) row->preset_widths(c);
   return c;
 }
 
 void BaselineConfig::Validate() const {
-  const auto& known = ActorCriticAgents();
-  MJNAV_CHECK(std::find(known.begin(), known.end(), agent) != known.end(), "agent: unknown agent '" << agent << "'");
+  MJNAV_CHECK(ActorCriticRow(agent), "agent: unknown agent '" << agent << "'");
   MJNAV_CHECK(preset == "cpu" || preset == "paper", "preset: '" << preset << "' (expected cpu or paper)");
   MJNAV_CHECK(views >= 1 && views <= 12, "views: " << views << " is out of range [1, 12]");
   MJNAV_CHECK(in_channels == 2 || in_channels == 3 || in_channels == 5 || (TakesImages() && in_channels == 6),
@@ -106,15 +93,20 @@ BaselineConfig BaselineConfig::FromJson(const JsonField& f) {
 }
 
 std::string BaselineConfig::AgentName() const {
-  std::string name = agent == "td-a3c" ? "TD-A3C" : agent == "td-a3c-u" ? "TD-A3C-U"
-                     : agent == "gated-lstm-a3c" ? "Gated-LSTM-A3C" : agent == "i2a" ? "I2A" : "TD-Semantic";
-  name += " (";
+  const AgentEntry* row = ActorCriticRow(agent);
+  MJNAV_CHECK(row, "agent: unknown agent '" << agent << "'");
+  std::string name = row->display + " (";
   if (TakesImages() && in_channels == 6) name += "masks, ";
   if (TakesImages() && in_channels == 2) name += "depth, ";
   if (views == 1) name += "K=1, ";
   if (in_channels == 3) name += "RGB, ";
   if (in_channels == 5) name += "RGB-D, ";
   return name + preset + ")";
+}
+
+bool BaselineConfig::TakesImages() const {
+  const AgentEntry* row = ActorCriticRow(agent);
+  return row && row->takes_images;
 }
 
 std::string BaselineConfig::FirstDifference(const BaselineConfig& other) const {

@@ -12,14 +12,8 @@
 
 namespace mjnav::agent {
 
-/// The actor-critic agents, as `--agent` names them.
-const std::vector<std::string>& ActorCriticAgents();
-/// Every learned agent `mjnav train` trains and `bench` scores: neonav, neonav-semantic, then
-/// ActorCriticAgents().
-const std::vector<std::string>& LearnedAgents();
-
 struct BaselineConfig {
-  std::string agent = "td-a3c";  ///< td-a3c, td-a3c-u, gated-lstm-a3c, i2a or td-semantic
+  std::string agent = "td-a3c";  ///< an actor-critic agent of the registry (agent/agent_registry.h)
   std::string preset = "cpu";    ///< what the widths came from: cpu or paper
   int views = 4;                 ///< K views per observation (1: the front view only)
   int feature = 256;             ///< one view's feature width: the shared encoder's
@@ -36,16 +30,19 @@ struct BaselineConfig {
   std::vector<std::string> scenes;  ///< TD-A3C: the training scenes with their own heads
 
   /// The widths of `agent` at `preset` ("paper": the published ones; "cpu": narrower, the same
-  /// shapes). Throws for an unknown agent or preset.
+  /// shapes), with the agent's own where its registry row has them. Throws for an unknown agent
+  /// or preset.
   static BaselineConfig Preset(const std::string& agent, const std::string& preset);
   void Validate() const;
   Json ToJson() const;
   static BaselineConfig FromJson(const JsonField& f);
-  /// The agent's name in tables, e.g. "TD-A3C (cpu)", "I2A (RGB, paper)", "Gated-LSTM-A3C (K=1, cpu)".
+  /// The agent's name in tables, e.g. "TD-A3C (cpu)", "I2A (RGB, paper)", "Gated-LSTM-A3C (K=1,
+  /// cpu)": its registry row's display name, then the input and the preset.
   std::string AgentName() const;
-  /// TD-Semantic: label goals (a one-hot category) and its own convolutions on the images, no
-  /// shared encoder; it regresses action values instead of learning a policy and a value.
-  bool TakesImages() const { return agent == "td-semantic"; }
+  /// Its registry row says so (TD-Semantic): label goals (a one-hot category) and its own
+  /// convolutions on the images, no shared encoder; it regresses action values instead of
+  /// learning a policy and a value.
+  bool TakesImages() const;
   /// "" when equal, else "FIELD: A here, B there" for the first field that differs.
   std::string FirstDifference(const BaselineConfig& other) const;
 };

@@ -50,4 +50,9 @@ std::shared_ptr<ActorCriticNet> MakeGatedLstmA3c(const BaselineConfig& config) {
   return std::make_shared<GatedLstmA3c>(config);
 }
 
+void GatedLstmA3cWidths(BaselineConfig& c) {
+  // House3D: features and LSTM 256.
+  if (c.preset == "paper") c.embed = c.head = 256;
+}
+
 }  // namespace mjnav::agent

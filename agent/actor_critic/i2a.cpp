@@ -7,6 +7,7 @@
 // policy and value heads. The rollout policy is distilled from the agent's policy alongside.
 
 #include "agent/actor_critic/actor_critic_net.h"
+#include "agent/actor_critic/actor_critic_train.h"
 
 namespace mjnav::agent {
 namespace {
@@ -112,5 +113,10 @@ class I2a : public ActorCriticNet {
 }  // namespace
 
 std::shared_ptr<ActorCriticNet> MakeI2a(const BaselineConfig& config) { return std::make_shared<I2a>(config); }
+
+void I2aSchedule(ActorCriticSchedule& s) {
+  // The environment model first: as many updates as behaviour cloning in the paper's recipe.
+  s.model_updates = s.name == "paper" ? 50000 : 400;
+}
 
 }  // namespace mjnav::agent

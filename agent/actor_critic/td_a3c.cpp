@@ -5,6 +5,7 @@
 // episode goes through the shared head with probability 1/2) and acts in scenes never seen.
 
 #include "agent/actor_critic/actor_critic_net.h"
+#include "agent/actor_critic/actor_critic_train.h"
 
 namespace mjnav::agent {
 namespace {
@@ -66,5 +67,12 @@ class TdA3c : public ActorCriticNet {
 }  // namespace
 
 std::shared_ptr<ActorCriticNet> MakeTdA3c(const BaselineConfig& config) { return std::make_shared<TdA3c>(config); }
+
+void TdA3cUnsupervisedSchedule(ActorCriticSchedule& s) {
+  // TD-A3C-U: no supervision (no behaviour cloning, no ground-truth term), 1e6 updates.
+  s.bc_updates = 0;
+  s.updates = s.name == "paper" ? 1000000 : 2000;
+  s.alpha_gt = 0;
+}
 
 }  // namespace mjnav::agent

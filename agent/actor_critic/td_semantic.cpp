@@ -73,4 +73,12 @@ class TdSemantic : public ActorCriticNet {
 
 std::shared_ptr<ActorCriticNet> MakeTdSemantic(const BaselineConfig& config) { return std::make_shared<TdSemantic>(config); }
 
+void TdSemanticWidths(BaselineConfig& c) {
+  // Mousavian et al.: each input's convolutions and the goal to FC 128, then 2 x FC 2048 and an
+  // LSTM 2048 (cpu: 256 each).
+  c.in_channels = 6;
+  c.embed = 128;
+  c.fusion = c.lstm = c.preset == "paper" ? 2048 : 256;
+}
+
 }  // namespace mjnav::agent

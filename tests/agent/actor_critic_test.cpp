@@ -16,6 +16,7 @@
 #include "agent/actor_critic/baseline_policy.h"
 #include "agent/actor_critic/baseline_run.h"
 #include "agent/actor_critic/training_envs.h"
+#include "agent/agent_registry.h"
 #include "agent/neonav/train.h"
 #include "benchmark/episodes.h"
 #include "benchmark/metrics.h"
@@ -110,7 +111,7 @@ TEST_CASE("the shaped reward telescopes to the geodesic, the time penalty, colli
 /// Every agent and preset with K = 1, 4 and 6: the output shapes, and a save/load that gives
 /// the same outputs.
 TEST_CASE("the networks have the documented shapes for both presets and K = 1, 4, 6", "[torch]") {
-  for (const std::string& agent : ActorCriticAgents())
+  for (const std::string& agent : AgentNames(true))
     for (const char* preset : {"cpu", "paper"})
       for (int k : {1, 4, 6}) {
         INFO(agent << " " << preset << " K=" << k);

@@ -6,8 +6,16 @@
 #include "study/study_spec.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-  static const std::vector<std::string> kAgents = {"neonav", "neonav-semantic", "td-a3c", "td-a3c-u",
-                                                   "gated-lstm-a3c", "i2a", "td-semantic"};
+  static const std::vector<mjnav::agent::AgentEntry> kAgents = [] {
+    std::vector<mjnav::agent::AgentEntry> rows;
+    for (const char* name : {"neonav", "neonav-semantic", "td-a3c", "td-a3c-u", "gated-lstm-a3c", "i2a", "td-semantic"}) {
+      rows.emplace_back();
+      rows.back().name = name;
+      rows.back().baseline = name[0] == 't' || name[0] == 'g' || name[0] == 'i';
+      if (std::string(name).find("semantic") != std::string::npos) rows.back().goal = mjnav::agent::GoalKind::kLabel;
+    }
+    return rows;
+  }();
   mjnav::fuzz::ReadOrRefuse([&] {
     const mjnav::Json j = mjnav::ParseJson(mjnav::fuzz::Text(data, size), "study.json");
     const auto spec = mjnav::study::ParseStudy(j, "study.json", kAgents);

@@ -15,7 +15,20 @@ using namespace mjnav::study;
 
 namespace {
 
-const std::vector<std::string> kAgents = {"neonav", "neonav-semantic", "td-a3c", "td-semantic"};
+/// Registry rows as agent::Agents() gives them (this library's tests link no torch).
+std::vector<agent::AgentEntry> Rows() {
+  std::vector<agent::AgentEntry> rows(4);
+  rows[0].name = "neonav";
+  rows[1].name = "neonav-semantic";
+  rows[1].goal = agent::GoalKind::kLabel;
+  rows[2].name = "td-a3c";
+  rows[2].baseline = true;
+  rows[3].name = "td-semantic";
+  rows[3].goal = agent::GoalKind::kLabel;
+  rows[3].baseline = true;
+  return rows;
+}
+const std::vector<agent::AgentEntry> kAgents = Rows();
 
 Json Tiny() {
   return ParseJson(R"({
