@@ -97,7 +97,7 @@ void RunTrain(TrainFlags f, const CLI::App* cmd) {
     MJNAV_CHECK(f.agent == "neonav" || !Given(cmd, flag), flag << ": a flag of --agent neonav, not of --agent " << f.agent);
   for (const char* flag : {"--checker-steps", "--checker-precision"})
     MJNAV_CHECK(f.goal_checker || !Given(cmd, flag), flag << ": give --goal-checker too");
-  if (f.agent != "neonav" && f.agent != "neonav-semantic") return RunActorCritic(f, cmd);
+  if (agent::AgentNamed(f.agent).actor_critic) return RunActorCritic(f, cmd);
   for (const char* flag : {"--model-updates", "--bc-updates", "--updates", "--chunk", "--envs", "--unroll", "--lr",
                            "--ac-lr"})
     MJNAV_CHECK(!Given(cmd, flag), flag << ": a flag of the actor-critic baselines, not of --agent " << f.agent);
@@ -112,7 +112,7 @@ void RunTrain(TrainFlags f, const CLI::App* cmd) {
     if (!Given(cmd, "--epochs2")) o.stage2_epochs = 10;
   }
   o.model = agent::ModelConfig::Preset(f.preset);
-  if (f.agent == "neonav-semantic") {
+  if (agent::AgentNamed(f.agent).goal == agent::GoalKind::kLabel) {
     o.model.goal = "label";
     o.model.labels = int(benchmark::SemanticCategories().size());
   }

@@ -4,6 +4,8 @@ add_library(mjnav_study
   job_runner.cpp
   slurm_submit.cpp
   paper_numbers.cpp
+  bench_scores.cpp
+  study_claims.cpp
   study_plan.cpp
   study_report.cpp
   study_spec.cpp

@@ -91,6 +91,7 @@ target_link_libraries(results_tests PRIVATE mjnav::results mjnav::benchmark mjna
 
 mjnav_add_test_executable(study_tests
   test_main.cpp
+  study/study_claims_test.cpp
   study/study_test.cpp
   study/slurm_groups_test.cpp
 )
