@@ -6,13 +6,17 @@ add_library(mjnav_agent
   agent_registry.cpp
   policy_factory.cpp
   actor_critic/actor_critic_agents.cpp
+  actor_critic/actor_critic_checkpoint.cpp
+  actor_critic/actor_critic_updates.cpp
   common/checkpoint.cpp
   common/compute_threads.cpp
   common/data_parallel.cpp
+  common/device.cpp
   common/encoder.cpp
   common/modality.cpp
   common/model_inputs.cpp
   common/optimizer_state.cpp
+  common/run_folder.cpp
   common/training_log.cpp
   common/training_samples.cpp
   neonav/feature_distance.cpp
@@ -22,7 +26,10 @@ add_library(mjnav_agent
   neonav/neonav_model.cpp
   neonav/neonav_policy.cpp
   neonav/neonav_run.cpp
+  neonav/neonav_schedule.cpp
   neonav/trainer.cpp
+  neonav/trainer_checkpoint.cpp
+  neonav/trainer_stages.cpp
   neonav/view_features.cpp
   actor_critic/actor_critic_net.cpp
   actor_critic/actor_critic_options.cpp

@@ -4,8 +4,6 @@ add_executable(mjnav
   bench_command.cpp
   probe_stop_command.cpp
   bench_merge_command.cpp
-  bench_results.cpp
-  bench_shard.cpp
   report_command.cpp
   bench_env_command.cpp
   bench_render_command.cpp

@@ -1,31 +1,19 @@
-// mjnav bench: agents on a task suite of a split's scenes; results.json, tasks.json, the
-// tables in the paper's layout, the success curves and trajectory maps. With --shard I/N (or in
-// a Slurm array) it runs every N-th task and leaves shard.json for `mjnav bench merge`.
+// mjnav bench: agents on a task suite of a split's scenes (results/bench_run.h); the flags, the
+// agents' policies (agent/policy_factory.h) and one call.
 
-#include <algorithm>
 #include <chrono>
-#include <cstdio>
 #include <filesystem>
-#include <map>
 #include <memory>
-#include <sstream>
 
 #include "agent/agent_registry.h"
 #include "agent/policy_factory.h"
-#include "benchmark/episodes.h"
-#include "benchmark/split.h"
 #include "benchmark/task_sampler.h"
-#include "benchmark/tasks_file.h"
-#include "cli/bench_results.h"
-#include "cli/bench_shard.h"
 #include "cli/commands.h"
 #include "cli/file_digest.h"
 #include "cli/validators.h"
-#include "core/atomic_file.h"
-#include "core/error.h"
 #include "core/json_io.h"
-#include "core/progress.h"
 #include "core/shard.h"
+#include "results/bench_run.h"
 
 namespace mjnav::cli {
 namespace {
@@ -33,7 +21,7 @@ namespace {
 namespace fs = std::filesystem;
 
 struct BenchFlags {
-  BenchSettings s;
+  results::BenchSettings s;
   std::string out, shard;
   std::string command;  // as given, for run_info.json
   bool suite_given = false;
@@ -42,103 +30,30 @@ struct BenchFlags {
   agent::TorchScriptLimits torchscript;  // not a setting of the results: shards may differ in it
 };
 
-void RunBench(BenchFlags f) {
-  const auto started = std::chrono::steady_clock::now();
-  const Shard shard = ResolveShard(f.shard, SlurmArrayEnvironment());
-  std::vector<agent::AgentSpec> specs = agent::ParseAgentSpecs(f.agents);
-  RefuseToReplace(f.out, "--out", f.force);
-  MJNAV_CHECK(f.s.scene_dir.empty() || fs::is_directory(f.s.scene_dir),
-              "--scene-dir " << f.s.scene_dir << ": no such folder (the folder of the scene folders the data was rendered from)");
-  BenchSettings& s = f.s;
-  s.Resolve();
-  if (!s.tasks_file.empty()) {
-    const std::string suite = benchmark::TasksFileSuite(s.tasks_file);
-    MJNAV_CHECK(!f.suite_given || s.suite == suite,
-                "--suite " << s.suite << ": " << s.tasks_file << " holds " << suite
-                           << " tasks (--tasks runs the suite it was written for; drop --suite)");
-    s.suite = suite;
-  }
-  const benchmark::Split split = benchmark::ReadSplit(s.split);
-  const benchmark::SplitScenes scenes =
-      benchmark::LoadSplitScenes(split, s.split, s.data, benchmark::ScenesOfSuite(s.suite));
-  const std::vector<benchmark::Task> tasks = !s.tasks_file.empty()
-                                                 ? benchmark::ReadTasksFile(s.tasks_file, scenes.names, scenes.pointers())
-                                                 : benchmark::MakeSuite(s.suite, split, scenes, s.sampler);
-  const bool semantic = s.suite == "semantic";
-  // Every agent is built (its checkpoints loaded and checked) before anything is written.
-  std::vector<std::vector<std::unique_ptr<benchmark::Policy>>> policies;
-  for (const auto& spec : specs) {
-    policies.emplace_back();
-    for (const auto& run : spec.runs.empty() ? std::vector<std::string>{""} : spec.runs) {
-      policies.back().push_back(agent::MakePolicy(spec, run, scenes, s.episodes.semantic_steps, f.torchscript));
-      const benchmark::Policy& policy = *policies.back().back();
-      MJNAV_CHECK(!semantic || policy.semantic_goals(),
-                  "--agent " << spec.label << ": " << policy.name()
-                             << " takes target views as goals, not the semantic suite's category labels");
-      MJNAV_CHECK(semantic || policy.view_goals(),
-                  "--agent " << spec.label << ": " << policy.name() << " takes category labels as goals (--suite "
-                             << "semantic), not the " << s.suite << " suite's target views");
-    }
-  }
-  const std::vector<size_t> numbers = shard.Positions(tasks.size());
-  std::vector<benchmark::Task> mine;
-  for (size_t k : numbers) mine.push_back(tasks[k]);
-  if (!shard.Whole())
-    std::printf("bench shard %s (from %s): %zu of the suite's %zu tasks\n", shard.ToString().c_str(),
-                shard.source.c_str(), mine.size(), tasks.size());
-  OutputDir out(f.out, "--out");
-  const Json tasks_json = benchmark::TasksJson(tasks, scenes.names, scenes.pointers(), s.suite);
-  WriteJsonFile(fs::path(f.out) / "tasks.json", tasks_json);
-
-  // The full-budget episodes for the distance-threshold curve: stop off, --threshold-steps.
-  const benchmark::EpisodeSettings full = s.FullBudgetEpisodes();
-
-  std::vector<BenchAgent> agents;
-  for (size_t a = 0; a < specs.size(); ++a) {
-    const agent::AgentSpec& spec = specs[a];
-    results::AgentEpisodes mine_of{"", spec.runs.empty() ? std::vector<std::string>{""} : spec.runs, {}, {}};
-    for (size_t r = 0; r < mine_of.runs.size(); ++r) {
-      const std::string& run = mine_of.runs[r];
-      const std::unique_ptr<benchmark::Policy>& policy = policies[a][r];
-      // Rows are named by what the runs are (NeoNav or an ablation); seeds of one agent agree.
-      MJNAV_CHECK(run == mine_of.runs[0] || policy->name() == mine_of.agent,
-                  "--agent " << spec.label << ": " << run << " is " << policy->name() << ", " << mine_of.runs[0]
-                             << " is " << mine_of.agent << " (the runs of one agent are its training seeds)");
-      mine_of.agent = policy->name();
-      {
-        ProgressBar bar(policy->name() + " " + s.suite, s.episodes.max_steps, "steps");
-        mine_of.episodes.push_back(benchmark::RunEpisodes(scenes.pointers(), mine, *policy, s.episodes, &bar, numbers));
-        bar.Finish();
-      }
-      if (!semantic) {
-        ProgressBar bar(policy->name() + " threshold curve", full.max_steps, "steps");
-        mine_of.full_budget.push_back(benchmark::RunEpisodes(scenes.pointers(), mine, *policy, full, &bar, numbers));
-        bar.Finish();
-      }
-    }
-    agents.push_back({spec.label, std::move(mine_of)});
-  }
-  if (!shard.Whole()) {
-    WriteJsonFile(fs::path(f.out) / kBenchShardFile, BenchShardJson(shard, s, ShardTasksHash(f.out), scenes, agents,
-                                                                    numbers, f.command, SecondsSince(started)));
-    out.Keep();
-    std::printf("wrote %s/: shard.json (%zu tasks of %zu) and tasks.json; join the %d shards with mjnav bench merge\n",
-                f.out.c_str(), mine.size(), tasks.size(), shard.count);
-    return;
-  }
-  const std::string md = WriteBenchResults(f.out, s, scenes, tasks, std::move(agents));
-  Json info = BenchRunInfo(s, f.command, scenes, SecondsSince(started));
-  // The module files run, by digest: which file gave the numbers (a module has no run folder).
-  info["models"] = Json::array();
-  for (const agent::AgentSpec& spec : specs)
+void RunBenchCommand(BenchFlags f) {
+  results::BenchRunOptions o;
+  o.started = std::chrono::steady_clock::now();
+  o.shard = ResolveShard(f.shard, SlurmArrayEnvironment());
+  const std::vector<agent::AgentSpec> specs = agent::ParseAgentSpecs(f.agents);
+  std::vector<results::BenchAgentSource> sources;
+  for (const agent::AgentSpec& spec : specs) {
+    const agent::TorchScriptLimits limits = f.torchscript;
+    const int semantic_steps = f.s.sampler.semantic_steps;
+    sources.push_back({spec.label, spec.runs.empty() ? std::vector<std::string>{""} : spec.runs,
+                       [spec, limits, semantic_steps](const std::string& run, const benchmark::SplitScenes& scenes) {
+                         return agent::MakePolicy(spec, run, scenes, semantic_steps, limits);
+                       }});
+    // The module files run, by digest: which file gave the numbers (a module has no run folder).
     if (spec.kind == "torchscript")
       for (const std::string& run : spec.runs)
-        info["models"].push_back({{"agent", spec.label}, {"file", fs::absolute(run).string()}, {"sha256", FileSha256(run)}});
-  WriteJsonFile(fs::path(f.out) / "run_info.json", info);
-  out.Keep();
-  std::printf("%s", md.c_str());
-  std::printf("wrote %s/: results.json, scores.json, tasks.json, table.md/.html/.tex/.csv, curve_steps.svg/.csv%s, maps/\n", f.out.c_str(),
-              semantic ? "" : ", curve_threshold.svg/.csv");
+        o.models.push_back({{"agent", spec.label}, {"file", fs::absolute(run).string()}, {"sha256", FileSha256(run)}});
+  }
+  o.s = f.s;
+  o.out = f.out;
+  o.command = f.command;
+  o.suite_given = f.suite_given;
+  o.force = f.force;
+  results::RunBench(o, sources);
 }
 
 }  // namespace
@@ -226,7 +141,7 @@ void SetupBenchCommand(CLI::App& app) {
     f->command = CommandLineOf(*cmd);
     f->suite_given = cmd->count("--suite") > 0;
     f->torchscript.executable = fs::read_symlink("/proc/self/exe").string();
-    RunBench(*f);
+    RunBenchCommand(*f);
   });
 }
 

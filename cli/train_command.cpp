@@ -8,6 +8,7 @@
 #include "agent/actor_critic/actor_critic_train.h"
 #include "agent/actor_critic/baseline_config.h"
 #include "agent/agent_registry.h"
+#include "agent/neonav/neonav_schedule.h"
 #include "agent/neonav/train.h"
 #include "benchmark/task_sampler.h"
 #include "cli/commands.h"
@@ -103,14 +104,12 @@ void RunTrain(TrainFlags f, const CLI::App* cmd) {
     MJNAV_CHECK(!Given(cmd, flag), flag << ": a flag of the actor-critic baselines, not of --agent " << f.agent);
   agent::TrainOptions& o = f.options;
   o.encoder_run = f.encoder;
-  if (f.schedule == "cpu") {
-    // The demo's: Adam at 1e-3, a short stage 1 and ten stage-2 epochs (flags given win).
-    if (!Given(cmd, "--optimizer")) o.optimizer = "adam";
-    if (!Given(cmd, "--lr1")) o.stage1_lr = 1e-3;
-    if (!Given(cmd, "--lr2")) o.stage2_lr = 1e-3;
-    if (!Given(cmd, "--epochs1")) o.stage1_epochs = 2;
-    if (!Given(cmd, "--epochs2")) o.stage2_epochs = 10;
-  }
+  const agent::NeoNavSchedule schedule = agent::NeoNavSchedule::For(f.schedule);  // flags given win
+  if (!Given(cmd, "--optimizer")) o.optimizer = schedule.optimizer;
+  if (!Given(cmd, "--lr1")) o.stage1_lr = schedule.stage1_lr;
+  if (!Given(cmd, "--lr2")) o.stage2_lr = schedule.stage2_lr;
+  if (!Given(cmd, "--epochs1")) o.stage1_epochs = schedule.stage1_epochs;
+  if (!Given(cmd, "--epochs2")) o.stage2_epochs = schedule.stage2_epochs;
   o.model = agent::ModelConfig::Preset(f.preset);
   if (agent::AgentNamed(f.agent).goal == agent::GoalKind::kLabel) {
     o.model.goal = "label";

@@ -14,6 +14,7 @@ add_library(mjnav_core
   png_chunks.cpp
   progress.cpp
   rank_store.cpp
+  rank_store_client.cpp
   ranks.cpp
   shard.cpp
   shell_words.cpp

@@ -3,7 +3,10 @@ add_library(mjnav_scenes
   category.cpp
   floor_detection.cpp
   geom_names.cpp
+  house_furnishing.cpp
   house_generator.cpp
+  house_layout.cpp
+  house_walls.cpp
   imported_objects.cpp
   java_properties.cpp
   mesh.cpp

@@ -30,6 +30,7 @@ mjnav_add_test_executable(scenes_tests
   scenes/catalog_test.cpp
   scenes/category_test.cpp
   scenes/generator_test.cpp
+  scenes/house_layout_test.cpp
   scenes/java_properties_test.cpp
   scenes/mesh_import_test.cpp
   scenes/mesh_scene_import_test.cpp
@@ -63,6 +64,7 @@ mjnav_add_test_executable(agent_tests
   agent/actor_critic_test.cpp
   agent/agent_registry_test.cpp
   agent/neonav_model_test.cpp
+  agent/run_folder_test.cpp
   agent/goal_checker_test.cpp
   agent/trainer_test.cpp
 )
@@ -83,6 +85,7 @@ target_link_libraries(benchmark_tests PRIVATE mjnav::benchmark mjnav::dataset mj
 
 mjnav_add_test_executable(results_tests
   test_main.cpp
+  results/bench_merge_test.cpp
   results/curves_test.cpp
   results/tables_test.cpp
   results/training_curves_test.cpp

@@ -13,15 +13,17 @@
 
 #include "agent/actor_critic/actor_critic_net.h"
 #include "agent/actor_critic/actor_critic_train.h"
+#include "agent/actor_critic/actor_critic_trainer.h"
 #include "agent/actor_critic/baseline_run.h"
 #include "agent/common/checkpoint.h"
 #include "agent/common/compute_threads.h"
 #include "agent/common/data_parallel.h"
+#include "agent/common/device.h"
+#include "agent/common/encoder.h"
 #include "agent/common/model_inputs.h"
 #include "agent/common/optimizer_state.h"
-#include "agent/common/training_log.h"
+#include "agent/common/run_folder.h"
 #include "agent/common/training_samples.h"
-#include "agent/neonav/neonav_model.h"
 #include "agent/neonav/neonav_run.h"
 #include "benchmark/metrics.h"
 #include "benchmark/split.h"
@@ -34,109 +36,7 @@
 
 namespace mjnav::agent {
 
-namespace fs = std::filesystem;
-
-namespace {
-
-constexpr const char* kCheckpoint = "checkpoint.pt";
-constexpr const char* kBest = "best.pt";
-constexpr const char* kRunJson = "run.json";
-constexpr const char* kLog = "log.csv";
-constexpr const char* kLogHeader =
-    "phase,update,loss,policy,value,entropy,ce,aux,accuracy,episodes,success_rate,spl,return\n";
-
-enum Phase : int { kModelPhase = 0, kCloningPhase = 1, kActorCriticPhase = 2 };
-const char* OptimizerOf(int phase) { return phase == kModelPhase ? "model" : "policy"; }
-/// TD-Semantic regresses action values in both policy phases: on the expert's episodes, then on
-/// its own (the actor-critic phase's place: training SR and best.pt come from there).
-const char* PhaseName(int phase, bool regression) {
-  if (regression) return phase == kCloningPhase ? "value regression (expert's actions)" : "value regression (own actions)";
-  return phase == kModelPhase ? "environment model" : phase == kCloningPhase ? "behaviour cloning" : "actor-critic";
-}
-
-struct Progress {
-  int phase = kModelPhase;
-  int64_t update = 0;  ///< updates finished in the phase
-  double best_success = -1;
-  double last_success = 0, last_spl = 0;
-  std::string optimizer_of;  ///< whose optimiser state the checkpoint holds (OptimizerOf)
-};
-
-/// Loss terms and counts of one update (or their sums over a log window).
-struct UpdateTerms {
-  double loss = 0, policy = 0, value = 0, entropy = 0, ce = 0, aux = 0, accuracy = 0;
-  void Add(const UpdateTerms& o) {
-    loss += o.loss, policy += o.policy, value += o.value, entropy += o.entropy, ce += o.ce, aux += o.aux;
-    accuracy += o.accuracy;
-  }
-};
-
-class ActorCriticTrainer {
- public:
-  ActorCriticTrainer(const ActorCriticOptions& o, benchmark::Split split)
-      : opt_(o), raw_(o.agent.TakesImages()), split_(std::move(split)), device_(o.device == "cuda" ? torch::kCUDA : torch::kCPU), run_(o.out_dir),
-        log_(run_ / kLog, kLogHeader) {
-    SetComputeThreads(o.threads);
-    if (o.device == "cuda")
-      MJNAV_CHECK(torch::cuda::is_available(), "--device cuda: no CUDA device (this LibTorch is CPU-only, or no GPU)");
-  }
-
-  ActorCriticReport Run();
-
- private:
-  const char* PhaseName(int phase) const { return agent::PhaseName(phase, raw_); }
-  void LoadEncoder();
-  void LoadData();
-  /// The weights and progress of checkpoint.pt (false when there is none), for --resume.
-  bool LoadCheckpoint(Progress& p);
-  /// Its optimiser state into `optimizer`, when it is the state of the phase `p` goes on with.
-  void LoadOptimizer(torch::optim::Optimizer& optimizer, const Progress& p);
-  /// `optimizer` is the one of `optimizer_phase` (it may have ended: p.phase is the next).
-  void SaveCheckpoint(const fs::path& file, const torch::optim::Optimizer* optimizer, const Progress& p,
-                      int optimizer_phase);
-  std::vector<torch::Tensor> PhaseParameters(int phase);
-  void RunPhase(int phase, int64_t total, Progress& p, torch::optim::Optimizer& optimizer, bool resumed);
-  /// Rank 0: creates the run folder, or trims what an interrupted run logged past its checkpoint.
-  void StartRunFolder(bool resumed, const Progress& p);
-
-  /// Features [N, F] of global state indices: the cache, or the encoder with --joint.
-  torch::Tensor Features(const std::vector<int64_t>& states, bool grad);
-  /// The step input of every environment as it stands.
-  AgentStep Inputs(bool grad);
-  int DrawHead(int scene, Rng& rng) const;
-  UpdateTerms ModelUpdate(torch::optim::Optimizer& optimizer, Rng& rng);
-  UpdateTerms PolicyUpdate(torch::optim::Optimizer& optimizer, bool cloning, Rng& rng);
-  /// One optimiser step on `loss`, its parameters' gradient norm clipped (one group: the
-  /// phase's parameters); a loss that is not finite stops training.
-  void Step(torch::optim::Optimizer& optimizer, torch::Tensor loss, const char* what);
-
-  ActorCriticOptions opt_;
-  bool raw_;  ///< TD-Semantic: the images are the features, label goals, value regression
-  benchmark::Split split_;
-  torch::Device device_;
-  fs::path run_;
-  TrainingLog log_;
-  BaselineConfig config_;
-  ModelConfig encoder_config_;
-  std::string modality_;
-  Encoder encoder_{nullptr};
-  std::shared_ptr<ActorCriticNet> net_;
-  std::vector<dataset::Dataset> scenes_;  // training scenes, metadata only once encoded
-  std::vector<int64_t> offset_;           // per scene: first global state
-  std::vector<int64_t> node_views_;       // per global state: its K view states, global
-  torch::Tensor images_, features_;
-  std::unique_ptr<TrainingEnvs> envs_;
-  torch::Tensor memory_;                  // [E, M]
-  std::vector<int> head_;                 // per environment: the head of its episode
-  std::vector<double> return_;            // per environment: the episode's return so far
-  std::vector<double> finished_returns_;
-  Progress progress_;
-  int64_t log_every_ = 1;
-  double phase_seconds_ = 0;  // the running phase's time and updates in this call
-  int64_t phase_updates_ = 0;
-  std::unique_ptr<DataParallel> dp_;
-  bool leader() const { return !dp_ || dp_->leader(); }
-};
+namespace actor_critic {
 
 void ActorCriticTrainer::LoadEncoder() {
   if (raw_) {  // its own convolutions, no shared encoder
@@ -275,223 +175,12 @@ void ActorCriticTrainer::Step(torch::optim::Optimizer& optimizer, torch::Tensor 
   optimizer.step();
 }
 
-UpdateTerms ActorCriticTrainer::ModelUpdate(torch::optim::Optimizer& optimizer, Rng& rng) {
-  const int64_t n = opt_.schedule.model_batch, k = config_.views;
-  std::vector<int64_t> states;
-  std::vector<float> action(size_t(n * 7), 0.f), reward(static_cast<size_t>(n));
-  std::vector<TrainingEnvs::Transition> batch;
-  for (int64_t i = 0; i < n; ++i) batch.push_back(envs_->SampleTransition(rng));
-  for (const auto& t : batch) {
-    const int64_t g = offset_[size_t(t.scene)] + t.state;
-    for (int64_t v = 0; v < k; ++v) states.push_back(node_views_[size_t(g * k + v)]);
-  }
-  for (const auto& t : batch) states.push_back(offset_[size_t(t.scene)] + t.target);
-  for (const auto& t : batch) {
-    const int64_t g = offset_[size_t(t.scene)] + t.next;
-    for (int64_t v = 0; v < k; ++v) states.push_back(node_views_[size_t(g * k + v)]);
-  }
-  for (int64_t i = 0; i < n; ++i) {
-    action[size_t(i * 7 + batch[size_t(i)].action)] = 1;
-    reward[size_t(i)] = float(batch[size_t(i)].reward);
-  }
-  torch::Tensor f = Features(states, false);
-  torch::Tensor loss = net_->EnvironmentModelLoss(
-      f.narrow(0, 0, n * k).reshape({n, k, -1}), f.narrow(0, n * k, n),
-      torch::from_blob(action.data(), {n, 7}).clone().to(device_), f.narrow(0, n * k + n, n * k).reshape({n, k, -1}),
-      torch::from_blob(reward.data(), {n}).clone().to(device_));
-  Step(optimizer, loss, "environment-model");
-  UpdateTerms t;
-  t.loss = loss.item<double>();
-  return t;
-}
-
-UpdateTerms ActorCriticTrainer::PolicyUpdate(torch::optim::Optimizer& optimizer, bool cloning, Rng& rng) {
-  const ActorCriticSchedule& s = opt_.schedule;
-  const int e = envs_->size();
-  std::vector<torch::Tensor> logp, entropy, value, ce, aux, regression;
-  std::vector<std::vector<double>> rewards(size_t(s.unroll), std::vector<double>(size_t(e)));
-  std::vector<std::vector<char>> done(size_t(s.unroll), std::vector<char>(size_t(e)));
-  double correct = 0;
-  for (int t = 0; t < s.unroll; ++t) {
-    std::vector<float> optimal(size_t(e * 7), 0.f);
-    for (int i = 0; i < e; ++i)
-      for (int a = 0; a < kNumActions; ++a) optimal[size_t(i * 7 + a)] = float((envs_->observation(i).optimal >> a) & 1);
-    torch::Tensor optimal_mask = torch::from_blob(optimal.data(), {e, 7}).clone().to(device_);
-    AgentOutput out = net_->Step(Inputs(opt_.joint), memory_);
-    if (raw_) {
-      std::vector<float> targets;
-      for (int i = 0; i < e; ++i)
-        for (float v : envs_->ActionValues(i)) targets.push_back(v);
-      torch::Tensor goal = torch::from_blob(targets.data(), {e, 7}).clone().to(device_);
-      regression.push_back((out.action_values - goal).pow(2).mean(1));
-    }
-    torch::Tensor log_probs = torch::log_softmax(out.logits, 1);
-    torch::Tensor probs = log_probs.exp();
-    torch::Tensor p = probs.detach().to(torch::kCPU).contiguous();
-    const float* pp = p.data_ptr<float>();
-    std::vector<int64_t> actions(static_cast<size_t>(e));
-    for (int i = 0; i < e; ++i) {
-      int best = 0;
-      for (int a = 1; a < kNumActions; ++a)
-        if (pp[i * 7 + a] > pp[i * 7 + best]) best = a;
-      correct += optimal[size_t(i * 7 + best)];
-      if (cloning) {
-        actions[size_t(i)] = envs_->ExpertAction(i, rng);
-      } else {  // a draw from the policy
-        double u = Uniform01(rng), acc = 0;
-        int a = 0;
-        for (; a < kNumActions - 1; ++a) {
-          acc += pp[i * 7 + a];
-          if (u < acc) break;
-        }
-        actions[size_t(i)] = a;
-      }
-    }
-    torch::Tensor chosen = torch::tensor(actions, torch::kLong).to(device_).unsqueeze(1);
-    logp.push_back(log_probs.gather(1, chosen).squeeze(1));
-    entropy.push_back(-(probs * log_probs).sum(1));
-    value.push_back(out.value);
-    ce.push_back(MultiHotCrossEntropy(out.logits, optimal_mask));
-    if (out.aux_loss.defined()) aux.push_back(out.aux_loss);
-    std::vector<float> keep(size_t(e), 1.f);
-    for (int i = 0; i < e; ++i) {
-      StepOutcome r = envs_->Step(i, int(actions[size_t(i)]), rng);
-      rewards[size_t(t)][size_t(i)] = r.reward;
-      done[size_t(t)][size_t(i)] = r.done;
-      return_[size_t(i)] += r.reward;
-      if (r.done) {
-        finished_returns_.push_back(return_[size_t(i)]);
-        return_[size_t(i)] = 0;
-        head_[size_t(i)] = DrawHead(envs_->observation(i).scene, rng);
-        keep[size_t(i)] = 0;
-      }
-    }
-    memory_ = out.memory * torch::from_blob(keep.data(), {e, 1}).clone().to(device_);
-  }
-  std::vector<double> bootstrap(size_t(e), 0.0);
-  if (!cloning && !raw_) {
-    torch::NoGradGuard no_grad;
-    torch::Tensor v = net_->Step(Inputs(false), memory_).value.to(torch::kCPU).to(torch::kDouble).contiguous();
-    for (int i = 0; i < e; ++i) bootstrap[size_t(i)] = v.data_ptr<double>()[i];
-  }
-  std::vector<std::vector<double>> returns = DiscountedReturns(rewards, done, bootstrap, s.tau);
-  std::vector<float> flat;
-  for (const auto& row : returns)
-    for (double r : row) flat.push_back(float(r));
-  torch::Tensor R = torch::from_blob(flat.data(), {s.unroll, e}).clone().to(device_);
-  torch::Tensor V = torch::stack(value), L = torch::stack(logp), H = torch::stack(entropy);
-  torch::Tensor CE = torch::stack(ce).mean();
-  torch::Tensor AUX = aux.empty() ? torch::zeros({}, R.options()) : torch::stack(aux).mean();
-  UpdateTerms terms;
-  torch::Tensor loss;
-  if (raw_) {  // TD-Semantic: the action values' squared error, in both phases
-    loss = torch::stack(regression).mean();
-    terms.value = loss.item<double>();
-  } else if (cloning) {
-    loss = CE + AUX;
-  } else {
-    torch::Tensor policy = -(L * (R - V).detach()).mean() - s.alpha_h * H.mean();
-    torch::Tensor value_loss = 0.5 * (R - V).pow(2).mean();
-    loss = policy + s.alpha_v * value_loss + s.alpha_gt * CE + AUX;
-    terms.policy = policy.item<double>();
-    terms.value = value_loss.item<double>();
-  }
-  Step(optimizer, loss, raw_ ? "value-regression" : cloning ? "behaviour-cloning" : "actor-critic");
-  memory_ = memory_.detach();  // BPTT is truncated at the update
-  terms.loss = loss.item<double>();
-  terms.entropy = H.mean().item<double>();
-  terms.ce = CE.item<double>();
-  terms.aux = AUX.item<double>();
-  terms.accuracy = correct / (double(s.unroll) * e);
-  return terms;
-}
-
 std::vector<torch::Tensor> ActorCriticTrainer::PhaseParameters(int phase) {
   if (phase == kModelPhase) return net_->environment_model_parameters();
   std::vector<torch::Tensor> params = net_->policy_parameters();
   if (opt_.joint)
     for (auto& t : encoder_->parameters()) params.push_back(t);
   return params;
-}
-
-void ActorCriticTrainer::SaveCheckpoint(const fs::path& file, const torch::optim::Optimizer* optimizer,
-                                        const Progress& p, int optimizer_phase) {
-  if (dp_->world() > 1) {
-    std::vector<torch::Tensor> weights = net_->parameters();
-    if (!raw_)
-      for (auto& t : encoder_->parameters()) weights.push_back(t);
-    dp_->KeepInStep(weights, std::string(PhaseName(p.phase)) + " update " + std::to_string(p.update));
-  }
-  if (!leader()) return;  // the other ranks hold the same weights
-  Json meta = {{"format", kAgentCheckpointFormat}, {"model", config_.ToJson()},
-               {"encoder", raw_ ? Json() : encoder_config_.ToJson()},
-               {"options", opt_.ToJson()}, {"phase", p.phase}, {"update", p.update},
-               {"best_success", p.best_success}, {"last_success", p.last_success}, {"last_spl", p.last_spl},
-               {"optimizer_of", OptimizerOf(optimizer_phase)}, {"software_version", MJNAV_VERSION}};
-  torch::serialize::OutputArchive archive, enc, body, optim;
-  if (!raw_) {
-    encoder_->save(enc);
-    archive.write("encoder", enc);
-  }
-  net_->save(body);
-  archive.write("net", body);
-  if (optimizer) {
-    SaveOptimizerState(*optimizer, optim);
-    archive.write("optimizer", optim);
-  }
-  archive.write("meta", c10::IValue(meta.dump()));
-  log_.Flush();
-  WriteArchiveFile(file, archive);
-  if (file.filename() == kCheckpoint) WriteJsonFile(run_ / kRunJson, meta);
-}
-
-bool ActorCriticTrainer::LoadCheckpoint(Progress& p) {
-  const fs::path file = run_ / kCheckpoint;
-  if (!fs::exists(file)) return false;
-  Json meta = ReadCheckpointMeta(file, kAgentCheckpointFormat);
-  JsonField m(meta, file.string());
-  const std::string diff = config_.FirstDifference(BaselineConfig::FromJson(m["model"]));
-  MJNAV_CHECK(diff.empty(), file.string() << ": model config field " << diff
-                                          << " (the checkpoint was trained with another config)");
-  // Everything but the phase lengths must match: raising one continues training longer.
-  Json options = opt_.ToJson(), saved = meta["options"];
-  for (Json* j : {&options, &saved})
-    if (j->contains("schedule") && (*j)["schedule"].is_object())
-      for (const char* key : {"model_updates", "bc_updates", "updates"}) (*j)["schedule"].erase(key);
-  const std::string option_diff = FirstMemberDifference(options, saved);
-  MJNAV_CHECK(option_diff.empty(), file.string() << ": option " << option_diff << " (--resume continues the same run)");
-  CheckResumedWorldSize(saved, opt_.ranks, file.string());
-  p.phase = m["phase"].Int(kModelPhase, kActorCriticPhase);
-  p.update = int64_t(m["update"].Number());
-  if (!(p.update >= 0 && p.update <= kMaxUpdates)) m["update"].Fail("is out of range");
-  p.best_success = m["best_success"].Number();
-  p.last_success = m["last_success"].Number();
-  p.last_spl = m["last_spl"].Number();
-  p.optimizer_of = m["optimizer_of"].String();
-  // The encoder the run started with (frozen, or as --joint left it), not the encoder run's now.
-  const ModelConfig encoder = raw_ ? encoder_config_ : ModelConfig::FromJson(m["encoder"]);
-  if (!encoder_config_.FirstDifference(encoder).empty()) {
-    encoder_config_ = encoder;
-    encoder_ = Encoder(encoder_config_.encoder, encoder_config_.in_channels, encoder_config_.feature);
-    encoder_->to(device_);
-  }
-  LoadBaselineWeights(file, encoder_, *net_);
-  return true;
-}
-
-void ActorCriticTrainer::LoadOptimizer(torch::optim::Optimizer& optimizer, const Progress& p) {
-  // The policy's state carries from behaviour cloning into actor-critic; the environment
-  // model's stays behind.
-  if (p.optimizer_of != OptimizerOf(p.phase)) return;
-  const fs::path file = run_ / kCheckpoint;
-  try {
-    torch::serialize::InputArchive archive, optim;
-    archive.load_from(file.string());
-    MJNAV_CHECK(archive.try_read("optimizer", optim), file.string() << ": no optimiser state");
-    LoadOptimizerState(optimizer, optim);
-  } catch (const c10::Error& e) {
-    MJNAV_FAIL(file.string() << ": the optimiser state does not fit (" << e.what_without_backtrace() << ")");
-  }
 }
 
 void ActorCriticTrainer::RunPhase(int phase, int64_t total, Progress& p, torch::optim::Optimizer& optimizer,
@@ -544,7 +233,7 @@ void ActorCriticTrainer::RunPhase(int phase, int64_t total, Progress& p, torch::
                       episodes.empty() ? "" : std::to_string(sc.success_rate).c_str(),
                       episodes.empty() ? "" : std::to_string(sc.spl_metric).c_str(),
                       n == 0 ? "" : std::to_string(ret / double(n)).c_str());
-        if (leader()) log_.Append(row);
+        if (leader()) folder_.log().Append(row);
         for (auto& ep : episodes) chunk_episodes.push_back(std::move(ep));
         finished_returns_.clear();
         char note[128];
@@ -609,27 +298,9 @@ void ActorCriticTrainer::RunPhase(int phase, int64_t total, Progress& p, torch::
 }
 
 void ActorCriticTrainer::StartRunFolder(bool resumed, const Progress& p) {
-  OutputDir out(run_, "--out");
-  if (!opt_.resume) {
-    std::error_code ec;
-    fs::remove(run_ / kCheckpoint, ec);
-    fs::remove(run_ / kBest, ec);
-    log_.Start(false, {});
-  } else {
-    if (resumed) std::printf("resuming %s after update %lld\n", PhaseName(p.phase),
-                             static_cast<long long>(p.update));
-    log_.Start(resumed, [&](const std::string& line) {
-      int phase = 0;
-      long long update = 0;
-      if (std::sscanf(line.c_str(), "%d,%lld", &phase, &update) != 2) return false;
-      return phase < p.phase || (phase == p.phase && update <= p.update);
-    });
-    if (!resumed) {
-      std::error_code ec;
-      fs::remove(run_ / kBest, ec);
-    }
-  }
-  out.Keep();
+  if (opt_.resume && resumed)
+    std::printf("resuming %s after update %lld\n", PhaseName(p.phase), static_cast<long long>(p.update));
+  folder_.Start(opt_.resume, resumed, p.phase, p.update);
 }
 
 ActorCriticReport ActorCriticTrainer::Run() {
@@ -697,13 +368,13 @@ ActorCriticReport ActorCriticTrainer::Run() {
   return r;
 }
 
-}  // namespace
+}  // namespace actor_critic
 
 ActorCriticReport TrainActorCritic(const ActorCriticOptions& options) {
   ActorCriticOptions o = options;
   benchmark::Split split = benchmark::ReadTrainingSplit(o.split_file);
   o.Validate();  // before the trainer sets torch's thread count from it
-  return ActorCriticTrainer(o, std::move(split)).Run();
+  return actor_critic::ActorCriticTrainer(o, std::move(split)).Run();
 }
 
 }  // namespace mjnav::agent

@@ -5,6 +5,7 @@
 
 #include "agent/actor_critic/baseline_run.h"
 #include "agent/common/checkpoint.h"
+#include "agent/common/device.h"
 #include "agent/common/model_inputs.h"
 #include "agent/common/training_samples.h"
 #include "benchmark/task_sampler.h"
@@ -19,7 +20,7 @@ class BaselinePolicy : public benchmark::Policy {
  public:
   BaselinePolicy(const std::filesystem::path& run_dir, const std::vector<std::filesystem::path>& files,
                  const std::string& expected, const std::string& device)
-      : device_(device == "cuda" ? torch::kCUDA : torch::kCPU) {
+      : device_(DeviceNamed(device)) {
     const std::filesystem::path file = BaselinePolicyFile(run_dir);
     const std::string agent = CheckpointAgent(file);
     MJNAV_CHECK(expected.empty() || agent == expected,

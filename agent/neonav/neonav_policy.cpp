@@ -1,6 +1,7 @@
 #include "agent/neonav/neonav_policy.h"
 
 #include "agent/common/checkpoint.h"
+#include "agent/common/device.h"
 #include "agent/common/model_inputs.h"
 #include "agent/common/training_samples.h"
 #include "agent/neonav/neonav_run.h"
@@ -15,7 +16,7 @@ class NeoNavPolicy : public benchmark::Policy {
  public:
   NeoNavPolicy(const std::filesystem::path& run_dir, const std::vector<std::filesystem::path>& files,
                const std::string& device)
-      : device_(device == "cuda" ? torch::kCUDA : torch::kCPU), name_() {
+      : device_(DeviceNamed(device)), name_() {
     LoadedRun run = LoadRun(run_dir, device_);
     config_ = run.config;
     name_ = config_.AgentName();

@@ -7,6 +7,7 @@
 
 #include <torch/script.h>
 
+#include "agent/common/device.h"
 #include "agent/common/training_samples.h"
 #include "agent/torchscript/torchscript_wire.h"
 #include "benchmark/task_sampler.h"
@@ -50,7 +51,7 @@ class TorchScriptModel : public benchmark::Policy {
  public:
   TorchScriptModel(const std::filesystem::path& file, const std::vector<std::filesystem::path>& files,
                     const std::string& device)
-      : file_(file.string()), device_(device == "cuda" ? torch::kCUDA : torch::kCPU) {
+      : file_(file.string()), device_(DeviceNamed(device)) {
     MJNAV_CHECK(std::filesystem::is_regular_file(file), file_ << ": no such file (a TorchScript module, torch.jit.save)");
     try {
       module_ = torch::jit::load(file_, device_);

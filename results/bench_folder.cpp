@@ -1,4 +1,4 @@
-#include "cli/bench_results.h"
+#include "results/bench_folder.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -11,7 +11,7 @@
 #include "results/tables.h"
 #include "scenes/scene_folder.h"
 
-namespace mjnav::cli {
+namespace mjnav::results {
 namespace {
 
 namespace fs = std::filesystem;
@@ -196,4 +196,4 @@ Json BenchRunInfo(const BenchSettings& s, const std::string& command, const benc
   return info;
 }
 
-}  // namespace mjnav::cli
+}  // namespace mjnav::results

@@ -13,7 +13,7 @@
 #include "core/json_io.h"
 #include "results/bench_outputs.h"
 
-namespace mjnav::cli {
+namespace mjnav::results {
 
 struct BenchSettings {
   std::string data, split, suite = "cross-scene", stop = "on", tasks_file, scene_dir;
@@ -54,4 +54,4 @@ std::string WriteBenchResults(const std::filesystem::path& out, const BenchSetti
 Json BenchRunInfo(const BenchSettings& s, const std::string& command, const benchmark::SplitScenes& scenes,
                   double wall_s);
 
-}  // namespace mjnav::cli
+}  // namespace mjnav::results

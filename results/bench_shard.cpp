@@ -1,4 +1,4 @@
-#include "cli/bench_shard.h"
+#include "results/bench_shard.h"
 
 #include "benchmark/episode_records.h"
 #include "core/atomic_file.h"
@@ -6,7 +6,7 @@
 #include "core/hash.h"
 #include "core/machine.h"
 
-namespace mjnav::cli {
+namespace mjnav::results {
 namespace {
 
 namespace fs = std::filesystem;
@@ -135,4 +135,4 @@ void ReadShardEpisodes(const BenchShardRecord& shard, size_t a, size_t r, bool f
   }
 }
 
-}  // namespace mjnav::cli
+}  // namespace mjnav::results

@@ -7,10 +7,10 @@
 #include <string>
 #include <vector>
 
-#include "cli/bench_results.h"
+#include "results/bench_folder.h"
 #include "core/shard.h"
 
-namespace mjnav::cli {
+namespace mjnav::results {
 
 inline constexpr const char* kBenchShardFile = "shard.json";
 
@@ -48,4 +48,4 @@ void ReadShardEpisodes(const BenchShardRecord& shard, size_t a, size_t r, bool f
                        const benchmark::EpisodeSettings& settings, benchmark::TaskGoalsCache& goals,
                        std::vector<benchmark::EpisodeResult>& episodes, std::vector<char>& filled);
 
-}  // namespace mjnav::cli
+}  // namespace mjnav::results

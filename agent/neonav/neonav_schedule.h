@@ -1,0 +1,21 @@
+#pragma once
+// NeoNav's training recipes, as `mjnav train --schedule` names them: "paper" (SGD with momentum
+// at the paper's rates, stage 1 up to 30 epochs) and "cpu" (the demo's: Adam at 1e-3, a short
+// stage 1 and ten stage-2 epochs). Flags given override a recipe's values. No torch here.
+
+#include <string>
+
+namespace mjnav::agent {
+
+struct NeoNavSchedule {
+  std::string optimizer = "sgd";
+  double stage1_lr = 1e-4;
+  double stage2_lr = 1e-5;
+  int stage1_epochs = 30;
+  int stage2_epochs = 10;
+
+  /// The recipe `name` (paper or cpu); throws for another.
+  static NeoNavSchedule For(const std::string& name);
+};
+
+}  // namespace mjnav::agent
