@@ -13,17 +13,17 @@ namespace mjnav::results {
 
 namespace fs = std::filesystem;
 
-void RunBench(BenchRunOptions f, const std::vector<BenchAgentSource>& specs) {
-  const Shard& shard = f.shard;
-  const auto started = f.started;
-  RefuseToReplace(f.out, "--out", f.force);
-  MJNAV_CHECK(f.s.scene_dir.empty() || fs::is_directory(f.s.scene_dir),
-              "--scene-dir " << f.s.scene_dir << ": no such folder (the folder of the scene folders the data was rendered from)");
-  BenchSettings& s = f.s;
+void RunBench(BenchRunOptions o, const std::vector<BenchAgentSource>& sources) {
+  const Shard& shard = o.shard;
+  const auto started = o.started;
+  RefuseToReplace(o.out, "--out", o.force);
+  MJNAV_CHECK(o.s.scene_dir.empty() || fs::is_directory(o.s.scene_dir),
+              "--scene-dir " << o.s.scene_dir << ": no such folder (the folder of the scene folders the data was rendered from)");
+  BenchSettings& s = o.s;
   s.Resolve();
   if (!s.tasks_file.empty()) {
     const std::string suite = benchmark::TasksFileSuite(s.tasks_file);
-    MJNAV_CHECK(!f.suite_given || s.suite == suite,
+    MJNAV_CHECK(!o.suite_given || s.suite == suite,
                 "--suite " << s.suite << ": " << s.tasks_file << " holds " << suite
                            << " tasks (--tasks runs the suite it was written for; drop --suite)");
     s.suite = suite;
@@ -37,7 +37,7 @@ void RunBench(BenchRunOptions f, const std::vector<BenchAgentSource>& specs) {
   const bool semantic = s.suite == "semantic";
   // Every agent is built (its checkpoints loaded and checked) before anything is written.
   std::vector<std::vector<std::unique_ptr<benchmark::Policy>>> policies;
-  for (const auto& spec : specs) {
+  for (const auto& spec : sources) {
     policies.emplace_back();
     for (const auto& run : spec.runs) {
       policies.back().push_back(spec.make(run, scenes));
@@ -56,16 +56,16 @@ void RunBench(BenchRunOptions f, const std::vector<BenchAgentSource>& specs) {
   if (!shard.Whole())
     std::printf("bench shard %s (from %s): %zu of the suite's %zu tasks\n", shard.ToString().c_str(),
                 shard.source.c_str(), mine.size(), tasks.size());
-  OutputDir out(f.out, "--out");
+  OutputDir out(o.out, "--out");
   const Json tasks_json = benchmark::TasksJson(tasks, scenes.names, scenes.pointers(), s.suite);
-  WriteJsonFile(fs::path(f.out) / "tasks.json", tasks_json);
+  WriteJsonFile(fs::path(o.out) / "tasks.json", tasks_json);
 
   // The full-budget episodes for the distance-threshold curve: stop off, --threshold-steps.
   const benchmark::EpisodeSettings full = s.FullBudgetEpisodes();
 
   std::vector<BenchAgent> agents;
-  for (size_t a = 0; a < specs.size(); ++a) {
-    const BenchAgentSource& spec = specs[a];
+  for (size_t a = 0; a < sources.size(); ++a) {
+    const BenchAgentSource& spec = sources[a];
     AgentEpisodes mine_of{"", spec.runs, {}, {}};
     for (size_t r = 0; r < mine_of.runs.size(); ++r) {
       const std::string& run = mine_of.runs[r];
@@ -89,20 +89,20 @@ void RunBench(BenchRunOptions f, const std::vector<BenchAgentSource>& specs) {
     agents.push_back({spec.label, std::move(mine_of)});
   }
   if (!shard.Whole()) {
-    WriteJsonFile(fs::path(f.out) / kBenchShardFile, BenchShardJson(shard, s, ShardTasksHash(f.out), scenes, agents,
-                                                                    numbers, f.command, SecondsSince(started)));
+    WriteJsonFile(fs::path(o.out) / kBenchShardFile, BenchShardJson(shard, s, ShardTasksHash(o.out), scenes, agents,
+                                                                    numbers, o.command, SecondsSince(started)));
     out.Keep();
     std::printf("wrote %s/: shard.json (%zu tasks of %zu) and tasks.json; join the %d shards with mjnav bench merge\n",
-                f.out.c_str(), mine.size(), tasks.size(), shard.count);
+                o.out.c_str(), mine.size(), tasks.size(), shard.count);
     return;
   }
-  const std::string md = WriteBenchResults(f.out, s, scenes, tasks, std::move(agents));
-  Json info = BenchRunInfo(s, f.command, scenes, SecondsSince(started));
-  info["models"] = f.models;
-  WriteJsonFile(fs::path(f.out) / "run_info.json", info);
+  const std::string md = WriteBenchResults(o.out, s, scenes, tasks, std::move(agents));
+  Json info = BenchRunInfo(s, o.command, scenes, SecondsSince(started));
+  info["models"] = o.models;
+  WriteJsonFile(fs::path(o.out) / "run_info.json", info);
   out.Keep();
   std::printf("%s", md.c_str());
-  std::printf("wrote %s/: results.json, scores.json, tasks.json, table.md/.html/.tex/.csv, curve_steps.svg/.csv%s, maps/\n", f.out.c_str(),
+  std::printf("wrote %s/: results.json, scores.json, tasks.json, table.md/.html/.tex/.csv, curve_steps.svg/.csv%s, maps/\n", o.out.c_str(),
               semantic ? "" : ", curve_threshold.svg/.csv");
 }
 

@@ -1,10 +1,23 @@
 // The registry rows of the actor-critic agents (agent/agent_registry.h): the paper's baselines,
-// each network in its own file of this folder. A new agent is its file and one row here.
+// each network in its own file of this folder. A new agent is its file and one row here (with
+// the declarations of what its file defines, just below).
 
 #include "agent/actor_critic/actor_critic_net.h"
+#include "agent/actor_critic/actor_critic_train.h"
 #include "agent/agent_registry.h"
 
 namespace mjnav::agent {
+
+// What each agent's file defines: its network and, where they differ from the shared ones, its
+// widths and schedule.
+std::shared_ptr<ActorCriticNet> MakeTdA3c(const BaselineConfig& config);  // td_a3c.cpp
+void TdA3cUnsupervisedSchedule(ActorCriticSchedule& schedule);
+std::shared_ptr<ActorCriticNet> MakeGatedLstmA3c(const BaselineConfig& config);  // gated_lstm_a3c.cpp
+void GatedLstmA3cWidths(BaselineConfig& config);
+std::shared_ptr<ActorCriticNet> MakeI2a(const BaselineConfig& config);  // i2a.cpp
+void I2aSchedule(ActorCriticSchedule& schedule);
+std::shared_ptr<ActorCriticNet> MakeTdSemantic(const BaselineConfig& config);  // td_semantic.cpp
+void TdSemanticWidths(BaselineConfig& config);
 
 std::vector<AgentEntry> ActorCriticAgentRows() {
   auto row = [](const char* name, const char* display, const char* help) {

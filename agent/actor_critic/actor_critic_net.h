@@ -15,8 +15,6 @@
 
 namespace mjnav::agent {
 
-struct ActorCriticSchedule;
-
 struct AgentStep {
   torch::Tensor views;   ///< [B, K, F] features of the K views at the node, view 0 the heading
   torch::Tensor target;  ///< [B, F] the target view's feature; TD-Semantic: [B, 5] one-hot category
@@ -61,16 +59,5 @@ class ActorCriticNet : public torch::nn::Module {
 
 /// The network of `config.agent`, by its registry row (TD-A3C-U has TD-A3C's).
 std::shared_ptr<ActorCriticNet> MakeActorCriticNet(const BaselineConfig& config);
-
-// Each agent's file: its network and, where they differ from the shared ones, its widths and
-// schedule (the registry rows of actor_critic_agents.cpp point here).
-std::shared_ptr<ActorCriticNet> MakeTdA3c(const BaselineConfig& config);  // td_a3c.cpp
-void TdA3cUnsupervisedSchedule(ActorCriticSchedule& schedule);
-std::shared_ptr<ActorCriticNet> MakeGatedLstmA3c(const BaselineConfig& config);  // gated_lstm_a3c.cpp
-void GatedLstmA3cWidths(BaselineConfig& config);
-std::shared_ptr<ActorCriticNet> MakeI2a(const BaselineConfig& config);  // i2a.cpp
-void I2aSchedule(ActorCriticSchedule& schedule);
-std::shared_ptr<ActorCriticNet> MakeTdSemantic(const BaselineConfig& config);  // td_semantic.cpp
-void TdSemanticWidths(BaselineConfig& config);
 
 }  // namespace mjnav::agent

@@ -77,7 +77,7 @@ TEST_CASE("a resumed run keeps the log rows its checkpoint holds, and its checkp
   CHECK(Read(run.dir() / RunFolder::kLog).size() > std::string(kHeader).size());
 }
 
-TEST_CASE("--resume without a checkpoint keeps no log row and drops best.pt") {
+TEST_CASE("resuming without a checkpoint keeps no log row and drops best.pt") {
   RunFolder run(Scratch("nothing"), kHeader);
   Write(run.best(), "best of a run whose checkpoint is gone");
   Write(run.dir() / RunFolder::kLog, std::string(kHeader) + kRows);

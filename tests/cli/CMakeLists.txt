@@ -103,6 +103,9 @@ set_tests_properties(cli.distributed_train PROPERTIES TIMEOUT 900)
 add_test(NAME cli.slurm
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/slurm.py $<TARGET_FILE:mjnav> ${OUT}/slurm)
 set_tests_properties(cli.slurm PROPERTIES TIMEOUT 1200 SKIP_RETURN_CODE 77)
+# The registry of learned agents in train's and bench's --help; unknown agents refused.
+add_test(NAME cli.agent_help
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/agent_help.py $<TARGET_FILE:mjnav>)
 # Agents that know they have arrived: the memorisation gate (NeoNav stops on its own training
 # targets), the goal checker's probe on new targets against the feature-distance rule, refusals.
 add_test(NAME cli.stop_probe
