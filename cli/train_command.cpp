@@ -98,7 +98,8 @@ void RunTrain(TrainFlags f, const CLI::App* cmd) {
     MJNAV_CHECK(f.agent == "neonav" || !Given(cmd, flag), flag << ": a flag of --agent neonav, not of --agent " << f.agent);
   for (const char* flag : {"--checker-steps", "--checker-precision"})
     MJNAV_CHECK(f.goal_checker || !Given(cmd, flag), flag << ": give --goal-checker too");
-  if (agent::AgentNamed(f.agent).actor_critic) return RunActorCritic(f, cmd);
+  const agent::AgentEntry& row = agent::AgentNamed(f.agent);
+  if (row.actor_critic) return RunActorCritic(f, cmd);
   for (const char* flag : {"--model-updates", "--bc-updates", "--updates", "--chunk", "--envs", "--unroll", "--lr",
                            "--ac-lr"})
     MJNAV_CHECK(!Given(cmd, flag), flag << ": a flag of the actor-critic baselines, not of --agent " << f.agent);
@@ -111,7 +112,7 @@ void RunTrain(TrainFlags f, const CLI::App* cmd) {
   if (!Given(cmd, "--epochs1")) o.stage1_epochs = schedule.stage1_epochs;
   if (!Given(cmd, "--epochs2")) o.stage2_epochs = schedule.stage2_epochs;
   o.model = agent::ModelConfig::Preset(f.preset);
-  if (agent::AgentNamed(f.agent).goal == agent::GoalKind::kLabel) {
+  if (row.goal == agent::GoalKind::kLabel) {
     o.model.goal = "label";
     o.model.labels = int(benchmark::SemanticCategories().size());
   }

@@ -62,7 +62,7 @@ void ActorCriticTrainer::SaveCheckpoint(const fs::path& file, const torch::optim
 }
 
 bool ActorCriticTrainer::LoadCheckpoint(Progress& p) {
-  const fs::path file = run_ / kCheckpoint;
+  const fs::path file = folder_.checkpoint();
   if (!fs::exists(file)) return false;
   Json meta = ReadCheckpointMeta(file, kAgentCheckpointFormat);
   JsonField m(meta, file.string());
@@ -99,7 +99,7 @@ void ActorCriticTrainer::LoadOptimizer(torch::optim::Optimizer& optimizer, const
   // The policy's state carries from behaviour cloning into actor-critic; the environment
   // model's stays behind.
   if (p.optimizer_of != OptimizerOf(p.phase)) return;
-  const fs::path file = run_ / kCheckpoint;
+  const fs::path file = folder_.checkpoint();
   try {
     torch::serialize::InputArchive archive, optim;
     archive.load_from(file.string());

@@ -15,15 +15,11 @@ ActorCriticSchedule ActorCriticSchedule::For(const std::string& agent, const std
   MJNAV_CHECK(name == "paper" || name == "cpu", "--schedule: '" << name << "' (expected paper or cpu)");
   ActorCriticSchedule s;
   s.name = name;
-  if (name == "paper") {
-    // The supplement: BC ~5e4 iterations, then 3e5 updates of 6 episodes x 10 steps, lr 1e-4.
-    s.model_updates = 0;
-    s.bc_updates = 50000;
-    s.updates = 300000;
-  } else {
+  // "paper": the struct's defaults, the supplement's recipe (BC ~5e4 iterations, then 3e5
+  // updates of 6 episodes x 10 steps, lr 1e-4).
+  if (name == "cpu") {
     // Minutes on the demo split: more episodes per update and a faster rate for behaviour
     // cloning; actor-critic at the paper's rate, which keeps what cloning learnt (docs/PROTOCOL.md).
-    s.model_updates = 0;
     s.bc_updates = 600;
     s.updates = 600;
     s.envs = 16;

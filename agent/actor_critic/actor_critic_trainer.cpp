@@ -161,7 +161,7 @@ void ActorCriticTrainer::Step(torch::optim::Optimizer& optimizer, torch::Tensor 
   const double value = loss.item<double>();
   MJNAV_CHECK(std::isfinite(value), PhaseName(progress_.phase)
                                         << " update " << progress_.update + 1 << ": the " << what << " loss is not finite ("
-                                        << value << "); training stopped, " << (run_ / kCheckpoint).string()
+                                        << value << "); training stopped, " << folder_.checkpoint().string()
                                         << " keeps the last good chunk");
   optimizer.zero_grad();
   loss.backward();
@@ -271,9 +271,9 @@ void ActorCriticTrainer::RunPhase(int phase, int64_t total, Progress& p, torch::
     // best.pt: the actor-critic chunk with the highest training success rate.
     if (phase == kActorCriticPhase && episodes > 0 && sc.success_rate > p.best_success) {
       p.best_success = sc.success_rate;
-      SaveCheckpoint(run_ / kBest, nullptr, p, phase);
+      SaveCheckpoint(folder_.best(), nullptr, p, phase);
     }
-    SaveCheckpoint(run_ / kCheckpoint, &optimizer, p, phase);
+    SaveCheckpoint(folder_.checkpoint(), &optimizer, p, phase);
     if (!leader()) continue;
     if (phase == kModelPhase)
       std::printf("%s: %lld/%lld updates, loss %.4f, %.1f updates/s\n", PhaseName(phase), static_cast<long long>(end),
@@ -293,7 +293,7 @@ void ActorCriticTrainer::RunPhase(int phase, int64_t total, Progress& p, torch::
   if (phase < kActorCriticPhase) {
     p.phase = phase + 1;
     p.update = 0;
-    SaveCheckpoint(run_ / kCheckpoint, &optimizer, p, phase);
+    SaveCheckpoint(folder_.checkpoint(), &optimizer, p, phase);
   }
 }
 

@@ -29,7 +29,6 @@ namespace mjnav::agent::actor_critic {
 namespace fs = std::filesystem;
 
 inline constexpr const char* kCheckpoint = RunFolder::kCheckpoint;
-inline constexpr const char* kBest = RunFolder::kBest;
 inline constexpr const char* kLogHeader =
     "phase,update,loss,policy,value,entropy,ce,aux,accuracy,episodes,success_rate,spl,return\n";
 
@@ -62,8 +61,8 @@ struct UpdateTerms {
 class ActorCriticTrainer {
  public:
   ActorCriticTrainer(const ActorCriticOptions& o, benchmark::Split split)
-      : opt_(o), raw_(o.agent.TakesImages()), split_(std::move(split)), device_(DeviceNamed(o.device)), run_(o.out_dir),
-        folder_(run_, kLogHeader) {
+      : opt_(o), raw_(o.agent.TakesImages()), split_(std::move(split)), device_(DeviceNamed(o.device)),
+        folder_(o.out_dir, kLogHeader) {
     SetComputeThreads(o.threads);
     CheckDeviceAvailable(o.device);
   }
@@ -101,7 +100,6 @@ class ActorCriticTrainer {
   bool raw_;  ///< TD-Semantic: the images are the features, label goals, value regression
   benchmark::Split split_;
   torch::Device device_;
-  fs::path run_;
   RunFolder folder_;
   BaselineConfig config_;
   ModelConfig encoder_config_;

@@ -27,6 +27,7 @@ class BaselinePolicy : public benchmark::Policy {
                 run_dir.string() << ": a run of " << agent << ", not of " << expected << " (--agent " << agent << ":RUN)");
     BaselineRun run = LoadBaselineCheckpoint(file, device_);
     config_ = run.config;
+    takes_images_ = config_.TakesImages();
     net_ = run.net;
     name_ = config_.AgentName();
     std::vector<torch::Tensor> features;
@@ -34,7 +35,7 @@ class BaselinePolicy : public benchmark::Policy {
     for (const auto& f : files) {
       dataset::Dataset d = dataset::ReadDataset(f);
       CheckModelViews(d, config_.views, f.string());
-      if (config_.TakesImages()) {
+      if (takes_images_) {
         torch::Tensor x = TdSemanticInputs(d, run.modality, f.string());
         MJNAV_CHECK(x.size(1) * x.size(2) * x.size(3) == config_.feature,
                     f.string() << ": images are " << x.size(3) << "x" << x.size(2) << ", " << name_ << " takes "
@@ -60,9 +61,9 @@ class BaselinePolicy : public benchmark::Policy {
   std::string name() const override { return name_; }
   // A3C acts by sampling its policy (what it was trained to do, with an entropy bonus);
   // TD-Semantic takes the action of the highest value.
-  bool stochastic() const override { return !config_.TakesImages(); }
-  bool semantic_goals() const override { return config_.TakesImages(); }
-  bool view_goals() const override { return !config_.TakesImages(); }
+  bool stochastic() const override { return !takes_images_; }
+  bool semantic_goals() const override { return takes_images_; }
+  bool view_goals() const override { return !takes_images_; }
 
   std::vector<benchmark::ActionProbabilities> Act(const std::vector<benchmark::PolicyQuery>& queries) override {
     torch::NoGradGuard no_grad;
@@ -72,12 +73,12 @@ class BaselinePolicy : public benchmark::Policy {
     const int64_t labels = int64_t(benchmark::SemanticCategories().size());
     std::vector<torch::Tensor> memory;
     std::vector<int64_t> view_rows, target_rows;  // rows of features_
-    std::vector<float> one_hot(size_t(config_.TakesImages() ? b * labels : 0), 0.f);
+    std::vector<float> one_hot(size_t(takes_images_ ? b * labels : 0), 0.f);
     std::vector<float> prev(size_t(b * 7), 0.f);
     std::vector<int64_t> heads;
     for (int64_t i = 0; i < b; ++i) {
       const auto& q = queries[size_t(i)];
-      if (config_.TakesImages()) {
+      if (takes_images_) {
         MJNAV_CHECK(q.goal_label >= 0 && q.goal_label < labels,
                     name_ << ": takes a category label as the goal, not a target view");
         one_hot[size_t(i * labels + q.goal_label)] = 1;
@@ -87,7 +88,7 @@ class BaselinePolicy : public benchmark::Policy {
       MJNAV_CHECK(q.scene >= 0 && q.scene < int(views_.size()), "policy: scene " << q.scene << " out of range");
       const auto& nv = views_[size_t(q.scene)];
       view_rows.insert(view_rows.end(), nv.begin() + q.state * k, nv.begin() + (q.state + 1) * k);
-      if (!config_.TakesImages()) target_rows.push_back(offset_[size_t(q.scene)] + q.target);
+      if (!takes_images_) target_rows.push_back(offset_[size_t(q.scene)] + q.target);
       if (q.prev_action >= 0) prev[size_t(i * 7 + q.prev_action)] = 1;
       heads.push_back(head_[size_t(q.scene)]);
       auto it = memory_.find(q.episode);
@@ -95,11 +96,11 @@ class BaselinePolicy : public benchmark::Policy {
     }
     AgentStep in;
     in.views = features_.index_select(0, torch::tensor(view_rows, torch::kLong).to(device_)).reshape({b, k, -1});
-    in.target = config_.TakesImages() ? torch::from_blob(one_hot.data(), {b, labels}).clone().to(device_)
+    in.target = takes_images_ ? torch::from_blob(one_hot.data(), {b, labels}).clone().to(device_)
                                       : features_.index_select(0, torch::tensor(target_rows, torch::kLong).to(device_));
     in.prev = torch::from_blob(prev.data(), {b, 7}).clone().to(device_);
     in.head = torch::tensor(heads, torch::kLong);
-    in.embedded = config_.TakesImages();
+    in.embedded = takes_images_;
     AgentOutput o = net_->Step(in, torch::stack(memory));
     // Every call holds every episode still running (policy.h): the others' memory goes.
     std::map<int, torch::Tensor> kept;
@@ -115,6 +116,7 @@ class BaselinePolicy : public benchmark::Policy {
   torch::Device device_;
   std::string name_;
   BaselineConfig config_;
+  bool takes_images_ = false;  ///< TD-Semantic: label goals, its own images (the registry's, looked up once)
   std::shared_ptr<ActorCriticNet> net_;
   torch::Tensor features_;                    // every scene's states, one after another: [sum S, F]
   std::vector<int64_t> offset_;               // per scene: its first row

@@ -8,13 +8,13 @@
 namespace mjnav::agent {
 
 struct NeoNavSchedule {
-  std::string optimizer = "sgd";
-  double stage1_lr = 1e-4;
-  double stage2_lr = 1e-5;
-  int stage1_epochs = 30;
-  int stage2_epochs = 10;
+  std::string optimizer;
+  double stage1_lr = 0;
+  double stage2_lr = 0;
+  int stage1_epochs = 0;
+  int stage2_epochs = 0;
 
-  /// The recipe `name` (paper or cpu); throws for another.
+  /// The recipe `name` (paper: TrainOptions' defaults; or cpu); throws for another.
   static NeoNavSchedule For(const std::string& name);
 };
 

@@ -47,8 +47,8 @@ struct StepValues {
 class Trainer {
  public:
   Trainer(const TrainOptions& o, benchmark::Split split)
-      : opt_(o), split_(std::move(split)), device_(DeviceNamed(o.device)), run_(o.out_dir),
-        folder_(run_, kLogHeader) {
+      : opt_(o), split_(std::move(split)), device_(DeviceNamed(o.device)),
+        folder_(o.out_dir, kLogHeader) {
     SetComputeThreads(o.threads);
     torch::manual_seed(o.seed);  // the initial weights come from the seed too
     encoder_ = Encoder(o.model.encoder, o.model.in_channels, o.model.feature);
@@ -128,7 +128,6 @@ class Trainer {
   LabelledPairs training_pairs_;                  // the same of the training scenes (fewer than 8)
   std::string calibration_source_;
   GoalCheckerReport checker_report_;
-  fs::path run_;
   std::vector<TrainingSample> samples_;
   std::vector<std::vector<int>> sample_views_;  // per sample: K global view indices
   std::vector<int64_t> offset_;                 // per scene: first global state

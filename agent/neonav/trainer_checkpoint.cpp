@@ -115,12 +115,12 @@ void Trainer::SaveCheckpoint(const torch::optim::Optimizer& optimizer, const Pro
   archive.write("optimizer", optim);
   archive.write("meta", c10::IValue(meta.dump()));
   folder_.log().Flush();
-  WriteArchiveFile(run_ / kCheckpoint, archive);
+  WriteArchiveFile(folder_.checkpoint(), archive);
   folder_.WriteRunJson(meta);
 }
 
 bool Trainer::LoadCheckpoint(torch::optim::Optimizer* optimizer, Progress& p) {
-  const fs::path file = run_ / kCheckpoint;
+  const fs::path file = folder_.checkpoint();
   if (!fs::exists(file)) return false;
   Json meta = ReadCheckpointMeta(file);
   JsonField m(meta, file.string());

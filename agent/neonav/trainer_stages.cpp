@@ -281,7 +281,7 @@ void Trainer::Log(const Progress& p, int64_t step, const StepValues& v, double a
 void Trainer::FailNotFinite(const Progress& p, int64_t step, const StepValues& v) {
   MJNAV_FAIL("stage " << p.stage << " epoch " << p.epoch + 1 << " step " << step
                       << ": the loss is not finite (total " << v.total << ", recon " << v.recon << ", kl " << v.kl
-                      << ", ce " << v.ce << "); training stopped, " << (run_ / kCheckpoint).string()
+                      << ", ce " << v.ce << "); training stopped, " << folder_.checkpoint().string()
                       << " keeps the last good epoch");
 }
 
