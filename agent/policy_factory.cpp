@@ -5,6 +5,7 @@
 
 #include "agent/actor_critic/baseline_policy.h"
 #include "agent/agent_registry.h"
+#include "agent/neonav/feature_distance.h"
 #include "agent/neonav/neonav_policy.h"
 #include "benchmark/basic_policies.h"
 #include "core/error.h"
@@ -69,6 +70,28 @@ std::unique_ptr<benchmark::Policy> MakePolicy(const AgentSpec& spec, const std::
     MJNAV_FAIL("--agent " << spec.label << ": " << run << " is " << policy->name() << " (give it as " << right << ":RUN)");
   }
   return policy;
+}
+
+namespace {
+
+bool ScoredByStopProbe(const AgentEntry& row) { return row.actor_critic && row.goal == GoalKind::kView; }
+
+}  // namespace
+
+std::string StopScorerChoices() {
+  std::string s = "neonav, feature-distance";
+  for (const auto& a : Agents())
+    if (ScoredByStopProbe(a)) s += ", " + a.name;
+  return s;
+}
+
+std::unique_ptr<benchmark::Policy> MakeStopScorer(const std::string& kind, const std::string& run,
+                                                  const std::vector<fs::path>& files) {
+  if (kind == "neonav") return LoadNeoNavPolicy(run, files);
+  if (kind == "feature-distance") return LoadFeatureDistanceScorer(run, files);
+  const AgentEntry* row = FindAgent(kind);
+  MJNAV_CHECK(row && ScoredByStopProbe(*row), "--agent " << kind << ":" << run << ": expected " << StopScorerChoices());
+  return LoadBaselinePolicy(run, files, kind);
 }
 
 }  // namespace mjnav::agent

@@ -4,6 +4,7 @@
 // KIND:RUN_DIR[,RUN_DIR...] (one run per training seed), or torchscript:MODEL.pt[,...]. No torch
 // here.
 
+#include <filesystem>
 #include <memory>
 #include <string>
 #include <vector>
@@ -33,5 +34,15 @@ std::vector<AgentSpec> ParseAgentSpecs(const std::vector<std::string>& agents);
 std::unique_ptr<benchmark::Policy> MakePolicy(const AgentSpec& spec, const std::string& run,
                                               const benchmark::SplitScenes& scenes, int semantic_steps,
                                               const TorchScriptLimits& torchscript);
+
+/// What `mjnav probe-stop --agent` scores: "neonav, feature-distance, td-a3c, ..." (the
+/// registry's actor-critic agents of target views).
+std::string StopScorerChoices();
+
+/// probe-stop's scorer of kind `kind` from run folder `run` on the datasets `files`: NeoNav's
+/// policy, the feature-distance rule on a NeoNav run's encoder, or a baseline of target views.
+/// Fails naming KIND:RUN for any other kind.
+std::unique_ptr<benchmark::Policy> MakeStopScorer(const std::string& kind, const std::string& run,
+                                                  const std::vector<std::filesystem::path>& files);
 
 }  // namespace mjnav::agent

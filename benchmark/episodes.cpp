@@ -53,12 +53,11 @@ struct TargetDistances {
 
 /// The states inside one goal region: of a target view, or of a semantic label (then the same
 /// for every task of that label in the scene, whichever view is nearest its start).
-std::vector<char> GoalRegion(const dataset::Dataset& d, const Task& t, const EpisodeSettings& settings) {
+std::vector<char> GoalRegionStates(const dataset::Dataset& d, const Task& t, const EpisodeSettings& settings) {
   if (t.goal_label >= 0) return SemanticGoalRegion(d, t.goal_label, settings.semantic_steps);
   std::vector<char> inside(size_t(d.num_states()), 0);
   for (int s = 0; s < d.num_states(); ++s)
-    inside[size_t(s)] =
-        InGoalRegion(d, s, t.target, settings.success_distance, settings.success_angle_deg, settings.heading_test);
+    inside[size_t(s)] = settings.region.Contains(d, s, t.target);
   return inside;
 }
 
@@ -144,7 +143,7 @@ class TaskGoals {
   const std::vector<char>& Region(const Task& t) {
     const auto key = Key(t);
     auto it = regions_.find(key);
-    if (it == regions_.end()) it = regions_.emplace(key, GoalRegion(*scenes_[size_t(t.scene)], t, settings_)).first;
+    if (it == regions_.end()) it = regions_.emplace(key, GoalRegionStates(*scenes_[size_t(t.scene)], t, settings_)).first;
     return it->second;
   }
 

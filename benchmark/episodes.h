@@ -1,6 +1,6 @@
 #pragma once
 // Batched episodes on datasets' graphs (DESIGN.md section 6): at most `max_steps` actions; the
-// goal region is within `success_distance` m and `success_angle_deg` of the target view. With
+// goal region (`region`: within 1 m and 90 degrees of the target view by default). With
 // stop on, success iff `stop` is issued inside the goal region (a stop outside ends the episode
 // as a failure); with stop off, success on entering it. A move that collides is replaced by the
 // policy's next preferred action (collisions are counted). A semantic goal (a category label)
@@ -20,9 +20,7 @@ namespace mjnav::benchmark {
 
 struct EpisodeSettings {
   int max_steps = 100;
-  double success_distance = 1.0;
-  double success_angle_deg = 90.0;
-  HeadingTest heading_test = HeadingTest::kStrict;  ///< `< success_angle_deg`, as the authors' code
+  GoalRegion region;  ///< of view goals
   bool stop = true;
   int semantic_steps = 5;    ///< semantic goals: the goal region is this many actions from a view
   bool full_budget = false;  ///< never end early: every episode runs max_steps moves (for curves)

@@ -46,4 +46,15 @@ HeadingTest ParseHeadingTest(const std::string& name, const std::string& flag);
 bool InGoalRegion(const dataset::Dataset& data, int state, int target, double distance, double angle_deg,
                   HeadingTest test = HeadingTest::kStrict);
 
+/// The goal region of a target view, as the bench scores it (and the trainers label it): within
+/// `radius_m` of the target's position and `angle_deg` of its heading under `heading`.
+struct GoalRegion {
+  double radius_m = 1.0;
+  double angle_deg = 90.0;
+  HeadingTest heading = HeadingTest::kStrict;  ///< `< angle_deg`, as the authors' code
+  bool Contains(const dataset::Dataset& data, int state, int target) const {
+    return InGoalRegion(data, state, target, radius_m, angle_deg, heading);
+  }
+};
+
 }  // namespace mjnav::benchmark

@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <set>
 
 #include "core/error.h"
+#include "core/rng.h"
 
 namespace mjnav::benchmark {
 
@@ -38,7 +40,7 @@ StopProbeResult ProbeStop(Policy& policy, const std::vector<const dataset::Datas
     const std::vector<int> steps = ActionsTo(d, g.target);
     for (int s = 0; s < d.num_states(); ++s) {
       if (steps[s] < 0 || (options.max_actions > 0 && steps[s] > options.max_actions)) continue;
-      const bool inside = InGoalRegion(d, s, g.target, options.radius_m, options.angle_deg, options.heading);
+      const bool inside = options.region.Contains(d, s, g.target);
       PolicyQuery q;
       q.scene = g.scene;
       q.state = s;
@@ -78,6 +80,30 @@ double RocAuc(const std::vector<float>& scores, const std::vector<uint8_t>& labe
   const int64_t negatives = int64_t(order.size()) - positives;
   if (positives == 0 || negatives == 0) return 0.5;
   return (positive_ranks - 0.5 * double(positives) * double(positives + 1)) / (double(positives) * double(negatives));
+}
+
+std::vector<StopProbeGoal> ProbeGoals(const Split& split, const std::string& split_file, const SplitScenes& scenes,
+                                      const std::string& targets, int per_scene, uint64_t seed) {
+  std::vector<StopProbeGoal> goals;
+  for (size_t i = 0; i < scenes.names.size(); ++i) {
+    std::set<int> trained;
+    if (auto it = split.targets.find(scenes.names[i]); it != split.targets.end())
+      for (const auto& t : it->second) trained.insert(t.state);
+    if (targets == "trained") {
+      for (int s : trained) goals.push_back({int(i), s});
+      continue;
+    }
+    Rng rng = ChildRng(seed, 777000 + i);
+    const auto views = PickTargetViews(scenes.data[i], per_scene + int(trained.size()), rng);
+    int taken = 0;
+    for (const auto& v : views)
+      if (taken < per_scene && !trained.count(v.state)) {
+        goals.push_back({int(i), v.state});
+        ++taken;
+      }
+  }
+  MJNAV_CHECK(!goals.empty(), split_file << ": no " << targets << " targets to probe");
+  return goals;
 }
 
 }  // namespace mjnav::benchmark

@@ -5,10 +5,12 @@
 // and ranks the states by the policy's stop score (ROC AUC). No episodes are run.
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "benchmark/policy.h"
 #include "benchmark/scene_graph.h"
+#include "benchmark/split.h"
 #include "dataset/dataset.h"
 
 namespace mjnav::benchmark {
@@ -19,9 +21,7 @@ struct StopProbeGoal {
 };
 
 struct StopProbeOptions {
-  double radius_m = 1.0;
-  double angle_deg = 90.0;
-  HeadingTest heading = HeadingTest::kStrict;
+  GoalRegion region;
   /// Only states within this many actions of the target (0: every state that reaches it):
   /// the states an episode of the suite passes through.
   int max_actions = 0;
@@ -38,6 +38,13 @@ struct StopProbeResult {
   double precision() const { return stops ? double(stops_inside) / double(stops) : 0.0; }
   double base_rate() const { return states ? double(in_region) / double(states) : 0.0; }
 };
+
+/// The goals to probe in `scenes` (loaded from `split`, whose file is `split_file`): `targets`
+/// "trained", the split's training targets (the memorisation case); "novel", `per_scene` other
+/// target views of each scene; "test", `per_scene` target views (of the test scenes). The
+/// drawn views are seeded by `seed`. Fails naming the split file when there are none.
+std::vector<StopProbeGoal> ProbeGoals(const Split& split, const std::string& split_file, const SplitScenes& scenes,
+                                      const std::string& targets, int per_scene, uint64_t seed);
 
 /// Probes `policy` (given `datasets` in this order) on `goals`; "first choice" is the policy's
 /// most probable action (stochastic policies too: the probe looks at intentions, not draws).

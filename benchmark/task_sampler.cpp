@@ -79,7 +79,7 @@ std::vector<Task> SampleTasks(const std::vector<const dataset::Dataset*>& scenes
     for (int s = 0; s < d.num_states(); ++s) {
       if (steps[s] <= outside) continue;
       const int target = nearest[s];
-      if (goal.label < 0 && InGoalRegion(d, s, target, params.success_distance, params.success_angle_deg, params.heading_test)) continue;
+      if (goal.label < 0 && params.region.Contains(d, s, target)) continue;
       auto it = geodesic.find(target);
       if (it == geodesic.end()) it = geodesic.emplace(target, GeodesicTo(d, d.node[target])).first;
       double r = DistanceRatio(d, it->second, s, target);

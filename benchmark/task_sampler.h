@@ -17,9 +17,7 @@ struct SamplerParams {
   double easy_ratio = 1.1;
   int novel_targets = 40;     ///< cross-target: novel target views over all bins
   int semantic_steps = 5;     ///< semantic goals: starts lie further than this many actions
-  double success_distance = 1.0;    ///< view goals: starts lie outside the goal region
-  double success_angle_deg = 90.0;
-  HeadingTest heading_test = HeadingTest::kStrict;
+  GoalRegion region;          ///< view goals: starts lie outside it
   uint64_t seed = 0;
 };
 

@@ -89,10 +89,10 @@ void SetupBenchCommand(CLI::App& app) {
   cmd->add_option("--max-steps", f->s.episodes.max_steps, "actions per episode at most")
       ->check(CLI::Range(1, 100000))
       ->capture_default_str();
-  cmd->add_option("--success-distance", f->s.episodes.success_distance, "goal region radius, m")
+  cmd->add_option("--success-distance", f->s.episodes.region.radius_m, "goal region radius, m")
       ->check(FiniteRange(0.0, 100.0))
       ->capture_default_str();
-  cmd->add_option("--success-angle", f->s.episodes.success_angle_deg, "goal region heading tolerance, degrees")
+  cmd->add_option("--success-angle", f->s.episodes.region.angle_deg, "goal region heading tolerance, degrees")
       ->check(FiniteRange(0.0, 180.0))
       ->capture_default_str();
   cmd->add_option("--goal-heading", f->s.goal_heading,

@@ -5,13 +5,9 @@
 #include <algorithm>
 #include <cstdio>
 #include <memory>
-#include <set>
 
-#include "agent/actor_critic/baseline_config.h"
-#include "agent/actor_critic/baseline_policy.h"
-#include "agent/agent_registry.h"
 #include "agent/neonav/feature_distance.h"
-#include "agent/neonav/neonav_policy.h"
+#include "agent/policy_factory.h"
 #include "benchmark/split.h"
 #include "benchmark/stop_probe.h"
 #include "cli/commands.h"
@@ -32,42 +28,6 @@ struct ProbeFlags {
   uint64_t seed = 0;
   bool force = false;
 };
-
-/// The goals: the split's training targets, `per_scene` other target views of the training
-/// scenes (novel), or `per_scene` target views of the test scenes (seeded).
-std::vector<benchmark::StopProbeGoal> ProbeGoals(const ProbeFlags& f, const benchmark::Split& split,
-                                                 const benchmark::SplitScenes& scenes) {
-  std::vector<benchmark::StopProbeGoal> goals;
-  for (size_t i = 0; i < scenes.names.size(); ++i) {
-    std::set<int> trained;
-    if (auto it = split.targets.find(scenes.names[i]); it != split.targets.end())
-      for (const auto& t : it->second) trained.insert(t.state);
-    if (f.targets == "trained") {
-      for (int s : trained) goals.push_back({int(i), s});
-      continue;
-    }
-    Rng rng = ChildRng(f.seed, 777000 + i);
-    const auto views = benchmark::PickTargetViews(scenes.data[i], f.per_scene + int(trained.size()), rng);
-    int taken = 0;
-    for (const auto& v : views)
-      if (taken < f.per_scene && !trained.count(v.state)) {
-        goals.push_back({int(i), v.state});
-        ++taken;
-      }
-  }
-  MJNAV_CHECK(!goals.empty(), f.split << ": no " << f.targets << " targets to probe");
-  return goals;
-}
-
-std::unique_ptr<benchmark::Policy> ProbedPolicy(const std::string& kind, const std::string& run,
-                                                const std::vector<fs::path>& files) {
-  if (kind == "neonav") return agent::LoadNeoNavPolicy(run, files);
-  if (kind == "feature-distance") return agent::LoadFeatureDistanceScorer(run, files);
-  const agent::AgentEntry* row = agent::FindAgent(kind);
-  MJNAV_CHECK(row && row->actor_critic,
-              "--agent " << kind << ":" << run << ": expected neonav, feature-distance or a baseline of target views");
-  return agent::LoadBaselinePolicy(run, files, kind);
-}
 
 Json ResultJson(const benchmark::StopProbeResult& r) {
   return {{"pairs", r.states}, {"in_region", r.in_region}, {"base_rate", r.base_rate()}, {"stops", r.stops},
@@ -92,11 +52,12 @@ void RunProbe(const ProbeFlags& f) {
   const benchmark::Split split = benchmark::ReadSplit(f.split);
   const auto part = f.targets == "test" ? benchmark::SplitPart::kTest : benchmark::SplitPart::kTrain;
   const benchmark::SplitScenes scenes = benchmark::LoadSplitScenes(split, f.split, f.data, part);
-  const std::vector<benchmark::StopProbeGoal> goals = ProbeGoals(f, split, scenes);
+  const std::vector<benchmark::StopProbeGoal> goals =
+      benchmark::ProbeGoals(split, f.split, scenes, f.targets, f.per_scene, f.seed);
   benchmark::StopProbeOptions o;
-  o.heading = benchmark::ParseHeadingTest(f.goal_heading, "--goal-heading");
+  o.region.heading = benchmark::ParseHeadingTest(f.goal_heading, "--goal-heading");
   o.max_actions = f.max_actions;
-  auto policy = ProbedPolicy(kind, run, scenes.files);
+  auto policy = agent::MakeStopScorer(kind, run, scenes.files);
   const benchmark::StopProbeResult r = benchmark::ProbeStop(*policy, scenes.pointers(), goals, o);
   std::printf("stop probe: %zu %s targets in %zu scenes, every state that reaches them%s\n", goals.size(),
               f.targets.c_str(), scenes.names.size(),
@@ -135,8 +96,8 @@ void SetupProbeStopCommand(CLI::App& app) {
       "region (docs/PROTOCOL.md, \"Learning to stop\"). For a NeoNav run, the training-free rule\n"
       "(distance of the front view's encoder feature to the target's) is scored beside it");
   cmd->add_option("--agent", f->agent,
-                  "required: KIND:RUN_DIR with KIND neonav, feature-distance (a NeoNav run's encoder) or a baseline "
-                  "of target views (td-a3c, td-a3c-u, gated-lstm-a3c, i2a)")
+                  "required: KIND:RUN_DIR with KIND " + agent::StopScorerChoices() +
+                      " (feature-distance: a NeoNav run's encoder; the baselines of target views)")
       ->required();
   cmd->add_option("--data", f->data, "required: folder of dataset files")->required();
   cmd->add_option("--split", f->split, "required: the split file")->required();

@@ -1,4 +1,4 @@
-// mjnav scenes generate: furnished houses or single rooms as scene folders.
+// mjnav scenes generate: its flags to scenes::GenerateScenes (scenes/generate_scenes.h).
 
 #include <cstdio>
 #include <filesystem>
@@ -7,20 +7,14 @@
 #include "cli/commands.h"
 #include "cli/validators.h"
 #include "cli/grid_options.h"
-#include "core/atomic_file.h"
 #include "core/error.h"
-#include "core/interrupt.h"
-#include "core/progress.h"
-#include "core/rng.h"
-#include "core/shard.h"
-#include "scenes/catalog.h"
-#include "scenes/model_library.h"
+#include "scenes/generate_scenes.h"
 #include "scenes/scene_folder.h"
 
 namespace mjnav::cli {
 namespace {
 
-struct GenerateOptions {
+struct GenerateFlags {
   std::string out;
   int count = 1;
   uint64_t seed = 0;
@@ -45,66 +39,10 @@ void ParseRooms(const std::string& text, int& lo, int& hi) {
   hi = b;
 }
 
-/// Scene k's folder name: KIND_0007.
-std::string SceneName(const std::string& kind, size_t k) {
-  char name[64];
-  std::snprintf(name, sizeof name, "%s_%04zu", kind.c_str(), k);
-  return name;
-}
-
-void RunGenerate(const GenerateOptions& opt) {
-  scenes::GeneratorParams params;
-  params.kind = opt.kind;
-  ParseRooms(opt.rooms, params.min_rooms, params.max_rooms);
-  params.grid = opt.grid.ToParams();
-  params.triangle_budget = opt.triangle_budget;
-  params.style = opt.style;
-  params.Validate();
-  const Shard shard = ResolveShard(opt.shard, SlurmArrayEnvironment());
-  const std::vector<size_t> mine = shard.Positions(size_t(opt.count));
-  EnsureWritableDir(opt.out, "--out");
-  // Before anything is generated: a scene folder this run would replace.
-  if (!opt.resume)
-    for (const size_t k : mine) RefuseToReplace(std::filesystem::path(opt.out) / SceneName(opt.kind, k), "--out", opt.force,
-                                                "--resume to keep the complete scenes");
-  auto catalog = scenes::OpenCatalog(opt.catalog);
-  scenes::ModelOptions models;
-  models.triangle_budget = opt.triangle_budget;
-  if (!opt.no_cache) models.cache_dir = scenes::DefaultCacheDir();
-
-  // Folders an interrupted run was still building: never complete, so start them again.
-  if (opt.resume) RemoveStaleStaging(opt.out);
-  if (!shard.Whole())
-    std::printf("generating %zu of %d scenes (shard %s, from %s)\n", mine.size(), opt.count,
-                shard.ToString().c_str(), shard.source.c_str());
-  ProgressBar bar("generating " + opt.kind, int64_t(mine.size()), "scenes");
-  // Scene k's seed and name depend on k alone, so the shards of a set give the set's bytes.
-  for (size_t done = 0; done < mine.size(); ++done) {
-    const size_t k = mine[done];
-    SetInterruptNote(std::to_string(done) + " of " + std::to_string(mine.size()) + " scenes are complete in " + opt.out +
-                     " (the one being built was removed); run the same command with --resume to generate the rest");
-    const std::string name = SceneName(opt.kind, k);
-    uint64_t scene_seed = ChildRng(opt.seed, static_cast<uint64_t>(k))();
-    // Scene folders appear only when complete, so an existing one is done.
-    if (opt.resume && std::filesystem::exists(std::filesystem::path(opt.out) / name / scenes::kSceneJson)) {
-      bar.Add();
-      std::fprintf(stdout, "%s/%s: already complete, skipped (--resume)\n", opt.out.c_str(), name.c_str());
-      continue;
-    }
-    auto scene = scenes::GenerateSceneFolder(params, *catalog, models, scene_seed, name, opt.out);
-    bar.Add();
-    std::fprintf(stdout, "%s/%s: %zu rooms, %zu objects, %d navigable nodes, %d states\n",
-                 opt.out.c_str(), name.c_str(), scene.spec.rooms.size(), scene.spec.objects.size(),
-                 scene.graph.num_nodes(), scene.graph.num_states());
-  }
-  bar.Finish();
-  SetInterruptNote("");
-}
-
 }  // namespace
 
 void SetupScenesGenerateCommand(CLI::App& scenes) {
-  auto opt = std::make_shared<GenerateOptions>();
+  auto opt = std::make_shared<GenerateFlags>();
   CLI::App* cmd = scenes.add_subcommand(
       "generate",
       "Generate furnished houses (or single rooms) as scene folders: scene.json, scene.xml with "
@@ -144,7 +82,23 @@ void SetupScenesGenerateCommand(CLI::App& scenes) {
                   "I/N: generate only the scenes whose number is I modulo N (0-based), so N machines can "
                   "split a set into one --out; in a Slurm array job it defaults to the task's place in the "
                   "array (SLURM_ARRAY_TASK_ID), else 0/1");
-  cmd->callback([opt] { RunGenerate(*opt); });
+  cmd->callback([opt] {
+    scenes::GenerateScenesOptions o;
+    o.out = opt->out;
+    o.count = opt->count;
+    o.seed = opt->seed;
+    o.params.kind = opt->kind;
+    ParseRooms(opt->rooms, o.params.min_rooms, o.params.max_rooms);
+    o.params.grid = opt->grid.ToParams();
+    o.params.triangle_budget = opt->triangle_budget;
+    o.params.style = opt->style;
+    o.catalog = opt->catalog;
+    o.cache = !opt->no_cache;
+    o.resume = opt->resume;
+    o.force = opt->force;
+    o.shard = opt->shard;
+    scenes::GenerateScenes(o);
+  });
 }
 
 }  // namespace mjnav::cli

@@ -81,10 +81,9 @@ void RunActorCritic(const TrainFlags& f, const CLI::App* cmd) {
   if (o.ranks.rank != 0) return;  // rank 0 writes the run folder and reports
   const std::filesystem::path run = o.out_dir;
   results::WriteTrainingCurves(run / "log.csv", run / "training_curves.svg", o.agent.AgentName());
-  const char* last_phase = o.agent.TakesImages() ? "value-regression (own actions)" : "actor-critic";
   std::printf("done: %lld %s updates; training success rate %.3f (best %.3f, in best.pt), SPL %.3f; "
               "run in %s (training_curves.svg)\n",
-              static_cast<long long>(r.updates), last_phase, r.last_success, r.best_success, r.last_spl,
+              static_cast<long long>(r.updates), r.last_phase.c_str(), r.last_success, r.best_success, r.last_spl,
               o.out_dir.c_str());
 }
 

@@ -2,6 +2,7 @@ add_library(mjnav_renderer
   gl_context.cpp
   parallel_renderer.cpp
   render_lod.cpp
+  render_scenes.cpp
   room_portals.cpp
   scene_dataset.cpp
   view_renderer.cpp

@@ -57,18 +57,16 @@ void BenchSettings::Resolve() {
   episodes.stop = stop == "on";
   episodes.seed = sampler.seed;
   episodes.semantic_steps = sampler.semantic_steps;
-  episodes.heading_test = benchmark::ParseHeadingTest(goal_heading, "--goal-heading");
-  sampler.success_distance = episodes.success_distance;
-  sampler.success_angle_deg = episodes.success_angle_deg;
-  sampler.heading_test = episodes.heading_test;
+  episodes.region.heading = benchmark::ParseHeadingTest(goal_heading, "--goal-heading");
+  sampler.region = episodes.region;
 }
 
 Json BenchSettingsJson(const BenchSettings& s) {
   return {{"data", Absolute(s.data)}, {"split", Absolute(s.split)}, {"suite", s.suite}, {"stop", s.stop},
           {"tasks_file", s.tasks_file}, {"scene_dir", Absolute(s.scene_dir)},
           {"tasks_per_group", s.sampler.tasks_per_group}, {"novel_targets", s.sampler.novel_targets},
-          {"max_steps", s.episodes.max_steps}, {"success_distance", s.episodes.success_distance},
-          {"success_angle_deg", s.episodes.success_angle_deg}, {"goal_heading", s.goal_heading},
+          {"max_steps", s.episodes.max_steps}, {"success_distance", s.episodes.region.radius_m},
+          {"success_angle_deg", s.episodes.region.angle_deg}, {"goal_heading", s.goal_heading},
           {"semantic_steps", s.sampler.semantic_steps}, {"threshold_steps", s.threshold_steps}, {"maps", s.maps}, {"seed", s.sampler.seed}};
 }
 
@@ -98,8 +96,8 @@ BenchSettings ReadBenchSettings(const JsonField& j) {
   s.sampler.tasks_per_group = j["tasks_per_group"].Int(1, 1000000);
   s.sampler.novel_targets = j["novel_targets"].Int(5, 100000);
   s.episodes.max_steps = j["max_steps"].Int(1, 100000);
-  s.episodes.success_distance = j["success_distance"].NumberIn(0, 100);
-  s.episodes.success_angle_deg = j["success_angle_deg"].NumberIn(0, 180);
+  s.episodes.region.radius_m = j["success_distance"].NumberIn(0, 100);
+  s.episodes.region.angle_deg = j["success_angle_deg"].NumberIn(0, 180);
   s.goal_heading = j["goal_heading"].String();
   if (s.goal_heading != "strict" && s.goal_heading != "inclusive")
     j["goal_heading"].Fail("expected strict or inclusive, got " + s.goal_heading);
@@ -128,7 +126,7 @@ std::string WriteBenchResults(const fs::path& out, const BenchSettings& s, const
   std::vector<results::AgentScores> table;
   std::vector<results::AgentEpisodes> outcomes;
   Json results = {{"suite", s.suite}, {"stop", s.episodes.stop}, {"max_steps", s.episodes.max_steps},
-                  {"success_distance", s.episodes.success_distance}, {"success_angle_deg", s.episodes.success_angle_deg},
+                  {"success_distance", s.episodes.region.radius_m}, {"success_angle_deg", s.episodes.region.angle_deg},
                   {"goal_heading", s.goal_heading}, {"semantic_steps", s.episodes.semantic_steps}, {"seed", s.sampler.seed}, {"agents", Json::array()}};
   for (BenchAgent& a : agents) {
     results::AgentEpisodes& mine = a.outcome;
@@ -166,10 +164,10 @@ std::string WriteBenchResults(const fs::path& out, const BenchSettings& s, const
   WriteFileAtomic(out / "table.tex", results::LatexTables(tables));
   WriteFileAtomic(out / "table.csv", results::CsvTable(table, groups));
   results::WriteCurves(out, scenes.pointers(), outcomes,
-                       {s.episodes.max_steps, s.threshold_steps, s.episodes.success_angle_deg, s.episodes.heading_test,
+                       {s.episodes.max_steps, s.threshold_steps, s.episodes.region.angle_deg, s.episodes.region.heading,
                         SuiteTitle(s.suite, false) + ", stop " + s.stop});
   const std::vector<results::WallPolygons> walls = SceneWalls(s.scene_dir, scenes);
-  results::WriteMaps(out, scenes.pointers(), scenes.names, tasks, outcomes, s.maps, s.episodes.success_distance,
+  results::WriteMaps(out, scenes.pointers(), scenes.names, tasks, outcomes, s.maps, s.episodes.region.radius_m,
                      &walls);
   return md;
 }

@@ -2,6 +2,7 @@ add_library(mjnav_scenes
   catalog.cpp
   category.cpp
   floor_detection.cpp
+  generate_scenes.cpp
   geom_names.cpp
   house_furnishing.cpp
   house_generator.cpp

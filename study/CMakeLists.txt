@@ -8,6 +8,7 @@ add_library(mjnav_study
   study_claims.cpp
   study_plan.cpp
   study_report.cpp
+  study_run.cpp
   study_spec.cpp
 )
 add_library(mjnav::study ALIAS mjnav_study)

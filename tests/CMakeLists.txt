@@ -46,6 +46,7 @@ add_subdirectory(cli)
 
 mjnav_add_test_executable(renderer_tests
   test_main.cpp
+  renderer/render_scenes_test.cpp
   renderer/scene_dataset_test.cpp
   renderer/view_renderer_test.cpp
 )
@@ -61,12 +62,13 @@ target_link_libraries(dataset_tests PRIVATE mjnav::dataset mjnav::core ${HDF5_CX
 
 mjnav_add_test_executable(agent_tests
   test_main.cpp
-  agent/actor_critic_test.cpp
   agent/agent_registry_test.cpp
-  agent/neonav_model_test.cpp
-  agent/run_folder_test.cpp
-  agent/goal_checker_test.cpp
-  agent/trainer_test.cpp
+  agent/actor_critic/actor_critic_loss_test.cpp
+  agent/actor_critic/actor_critic_test.cpp
+  agent/common/run_folder_test.cpp
+  agent/neonav/goal_checker_test.cpp
+  agent/neonav/neonav_model_test.cpp
+  agent/neonav/trainer_test.cpp
 )
 target_link_libraries(agent_tests PRIVATE mjnav::study mjnav::agent mjnav::dataset mjnav::core ${TORCH_LIBRARIES})
 target_include_directories(agent_tests SYSTEM PRIVATE ${TORCH_INCLUDE_DIRS})
@@ -94,6 +96,7 @@ target_link_libraries(results_tests PRIVATE mjnav::results mjnav::benchmark mjna
 
 mjnav_add_test_executable(study_tests
   test_main.cpp
+  study/bench_scores_test.cpp
   study/study_claims_test.cpp
   study/study_test.cpp
   study/slurm_groups_test.cpp

@@ -34,18 +34,18 @@ void ActorCriticTrainer::SaveCheckpoint(const fs::path& file, const torch::optim
                                         const Progress& p, int optimizer_phase) {
   if (dp_->world() > 1) {
     std::vector<torch::Tensor> weights = net_->parameters();
-    if (!raw_)
+    if (!images_are_features_)
       for (auto& t : encoder_->parameters()) weights.push_back(t);
     dp_->KeepInStep(weights, std::string(PhaseName(p.phase)) + " update " + std::to_string(p.update));
   }
   if (!leader()) return;  // the other ranks hold the same weights
   Json meta = {{"format", kAgentCheckpointFormat}, {"model", config_.ToJson()},
-               {"encoder", raw_ ? Json() : encoder_config_.ToJson()},
+               {"encoder", images_are_features_ ? Json() : encoder_config_.ToJson()},
                {"options", opt_.ToJson()}, {"phase", p.phase}, {"update", p.update},
                {"best_success", p.best_success}, {"last_success", p.last_success}, {"last_spl", p.last_spl},
                {"optimizer_of", OptimizerOf(optimizer_phase)}, {"software_version", MJNAV_VERSION}};
   torch::serialize::OutputArchive archive, enc, body, optim;
-  if (!raw_) {
+  if (!images_are_features_) {
     encoder_->save(enc);
     archive.write("encoder", enc);
   }
@@ -85,7 +85,7 @@ bool ActorCriticTrainer::LoadCheckpoint(Progress& p) {
   p.last_spl = m["last_spl"].Number();
   p.optimizer_of = m["optimizer_of"].String();
   // The encoder the run started with (frozen, or as --joint left it), not the encoder run's now.
-  const ModelConfig encoder = raw_ ? encoder_config_ : ModelConfig::FromJson(m["encoder"]);
+  const ModelConfig encoder = images_are_features_ ? encoder_config_ : ModelConfig::FromJson(m["encoder"]);
   if (!encoder_config_.FirstDifference(encoder).empty()) {
     encoder_config_ = encoder;
     encoder_ = Encoder(encoder_config_.encoder, encoder_config_.in_channels, encoder_config_.feature);

@@ -52,8 +52,8 @@ void ActorCriticSchedule::Validate() const {
   MJNAV_CHECK(reward.max_steps >= 1 && reward.max_steps <= 100000, "--max-steps: " << reward.max_steps << " is out of range");
   MJNAV_CHECK(reward.semantic_steps >= 0 && reward.semantic_steps <= 1000,
               "--semantic-steps: " << reward.semantic_steps << " is out of range [0, 1000]");
-  MJNAV_CHECK(std::isfinite(reward.success_distance) && reward.success_distance > 0 &&
-                  std::isfinite(reward.success_angle_deg) && reward.success_angle_deg >= 0 && reward.success_angle_deg <= 180,
+  MJNAV_CHECK(std::isfinite(reward.region.radius_m) && reward.region.radius_m > 0 && std::isfinite(reward.region.angle_deg) &&
+                  reward.region.angle_deg >= 0 && reward.region.angle_deg <= 180,
               "the goal region needs a positive distance and an angle in [0, 180]");
 }
 
@@ -63,7 +63,7 @@ Json ActorCriticSchedule::ToJson() const {
           {"alpha_h", alpha_h}, {"alpha_v", alpha_v}, {"alpha_gt", alpha_gt}, {"grad_clip", grad_clip},
           {"chunk", chunk}, {"zeta", reward.zeta}, {"success_reward", reward.success_reward},
           {"collision_reward", reward.collision_reward}, {"max_steps", reward.max_steps},
-          {"success_distance", reward.success_distance}, {"success_angle_deg", reward.success_angle_deg},
+          {"success_distance", reward.region.radius_m}, {"success_angle_deg", reward.region.angle_deg},
           {"stop_in_goal_region", reward.stop_in_goal_region}, {"semantic_steps", reward.semantic_steps}};
 }
 
@@ -86,7 +86,7 @@ void ActorCriticOptions::Validate() const {
   if (agent.TakesImages()) {
     MJNAV_CHECK(encoder_run.empty() && !joint,
                 (joint ? "--joint" : "--encoder") << ": td-semantic learns its own convolutions on the images (no shared encoder)");
-    if (!modality.empty()) TdSemanticChannels(modality);
+    if (!modality.empty()) ImageFeatureChannels(modality);
   } else if (!modality.empty()) {
     ChannelsOf(modality);
   }

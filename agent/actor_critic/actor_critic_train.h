@@ -76,6 +76,7 @@ struct ActorCriticOptions {
 
 struct ActorCriticReport {
   int64_t updates = 0;       ///< actor-critic updates done
+  std::string last_phase;    ///< their phase's name: "actor-critic", TD-Semantic's "value regression (own actions)"
   double best_success = 0;   ///< highest training success rate of a chunk (best.pt)
   double last_success = 0;   ///< of the last chunk
   double last_spl = 0;

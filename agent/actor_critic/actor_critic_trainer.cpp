@@ -39,7 +39,7 @@ namespace mjnav::agent {
 namespace actor_critic {
 
 void ActorCriticTrainer::LoadEncoder() {
-  if (raw_) {  // its own convolutions, no shared encoder
+  if (images_are_features_) {  // its own convolutions, no shared encoder
     modality_ = opt_.modality = opt_.modality.empty() ? "semantic" : opt_.modality;
     return;
   }
@@ -69,7 +69,7 @@ void ActorCriticTrainer::LoadData() {
   auto files = dataset::ListDatasetFiles(opt_.data_dir);
   config_ = opt_.agent;
   config_.feature = encoder_config_.feature;
-  config_.in_channels = raw_ ? TdSemanticChannels(modality_) : encoder_config_.in_channels;
+  config_.in_channels = images_are_features_ ? ImageFeatureChannels(modality_) : encoder_config_.in_channels;
   config_.scenes = split.train;
   std::vector<torch::Tensor> images;
   std::vector<std::vector<int>> targets;
@@ -78,14 +78,16 @@ void ActorCriticTrainer::LoadData() {
     dataset::Dataset d = dataset::ReadDataset(files[scene]);
     if (config_.views == 0) config_.views = d.grid.views;
     CheckModelViews(d, config_.views, files[scene].string());
-    torch::Tensor x = raw_ ? TdSemanticInputs(d, modality_, files[scene].string())
-                           : ModelInputs(d, modality_, files[scene].string());
-    // The encoder's image size; TD-Semantic's convolutions take the first scene's.
-    const int64_t side = !raw_ ? encoder_config_.image_size : images.empty() ? x.size(3) : images[0].size(3);
+    torch::Tensor x = images_are_features_ ? ImageFeatureInputs(d, modality_, files[scene].string())
+                                           : ModelInputs(d, modality_, files[scene].string());
+    // The encoder's image size; an agent's own convolutions take the first scene's.
+    const int64_t side = !images_are_features_ ? encoder_config_.image_size
+                         : images.empty()      ? x.size(3)
+                                               : images[0].size(3);
     MJNAV_CHECK(x.size(2) == side && x.size(3) == side,
                 files[scene].string() << ": images are " << x.size(3) << "x" << x.size(2) << ", "
-                                      << (raw_ ? "the first scene's are " : "the encoder takes ") << side);
-    if (raw_) config_.feature = int(x.size(1) * side * side);
+                                      << (images_are_features_ ? "the first scene's are " : "the encoder takes ") << side);
+    if (images_are_features_) config_.feature = int(x.size(1) * side * side);
     images.push_back(x);
     offset_.push_back(total);
     const std::vector<int64_t> views = AllNodeViews(d, config_.views, total);
@@ -101,14 +103,14 @@ void ActorCriticTrainer::LoadData() {
   images_ = torch::cat(images, 0);  // encoded once the encoder's weights are settled (Run)
   std::vector<const dataset::Dataset*> pointers;
   for (const auto& d : scenes_) pointers.push_back(&d);
-  if (raw_) {
+  if (label_goals_) {
     bool any = false;
     for (const auto& d : scenes_)
       for (const auto& c : benchmark::SemanticCategories()) any = any || !dataset::CategoryViews(d, c).empty();
     MJNAV_CHECK(any, opt_.split_file << ": no training scene has a view of " << benchmark::SemanticCategoryList()
-                                     << " (the label goals TD-Semantic trains on)");
+                                     << " (the label goals " << config_.AgentName() << " trains on)");
   }
-  envs_ = raw_ ? std::make_unique<TrainingEnvs>(pointers, opt_.schedule.reward, opt_.schedule.envs)
+  envs_ = label_goals_ ? std::make_unique<TrainingEnvs>(pointers, opt_.schedule.reward, opt_.schedule.envs)
                : std::make_unique<TrainingEnvs>(pointers, targets, opt_.schedule.reward, opt_.schedule.envs);
 }
 
@@ -135,10 +137,10 @@ AgentStep ActorCriticTrainer::Inputs(bool grad) {
     heads[size_t(i)] = head_[size_t(i)];
   }
   const int64_t labels = int64_t(benchmark::SemanticCategories().size());
-  std::vector<float> one_hot(size_t(raw_ ? e * labels : 0), 0.f);
+  std::vector<float> one_hot(size_t(label_goals_ ? e * labels : 0), 0.f);
   for (int64_t i = 0; i < e; ++i) {
     const EnvObservation& o = envs_->observation(int(i));
-    if (raw_)
+    if (label_goals_)
       one_hot[size_t(i * labels + o.goal_label)] = 1;
     else
       states.push_back(offset_[size_t(o.scene)] + o.target);
@@ -146,14 +148,14 @@ AgentStep ActorCriticTrainer::Inputs(bool grad) {
   torch::Tensor f = Features(states, grad);
   AgentStep in;
   in.views = f.narrow(0, 0, e * k).reshape({e, k, -1});
-  in.target = raw_ ? torch::from_blob(one_hot.data(), {e, labels}).clone().to(device_) : f.narrow(0, e * k, e);
+  in.target = label_goals_ ? torch::from_blob(one_hot.data(), {e, labels}).clone().to(device_) : f.narrow(0, e * k, e);
   in.prev = torch::from_blob(prev.data(), {e, 7}).clone().to(device_);
   in.head = torch::tensor(heads, torch::kLong);
   return in;
 }
 
 int ActorCriticTrainer::DrawHead(int scene, Rng& rng) const {
-  if (config_.agent != "td-a3c" && config_.agent != "td-a3c-u") return 0;
+  if (!net_->scene_heads()) return 0;
   return Uniform01(rng) < 0.5 ? int(config_.scenes.size()) : scene;  // the shared head, or the scene's
 }
 
@@ -322,10 +324,10 @@ ActorCriticReport ActorCriticTrainer::Run() {
   group_config["resume_from"] = {{"phase", p.phase}, {"update", p.update}};
   dp_ = std::make_unique<DataParallel>(opt_.ranks, group_config, std::chrono::seconds(opt_.dist_timeout_s));
   std::vector<const torch::nn::Module*> modules = {net_.get()};
-  if (!raw_) modules.push_back(encoder_.get());
+  if (!images_are_features_) modules.push_back(encoder_.get());
   dp_->BroadcastModules(modules, "the initial weights from rank 0");
   if (leader()) StartRunFolder(resumed, p);
-  if (raw_) {  // TD-Semantic's features are the images
+  if (images_are_features_) {  // the features are the images
     features_ = images_.flatten(1).to(device_);
     images_ = torch::Tensor();
   } else if (!opt_.joint) {  // the shared frozen features, once
@@ -361,6 +363,7 @@ ActorCriticReport ActorCriticTrainer::Run() {
   }
   ActorCriticReport r;
   r.updates = s.updates;
+  r.last_phase = PhaseName(kActorCriticPhase);
   r.best_success = std::max(0.0, p.best_success);
   r.last_success = p.last_success;
   r.last_spl = p.last_spl;

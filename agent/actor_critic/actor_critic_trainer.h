@@ -12,6 +12,7 @@
 #include "agent/actor_critic/actor_critic_net.h"
 #include "agent/actor_critic/actor_critic_train.h"
 #include "agent/actor_critic/baseline_run.h"
+#include "agent/agent_registry.h"
 #include "agent/common/checkpoint.h"
 #include "agent/common/compute_threads.h"
 #include "agent/common/data_parallel.h"
@@ -34,10 +35,12 @@ inline constexpr const char* kLogHeader =
 
 enum Phase : int { kModelPhase = 0, kCloningPhase = 1, kActorCriticPhase = 2 };
 inline const char* OptimizerOf(int phase) { return phase == kModelPhase ? "model" : "policy"; }
-/// TD-Semantic regresses action values in both policy phases: on the expert's episodes, then on
-/// its own (the actor-critic phase's place: training SR and best.pt come from there).
-inline const char* PhaseName(int phase, bool regression) {
-  if (regression) return phase == kCloningPhase ? "value regression (expert's actions)" : "value regression (own actions)";
+/// The phase's name in progress and logs; a net may rename the policy phases
+/// (ActorCriticNet::PolicyPhaseName: TD-Semantic regresses action values in both, the
+/// actor-critic phase's place still giving training SR and best.pt).
+inline const char* PhaseName(int phase, const ActorCriticNet* net) {
+  if (phase != kModelPhase && net)
+    if (const char* name = net->PolicyPhaseName(phase == kCloningPhase)) return name;
   return phase == kModelPhase ? "environment model" : phase == kCloningPhase ? "behaviour cloning" : "actor-critic";
 }
 
@@ -61,7 +64,8 @@ struct UpdateTerms {
 class ActorCriticTrainer {
  public:
   ActorCriticTrainer(const ActorCriticOptions& o, benchmark::Split split)
-      : opt_(o), raw_(o.agent.TakesImages()), split_(std::move(split)), device_(DeviceNamed(o.device)),
+      : opt_(o), images_are_features_(o.agent.TakesImages()),
+        label_goals_(AgentNamed(o.agent.agent).goal == GoalKind::kLabel), split_(std::move(split)), device_(DeviceNamed(o.device)),
         folder_(o.out_dir, kLogHeader) {
     SetComputeThreads(o.threads);
     CheckDeviceAvailable(o.device);
@@ -70,7 +74,7 @@ class ActorCriticTrainer {
   ActorCriticReport Run();
 
  private:
-  const char* PhaseName(int phase) const { return actor_critic::PhaseName(phase, raw_); }
+  const char* PhaseName(int phase) const { return actor_critic::PhaseName(phase, net_.get()); }
   void LoadEncoder();
   void LoadData();
   /// The weights and progress of checkpoint.pt (false when there is none), for --resume.
@@ -97,7 +101,9 @@ class ActorCriticTrainer {
   void Step(torch::optim::Optimizer& optimizer, torch::Tensor loss, const char* what);
 
   ActorCriticOptions opt_;
-  bool raw_;  ///< TD-Semantic: the images are the features, label goals, value regression
+  /// From the agent's registry row (TD-Semantic both): its own convolutions on the images, no
+  /// shared encoder; a category label as the goal (a one-hot target).
+  bool images_are_features_, label_goals_;
   benchmark::Split split_;
   torch::Device device_;
   RunFolder folder_;

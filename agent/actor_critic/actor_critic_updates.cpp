@@ -1,6 +1,7 @@
 // One update of each phase of the actor-critic loop (agent/actor_critic/actor_critic_trainer.h):
-// the environment model's (I2A), and the policy's, behaviour cloning or advantage actor-critic
-// with the paper's shaped reward (TD-Semantic: its action values' squared error).
+// the environment model's (I2A), and the policy's: an unroll of the environments, then the
+// network's loss on it (ActorCriticNet::Loss: behaviour cloning or advantage actor-critic with the
+// paper's shaped reward by default).
 
 #include <chrono>
 #include <cmath>
@@ -64,7 +65,8 @@ UpdateTerms ActorCriticTrainer::ModelUpdate(torch::optim::Optimizer& optimizer, 
 UpdateTerms ActorCriticTrainer::PolicyUpdate(torch::optim::Optimizer& optimizer, bool cloning, Rng& rng) {
   const ActorCriticSchedule& s = opt_.schedule;
   const int e = envs_->size();
-  std::vector<torch::Tensor> logp, entropy, value, ce, aux, regression;
+  std::vector<torch::Tensor> logp, entropy, value, ce, aux;
+  Rollout rollout;
   std::vector<std::vector<double>> rewards(size_t(s.unroll), std::vector<double>(size_t(e)));
   std::vector<std::vector<char>> done(size_t(s.unroll), std::vector<char>(size_t(e)));
   double correct = 0;
@@ -74,12 +76,12 @@ UpdateTerms ActorCriticTrainer::PolicyUpdate(torch::optim::Optimizer& optimizer,
       for (int a = 0; a < kNumActions; ++a) optimal[size_t(i * 7 + a)] = float((envs_->observation(i).optimal >> a) & 1);
     torch::Tensor optimal_mask = torch::from_blob(optimal.data(), {e, 7}).clone().to(device_);
     AgentOutput out = net_->Step(Inputs(opt_.joint), memory_);
-    if (raw_) {
-      std::vector<float> targets;
+    if (out.action_values.defined()) {
+      std::vector<float> reference;
       for (int i = 0; i < e; ++i)
-        for (float v : envs_->ActionValues(i)) targets.push_back(v);
-      torch::Tensor goal = torch::from_blob(targets.data(), {e, 7}).clone().to(device_);
-      regression.push_back((out.action_values - goal).pow(2).mean(1));
+        for (float v : envs_->ActionValues(i)) reference.push_back(v);
+      rollout.action_values.push_back(out.action_values);
+      rollout.reference_values.push_back(torch::from_blob(reference.data(), {e, 7}).clone().to(device_));
     }
     torch::Tensor log_probs = torch::log_softmax(out.logits, 1);
     torch::Tensor probs = log_probs.exp();
@@ -125,7 +127,7 @@ UpdateTerms ActorCriticTrainer::PolicyUpdate(torch::optim::Optimizer& optimizer,
     memory_ = out.memory * torch::from_blob(keep.data(), {e, 1}).clone().to(device_);
   }
   std::vector<double> bootstrap(size_t(e), 0.0);
-  if (!cloning && !raw_) {
+  if (!cloning && net_->uses_returns()) {
     torch::NoGradGuard no_grad;
     torch::Tensor v = net_->Step(Inputs(false), memory_).value.to(torch::kCPU).to(torch::kDouble).contiguous();
     for (int i = 0; i < e; ++i) bootstrap[size_t(i)] = v.data_ptr<double>()[i];
@@ -134,30 +136,22 @@ UpdateTerms ActorCriticTrainer::PolicyUpdate(torch::optim::Optimizer& optimizer,
   std::vector<float> flat;
   for (const auto& row : returns)
     for (double r : row) flat.push_back(float(r));
-  torch::Tensor R = torch::from_blob(flat.data(), {s.unroll, e}).clone().to(device_);
-  torch::Tensor V = torch::stack(value), L = torch::stack(logp), H = torch::stack(entropy);
-  torch::Tensor CE = torch::stack(ce).mean();
-  torch::Tensor AUX = aux.empty() ? torch::zeros({}, R.options()) : torch::stack(aux).mean();
-  UpdateTerms terms;
-  torch::Tensor loss;
-  if (raw_) {  // TD-Semantic: the action values' squared error, in both phases
-    loss = torch::stack(regression).mean();
-    terms.value = loss.item<double>();
-  } else if (cloning) {
-    loss = CE + AUX;
-  } else {
-    torch::Tensor policy = -(L * (R - V).detach()).mean() - s.alpha_h * H.mean();
-    torch::Tensor value_loss = 0.5 * (R - V).pow(2).mean();
-    loss = policy + s.alpha_v * value_loss + s.alpha_gt * CE + AUX;
-    terms.policy = policy.item<double>();
-    terms.value = value_loss.item<double>();
-  }
-  Step(optimizer, loss, raw_ ? "value-regression" : cloning ? "behaviour-cloning" : "actor-critic");
+  rollout.returns = torch::from_blob(flat.data(), {s.unroll, e}).clone().to(device_);
+  rollout.value = torch::stack(value);
+  rollout.log_prob = torch::stack(logp);
+  rollout.entropy = torch::stack(entropy);
+  rollout.ground_truth = torch::stack(ce).mean();
+  rollout.aux = aux.empty() ? torch::zeros({}, rollout.returns.options()) : torch::stack(aux).mean();
+  PolicyLoss loss = net_->Loss(rollout, s, cloning);
+  Step(optimizer, loss.loss, loss.name);
   memory_ = memory_.detach();  // BPTT is truncated at the update
-  terms.loss = loss.item<double>();
-  terms.entropy = H.mean().item<double>();
-  terms.ce = CE.item<double>();
-  terms.aux = AUX.item<double>();
+  UpdateTerms terms;
+  terms.loss = loss.loss.item<double>();
+  terms.policy = loss.policy;
+  terms.value = loss.value;
+  terms.entropy = rollout.entropy.mean().item<double>();
+  terms.ce = rollout.ground_truth.item<double>();
+  terms.aux = rollout.aux.item<double>();
   terms.accuracy = correct / (double(s.unroll) * e);
   return terms;
 }

@@ -36,7 +36,7 @@ class BaselinePolicy : public benchmark::Policy {
       dataset::Dataset d = dataset::ReadDataset(f);
       CheckModelViews(d, config_.views, f.string());
       if (takes_images_) {
-        torch::Tensor x = TdSemanticInputs(d, run.modality, f.string());
+        torch::Tensor x = ImageFeatureInputs(d, run.modality, f.string());
         MJNAV_CHECK(x.size(1) * x.size(2) * x.size(3) == config_.feature,
                     f.string() << ": images are " << x.size(3) << "x" << x.size(2) << ", " << name_ << " takes "
                                << config_.feature / config_.in_channels << " pixels");

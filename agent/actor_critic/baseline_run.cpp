@@ -28,7 +28,7 @@ BaselineRun LoadBaselineCheckpoint(const fs::path& file, torch::Device device) {
   run.config = BaselineConfig::FromJson(m["model"]);
   run.modality = m["options"]["modality"].String();
   if (run.config.TakesImages()) {
-    MJNAV_CHECK(TdSemanticChannels(run.modality) == run.config.in_channels,
+    MJNAV_CHECK(ImageFeatureChannels(run.modality) == run.config.in_channels,
                 file.string() << ": options.modality " << run.modality << " does not fit model.in_channels "
                               << run.config.in_channels);
     run.net = MakeActorCriticNet(run.config);

@@ -58,6 +58,8 @@ class TdA3c : public ActorCriticNet {
     return out;
   }
 
+  bool scene_heads() const override { return true; }
+
  private:
   int64_t obs_;
   nn::Linear embed_{nullptr}, fusion_{nullptr};

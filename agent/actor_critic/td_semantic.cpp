@@ -62,6 +62,23 @@ class TdSemantic : public ActorCriticNet {
     return out;
   }
 
+  // The action values' squared error against the reference's, in both phases (on the expert's
+  // episodes, then on its own); the returns are not used.
+  PolicyLoss Loss(const Rollout& r, const ActorCriticSchedule&, bool) override {
+    std::vector<torch::Tensor> errors;
+    for (size_t t = 0; t < r.action_values.size(); ++t)
+      errors.push_back((r.action_values[t] - r.reference_values[t]).pow(2).mean(1));
+    PolicyLoss out;
+    out.loss = torch::stack(errors).mean();
+    out.value = out.loss.item<double>();
+    out.name = "value-regression";
+    return out;
+  }
+  bool uses_returns() const override { return false; }
+  const char* PolicyPhaseName(bool cloning) const override {
+    return cloning ? "value regression (expert's actions)" : "value regression (own actions)";
+  }
+
  private:
   int64_t side_ = 0;
   nn::Sequential tower_{nullptr};

@@ -18,8 +18,7 @@ TrainingEnvs::TrainingEnvs(std::vector<const dataset::Dataset*> scenes, const st
   MJNAV_CHECK(targets.size() == scenes_.size(), "training environments: targets for " << targets.size()
                                                                                       << " scenes, " << scenes_.size() << " scenes");
   labels_.stop_in_goal_region = settings.stop_in_goal_region;
-  labels_.stop_radius_m = settings.success_distance;
-  labels_.stop_angle_deg = settings.success_angle_deg;
+  labels_.stop_region = settings.region;
   for (size_t k = 0; k < scenes_.size(); ++k) {
     const dataset::Dataset& d = *scenes_[k];
     for (int g : targets[k]) {
@@ -31,7 +30,7 @@ TrainingEnvs::TrainingEnvs(std::vector<const dataset::Dataset*> scenes, const st
       goal.geodesic = benchmark::GeodesicTo(d, d.node[g]);
       goal.inside.resize(size_t(d.num_states()));
       for (int s = 0; s < d.num_states(); ++s)
-        goal.inside[size_t(s)] = benchmark::InGoalRegion(d, s, g, settings.success_distance, settings.success_angle_deg);
+        goal.inside[size_t(s)] = settings.region.Contains(d, s, g);
       if (Complete(d, goal)) goals_.push_back(std::move(goal));
     }
   }

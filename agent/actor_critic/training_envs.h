@@ -24,8 +24,7 @@ struct RewardSettings {
   double success_reward = 10.0;    ///< stop inside the goal region
   double collision_reward = -0.2;  ///< a move that collides
   int max_steps = 100;
-  double success_distance = 1.0;   ///< the benchmark's goal region
-  double success_angle_deg = 90.0;
+  benchmark::GoalRegion region;    ///< the benchmark's goal region (its heading test strict)
   bool stop_in_goal_region = true; ///< the expert's stop label (SampleOptions)
   int semantic_steps = 5;          ///< label goals: the goal region, actions from a view of the category
 };

@@ -30,15 +30,15 @@ torch::Tensor ModelInputs(const dataset::Dataset& d, const std::string& modality
   return out;
 }
 
-int TdSemanticChannels(const std::string& modality) {
+int ImageFeatureChannels(const std::string& modality) {
   if (modality == "semantic") return int(benchmark::SemanticCategories().size()) + 1;
   MJNAV_CHECK(modality == "depth" || modality == "rgb" || modality == "rgbd",
               "--modality: '" << modality << "' (TD-Semantic takes semantic, depth, rgb or rgbd)");
   return ChannelsOf(modality);
 }
 
-torch::Tensor TdSemanticInputs(const dataset::Dataset& d, const std::string& modality, const std::string& where) {
-  const int64_t channels = TdSemanticChannels(modality);
+torch::Tensor ImageFeatureInputs(const dataset::Dataset& d, const std::string& modality, const std::string& where) {
+  const int64_t channels = ImageFeatureChannels(modality);
   if (modality != "semantic") return ModelInputs(d, modality, where);
   MJNAV_CHECK(d.views.count == d.num_states() && d.modalities.semantic,
               where << ": has no segmentation views; --modality semantic needs them (render with semantic)");

@@ -16,10 +16,11 @@ inline constexpr float kDepthRange = 10.0f;  ///< m; depth / kDepthRange, clippe
 torch::Tensor ModelInputs(const dataset::Dataset& data, const std::string& modality,
                           const std::string& where);
 
-/// TD-Semantic's inputs: "semantic" is 6 masks from the rendered instance segmentation (one per
+/// The inputs of an agent whose features are the images themselves (its registry row's
+/// takes_images: TD-Semantic's): "semantic" is 6 masks from the rendered instance segmentation (one per
 /// benchmark::SemanticCategories() category, then one of every other object: our ground-truth
 /// stand-in for the reference's off-the-shelf detector), else ModelInputs' depth, rgb or rgbd.
-int TdSemanticChannels(const std::string& modality);
-torch::Tensor TdSemanticInputs(const dataset::Dataset& data, const std::string& modality, const std::string& where);
+int ImageFeatureChannels(const std::string& modality);
+torch::Tensor ImageFeatureInputs(const dataset::Dataset& data, const std::string& modality, const std::string& where);
 
 }  // namespace mjnav::agent

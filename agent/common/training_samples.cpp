@@ -52,8 +52,7 @@ uint8_t OptimalActions(const dataset::Dataset& data, const std::vector<int>& ste
                        const SampleOptions& options, std::array<int, kNumActions>* next_view) {
   if (next_view) next_view->fill(-1);
   const bool stop_here = state == target || (options.stop_in_goal_region &&
-                                             benchmark::InGoalRegion(data, state, target, options.stop_radius_m,
-                                                                     options.stop_angle_deg));
+                                             options.stop_region.Contains(data, state, target));
   if (!stop_here) return MovesCloser(data, steps, state, next_view);
   if (next_view) (*next_view)[kStop] = state;
   return uint8_t(1u << kStop);
@@ -108,7 +107,7 @@ std::vector<TrainingSample> MakeTrainingSamples(const dataset::Dataset& data, in
     std::vector<int> steps = benchmark::ActionsTo(data, g);
     auto stop_here = [&](int s) {
       return s == g || (options.stop_in_goal_region &&
-                        benchmark::InGoalRegion(data, s, g, options.stop_radius_m, options.stop_angle_deg));
+                        options.stop_region.Contains(data, s, g));
     };
     AppendSamples(data, scene, steps, stop_here, g, -1, options, rng, out);
   }

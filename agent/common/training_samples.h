@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "benchmark/scene_graph.h"
 #include "core/nav_graph.h"
 #include "core/rng.h"
 #include "dataset/dataset.h"
@@ -44,11 +45,10 @@ std::vector<int64_t> AllNodeViews(const dataset::Dataset& data, int k, int64_t o
 struct SampleOptions {
   double start_fraction = 0.2;  ///< share of samples with no previous action (episode starts)
   /// Where `stop` is the label: at the target view only (the paper's, a 1-in-hundreds class),
-  /// or in its whole goal region (within `stop_radius_m` and `stop_angle_deg`, the benchmark's
+  /// or in its whole goal region (`stop_region`, the benchmark's
   /// defaults), where stopping is what succeeds.
   bool stop_in_goal_region = true;
-  double stop_radius_m = 1.0;
-  double stop_angle_deg = 90.0;
+  benchmark::GoalRegion stop_region;
 };
 
 /// The moves one action closer by `steps` (fewest actions to a goal per state) at `state`, as

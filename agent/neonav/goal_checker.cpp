@@ -33,7 +33,7 @@ torch::Tensor GoalCheckerImpl::forward(torch::Tensor views, torch::Tensor target
   return out_->forward(torch::relu(body_->forward(h))).squeeze(1);
 }
 
-GoalCheckerScene MakeGoalCheckerScene(const dataset::Dataset& data, int k, int64_t offset, const GoalRegionRule& rule,
+GoalCheckerScene MakeGoalCheckerScene(const dataset::Dataset& data, int k, int64_t offset, const benchmark::GoalRegion& rule,
                                       double near_m) {
   GoalCheckerScene s;
   s.offset = offset;
@@ -45,16 +45,16 @@ GoalCheckerScene MakeGoalCheckerScene(const dataset::Dataset& data, int k, int64
   for (int t = 0; t < data.num_states(); ++t) {
     const Eigen::Vector2d at = data.position[t].head<2>();
     for (int x = 0; x < data.num_states(); ++x) {
-      if (benchmark::InGoalRegion(data, x, t, rule.radius_m, rule.angle_deg))
+      if (rule.Contains(data, x, t))
         s.in_region[size_t(t)].push_back(offset + x);
       else if ((data.position[x].head<2>() - at).norm() <= near_m)
-        (benchmark::InGoalRegion(data, x, t, near_m, rule.angle_deg) ? s.looking_alike : s.near)[size_t(t)].push_back(offset + x);
+        (benchmark::InGoalRegion(data, x, t, near_m, rule.angle_deg, rule.heading) ? s.looking_alike : s.near)[size_t(t)].push_back(offset + x);
     }
   }
   return s;
 }
 
-void AppendNaturalPairs(const dataset::Dataset& data, int k, int64_t offset, const GoalRegionRule& rule, int targets,
+void AppendNaturalPairs(const dataset::Dataset& data, int k, int64_t offset, const benchmark::GoalRegion& rule, int targets,
                         int max_actions, Rng& rng, LabelledPairs& out) {
   std::vector<int> all(size_t(data.num_states()));
   for (int i = 0; i < data.num_states(); ++i) all[size_t(i)] = i;
@@ -67,7 +67,7 @@ void AppendNaturalPairs(const dataset::Dataset& data, int k, int64_t offset, con
       if (steps[x] < 0 || steps[x] > max_actions) continue;
       for (int v : NodeViews(data, x, k)) out.views.push_back(offset + v);
       out.target.push_back(offset + t);
-      out.in_region.push_back(benchmark::InGoalRegion(data, x, t, rule.radius_m, rule.angle_deg));
+      out.in_region.push_back(rule.Contains(data, x, t));
     }
   }
 }

@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "benchmark/scene_graph.h"
 #include "core/rng.h"
 #include "dataset/dataset.h"
 
@@ -41,12 +42,7 @@ struct GoalCheckerScene {
   int64_t states = 0;
 };
 
-struct GoalRegionRule {
-  double radius_m = 1.0;
-  double angle_deg = 90.0;
-};
-
-GoalCheckerScene MakeGoalCheckerScene(const dataset::Dataset& data, int k, int64_t offset, const GoalRegionRule& rule,
+GoalCheckerScene MakeGoalCheckerScene(const dataset::Dataset& data, int k, int64_t offset, const benchmark::GoalRegion& rule,
                                       double near_m = 2.5);
 
 /// Pairs drawn as the natural (state, target) mix of episodes: for each sampled target, every
@@ -56,7 +52,7 @@ struct LabelledPairs {
   std::vector<int64_t> target;  ///< global
   std::vector<uint8_t> in_region;
 };
-void AppendNaturalPairs(const dataset::Dataset& data, int k, int64_t offset, const GoalRegionRule& rule, int targets,
+void AppendNaturalPairs(const dataset::Dataset& data, int k, int64_t offset, const benchmark::GoalRegion& rule, int targets,
                         int max_actions, Rng& rng, LabelledPairs& out);
 
 struct GoalCheckerTraining {

@@ -117,7 +117,7 @@ void Trainer::LoadData() {
     sampling.stop_in_goal_region = opt_.stop_label != "target";
     // facing: within the region's radius with the target view's heading (less than half a
     // rotation off); elsewhere in the region the label is the rotation towards it.
-    if (opt_.stop_label == "facing") sampling.stop_angle_deg = 180.0 / d.grid.views;
+    if (opt_.stop_label == "facing") sampling.stop_region.angle_deg = 180.0 / d.grid.views;
     const bool labels = opt_.model.goal == "label";
     const std::vector<TrainingSample> made =
         labels ? MakeLabelSamples(d, int(k), benchmark::SemanticCategories(), sampling, opt_.semantic_steps, rng)
@@ -157,7 +157,7 @@ void Trainer::LoadData() {
 
 void Trainer::AddCheckerScene(const dataset::Dataset& d, int k, int scenes, int64_t offset, Rng& rng) {
   constexpr int kCalibrationTargets = 64, kCalibrationActions = 16;
-  const GoalRegionRule rule;  // the bench's defaults, as the stop labels
+  const benchmark::GoalRegion rule;  // the bench's defaults, as the stop labels
   const bool held_out = scenes >= 8 && k % 8 == 7;
   if (held_out) {
     AppendNaturalPairs(d, opt_.model.views, offset, rule, kCalibrationTargets, kCalibrationActions, rng, calibration_);

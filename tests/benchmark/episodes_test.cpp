@@ -305,7 +305,7 @@ TEST_CASE("stop semantics with and without stop") {
   // inclusive one.
   CHECK_FALSE(r[1].success);
   EpisodeSettings inclusive;
-  inclusive.heading_test = HeadingTest::kInclusive;
+  inclusive.region.heading = HeadingTest::kInclusive;
   CHECK(RunEpisodes({&d}, {{0, 1, 0, "x"}}, policy, inclusive)[0].success);
   EpisodeSettings without;
   without.stop = false;
@@ -320,9 +320,9 @@ TEST_CASE("stop semantics with and without stop") {
   CHECK(o[0].success);
   CHECK(o[0].success);
   CHECK(o[0].actions.size() <= size_t(o[0].shortest_actions));  // the region is entered, at the latest at the view
-  without.heading_test = HeadingTest::kInclusive;  // a wider region: entered before the view
+  without.region.heading = HeadingTest::kInclusive;  // a wider region: entered before the view
   CHECK(RunEpisodes({&d}, {{0, 0, far, "x"}}, *oracle, without)[0].actions.size() < size_t(o[0].shortest_actions));
-  without.heading_test = HeadingTest::kStrict;
+  without.region.heading = HeadingTest::kStrict;
   // With the full budget (the threshold curve) every episode makes max_steps moves, stop never
   // taken, and the path up to the region is the same as when it ends there.
   without.full_budget = true;

@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include <functional>
+#include <set>
 
 #include "benchmark/scene_graph.h"
 #include "benchmark/stop_probe.h"
@@ -85,6 +86,47 @@ TEST_CASE("the stop probe counts first choices in and out of the goal region") {
 
   CHECK_THROWS_WITH(ProbeStop(exact, data, {{1, 0}}, o), Catch::Contains("scene 1 out of range"));
   CHECK_THROWS_WITH(ProbeStop(exact, data, {{0, 100000}}, o), Catch::Contains("target state 100000 out of range"));
+}
+
+TEST_CASE("probe goals: the split's trained targets, or seeded other target views of each scene") {
+  SplitScenes scenes;
+  scenes.names = {"a", "b"};
+  for (const auto& name : scenes.names) {
+    dataset::Dataset d = testing::LatticeDataset(4, 4, {}, name);
+    for (int k = 0; k < 3; ++k) {
+      dataset::ObjectRecord o;
+      o.id = k;
+      o.category = k == 0 ? "Table" : k == 1 ? "Couch" : "TV";
+      d.objects.push_back(o);
+      for (int s = 4 * k; s < 4 * k + 4; ++s) d.visibility.push_back({s, k, 0.1f, {0, 0, 1, 1}, 1.0f, true});
+    }
+    scenes.data.push_back(d);
+  }
+  Split split;
+  split.train = scenes.names;
+  split.targets["a"] = {{1, 0, "Table", ""}, {5, 1, "Couch", ""}};
+  split.targets["b"] = {{9, 2, "TV", ""}};
+
+  const auto trained = ProbeGoals(split, "split.json", scenes, "trained", 3, 0);
+  REQUIRE(trained.size() == 3);
+  CHECK((trained[0].scene == 0 && trained[0].target == 1));
+  CHECK((trained[1].scene == 0 && trained[1].target == 5));
+  CHECK((trained[2].scene == 1 && trained[2].target == 9));
+
+  const auto novel = ProbeGoals(split, "split.json", scenes, "novel", 2, 7);
+  REQUIRE(novel.size() == 4);  // two a scene, none of them a trained target
+  for (const auto& g : novel) {
+    CHECK(g.target < 12);  // a view of an object
+    const auto& mine = split.targets[scenes.names[size_t(g.scene)]];
+    for (const auto& t : mine) CHECK(g.target != t.state);
+  }
+  const auto again = ProbeGoals(split, "split.json", scenes, "novel", 2, 7);
+  for (size_t i = 0; i < novel.size(); ++i) CHECK(again[i].target == novel[i].target);
+
+  Split none = split;
+  none.targets.clear();
+  CHECK_THROWS_WITH(ProbeGoals(none, "my split.json", scenes, "trained", 2, 0),
+                    Catch::Contains("my split.json: no trained targets to probe"));
 }
 
 }  // namespace

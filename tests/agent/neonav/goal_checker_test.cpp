@@ -40,7 +40,7 @@ torch::Tensor PlaceFeatures(const dataset::Dataset& d) {
 
 TEST_CASE("the checker's pairs: the region, the looking-alike states and the other near ones") {
   const dataset::Dataset d = testing::LatticeDataset(8, 6);
-  const GoalCheckerScene s = MakeGoalCheckerScene(d, 4, 100, GoalRegionRule{}, 2.5);
+  const GoalCheckerScene s = MakeGoalCheckerScene(d, 4, 100, benchmark::GoalRegion{}, 2.5);
   REQUIRE(s.states == d.num_states());
   CHECK(s.views.size() == size_t(d.num_states()) * 4);
   CHECK(s.views[0] == 100);  // offset added; view 0 is the state itself
@@ -65,10 +65,10 @@ TEST_CASE("the checker's pairs: the region, the looking-alike states and the oth
 TEST_CASE("the goal checker learns the region from place features and sets its threshold", "[torch]") {
   const dataset::Dataset d = testing::LatticeDataset(8, 6);
   const torch::Tensor f = PlaceFeatures(d);
-  std::vector<GoalCheckerScene> scenes = {MakeGoalCheckerScene(d, 4, 0, GoalRegionRule{})};
+  std::vector<GoalCheckerScene> scenes = {MakeGoalCheckerScene(d, 4, 0, benchmark::GoalRegion{})};
   LabelledPairs natural;
   Rng rng(2);
-  AppendNaturalPairs(d, 4, 0, GoalRegionRule{}, 40, 12, rng, natural);
+  AppendNaturalPairs(d, 4, 0, benchmark::GoalRegion{}, 40, 12, rng, natural);
   REQUIRE(natural.views.size() == natural.target.size() * 4);
   GoalCheckerTraining t;
   t.steps = 1500;
