@@ -26,7 +26,7 @@ void FakeScene(const fs::path& dir) {
   std::ofstream(dir / scenes::kSceneXml) << "<mujoco/>";
 }
 
-TEST_CASE("a folder of scene folders stands for each of them, by name; a scene folder for itself") {
+TEST_CASE("a folder of scene folders stands for each of them by name, a scene folder for itself") {
   const fs::path root = Fresh("list");
   FakeScene(root / "set/house_0001");
   FakeScene(root / "set/house_0000");
