@@ -72,6 +72,7 @@ add_subdirectory(bench)
 add_subdirectory(results)
 add_subdirectory(study)
 add_subdirectory(cli)
+add_subdirectory(python)
 
 option(MJNAV_BUILD_TESTS "Build the Catch2 test executables" ON)
 if(MJNAV_BUILD_TESTS)

@@ -9,7 +9,7 @@ PACKAGES=(
   libmujoco-dev libqhull-dev libassimp-dev libzip-dev libmeshoptimizer-dev libeigen3-dev libre2-dev
   nlohmann-json3-dev libcli11-dev catch2 libstb-dev
   libosmesa6-dev libhdf5-dev libmatio-dev libpng-dev libssl-dev
-  python3-h5py python3-scipy python3-numpy python3-pil python3-torch
+  python3-h5py python3-scipy python3-numpy python3-pil python3-torch python3-dev pybind11-dev
   libtorch-dev libopenblas0-pthread libgloo-dev slurm-wlm munge
   sweethome3d-furniture assimp-testmodels
   chromium

@@ -41,6 +41,15 @@ mjnav_add_test_executable(scenes_tests
 )
 target_link_libraries(scenes_tests PRIVATE mjnav::scenes mjnav::core PkgConfig::LIBZIP)
 
+# The Python package (python/): mjnav.Dataset and mjnav.Split against h5py and json.
+add_test(NAME python.dataset
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/python/test_dataset.py $<TARGET_FILE:mjnav>
+                 ${CMAKE_BINARY_DIR}/python ${CMAKE_BINARY_DIR}/python_test_out/dataset)
+# mjnav.bench: Python policies give the CLI's results.json (the oracle replayed, the random walk).
+add_test(NAME python.bench
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/python/test_bench.py $<TARGET_FILE:mjnav>
+                 ${CMAKE_BINARY_DIR}/python ${CMAKE_BINARY_DIR}/python_test_out/bench)
+
 # The command line: bad flags fail with one clear line and a non-zero exit.
 add_subdirectory(cli)
 

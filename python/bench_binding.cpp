@@ -1,0 +1,185 @@
+// mjnav.bench: Python policies scored by the harness `mjnav bench` runs (results/bench_run.h),
+// writing the same results folder.
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include <pybind11/numpy.h>
+#include <pybind11/stl.h>
+
+#include "benchmark/policy.h"
+#include "core/error.h"
+#include "results/bench_run.h"
+#include "python/bindings.h"
+
+namespace py = pybind11;
+
+namespace mjnav::python {
+namespace {
+
+/// An attribute of `policy`, or `fallback` when it has none.
+template <typename T>
+T AttributeOr(const py::object& policy, const char* name, T fallback) {
+  return py::hasattr(policy, name) ? policy.attr(name).cast<T>() : fallback;
+}
+
+/// A Python callable as a bench policy: called with a batch of queries (a dict of int32 arrays),
+/// it returns [B, 7] action probabilities or [B] actions.
+class PythonPolicy : public benchmark::Policy {
+ public:
+  PythonPolicy(py::object policy, std::string label) : policy_(std::move(policy)), label_(std::move(label)) {
+    py::gil_scoped_acquire gil;
+    MJNAV_CHECK(PyCallable_Check(policy_.ptr()), "policy '" << label_ << "': is not callable");
+    name_ = AttributeOr<std::string>(policy_, "name", label_);
+    stochastic_ = AttributeOr<bool>(policy_, "stochastic", false);
+    semantic_ = AttributeOr<bool>(policy_, "semantic_goals", false);
+    view_ = AttributeOr<bool>(policy_, "view_goals", true);
+  }
+  ~PythonPolicy() override {
+    py::gil_scoped_acquire gil;
+    policy_ = py::object();
+  }
+
+  std::string name() const override { return name_; }
+  bool stochastic() const override { return stochastic_; }
+  bool semantic_goals() const override { return semantic_; }
+  bool view_goals() const override { return view_; }
+
+  std::vector<benchmark::ActionProbabilities> Act(const std::vector<benchmark::PolicyQuery>& queries) override {
+    py::gil_scoped_acquire gil;
+    const py::ssize_t n = py::ssize_t(queries.size());
+    py::array_t<int32_t> scene(n), state(n), target(n), prev(n), label(n), episode(n), step(n);
+    for (py::ssize_t i = 0; i < n; ++i) {
+      const benchmark::PolicyQuery& q = queries[size_t(i)];
+      scene.mutable_at(i) = q.scene, state.mutable_at(i) = q.state, target.mutable_at(i) = q.target;
+      prev.mutable_at(i) = q.prev_action, label.mutable_at(i) = q.goal_label;
+      episode.mutable_at(i) = q.episode, step.mutable_at(i) = q.step;
+    }
+    py::dict batch(py::arg("scene") = scene, py::arg("state") = state, py::arg("target") = target,
+                   py::arg("prev_action") = prev, py::arg("goal_label") = label, py::arg("episode") = episode,
+                   py::arg("step") = step);
+    py::array answer = py::array::ensure(policy_(batch));
+    MJNAV_CHECK(answer, "policy '" << label_ << "': returned something that is not an array");
+    std::vector<benchmark::ActionProbabilities> out(queries.size());
+    const char kind = answer.dtype().kind();
+    if (answer.ndim() == 1 && answer.shape(0) == n && (kind == 'i' || kind == 'u')) {
+      auto actions = answer.cast<py::array_t<int64_t, py::array::c_style | py::array::forcecast>>();
+      for (py::ssize_t i = 0; i < n; ++i) {
+        const int64_t a = actions.at(i);
+        MJNAV_CHECK(a >= 0 && a < kNumActions,
+                    "policy '" << label_ << "': action " << a << " for query " << i << " is not in 0.." << kNumActions - 1);
+        out[size_t(i)].fill(0.f);
+        out[size_t(i)][size_t(a)] = 1.f;
+      }
+      return out;
+    }
+    MJNAV_CHECK(answer.ndim() == 2 && answer.shape(0) == n && answer.shape(1) == kNumActions,
+                "policy '" << label_ << "': returned an array of shape " << ShapeText(answer) << " for " << n
+                           << " queries; expected [" << n << ", 7] action probabilities or [" << n << "] actions");
+    auto p = answer.cast<py::array_t<float, py::array::c_style | py::array::forcecast>>();
+    for (py::ssize_t i = 0; i < n; ++i) {
+      double sum = 0;
+      for (int a = 0; a < kNumActions; ++a) {
+        const float v = p.at(i, a);
+        MJNAV_CHECK(std::isfinite(v) && v >= 0,
+                    "policy '" << label_ << "': probability " << v << " of action " << a << " for query " << i
+                               << " is not a finite non-negative number");
+        out[size_t(i)][size_t(a)] = v;
+        sum += v;
+      }
+      MJNAV_CHECK(sum > 0, "policy '" << label_ << "': the probabilities for query " << i << " are all 0");
+    }
+    return out;
+  }
+
+ private:
+  static std::string ShapeText(const py::array& a) {
+    std::string s = "(";
+    for (py::ssize_t d = 0; d < a.ndim(); ++d) s += (d ? ", " : "") + std::to_string(a.shape(d));
+    return s + (a.ndim() == 1 ? ",)" : ")");
+  }
+
+  py::object policy_;
+  std::string label_, name_;
+  bool stochastic_ = false, semantic_ = false, view_ = true;
+};
+
+/// A number of `what` within [lo, hi], as the CLI's flag checks it.
+template <typename T>
+T InRange(T value, T lo, T hi, const char* what) {
+  MJNAV_CHECK(value >= lo && value <= hi, what << ": " << value << " is out of range [" << lo << ", " << hi << "]");
+  return value;
+}
+
+}  // namespace
+
+void BindBench(py::module_& m) {
+  m.def(
+      "bench",
+      [](py::dict agents, const std::string& data, const std::string& split, const std::string& out,
+         const std::string& suite, const std::string& stop, uint64_t seed, int tasks_per_group, int novel_targets,
+         int max_steps, double success_distance, double success_angle, const std::string& goal_heading,
+         int semantic_steps, int threshold_steps, int maps, const std::string& scene_dir, const std::string& tasks,
+         bool force) {
+        MJNAV_CHECK(!agents.empty(), "agents: give at least one, as {\"label\": policy}");
+        MJNAV_CHECK(stop == "on" || stop == "off", "stop: expected on or off, got " << stop);
+        MJNAV_CHECK(goal_heading == "strict" || goal_heading == "inclusive",
+                    "goal_heading: expected strict or inclusive, got " << goal_heading);
+        results::BenchRunOptions o;
+        results::BenchSettings& s = o.s;
+        s.data = data;
+        s.split = split;
+        s.suite = suite;
+        s.stop = stop;
+        s.tasks_file = tasks;
+        s.scene_dir = scene_dir;
+        s.goal_heading = goal_heading;
+        s.sampler.seed = seed;
+        s.sampler.tasks_per_group = InRange(tasks_per_group, 1, 1000000, "tasks_per_group");
+        s.sampler.novel_targets = InRange(novel_targets, 5, 100000, "novel_targets");
+        s.sampler.semantic_steps = InRange(semantic_steps, 0, 1000, "semantic_steps");
+        s.episodes.max_steps = InRange(max_steps, 1, 100000, "max_steps");
+        MJNAV_CHECK(std::isfinite(success_distance) && std::isfinite(success_angle),
+                    "success_distance and success_angle must be finite");
+        s.episodes.region.radius_m = InRange(success_distance, 0.0, 100.0, "success_distance");
+        s.episodes.region.angle_deg = InRange(success_angle, 0.0, 180.0, "success_angle");
+        s.threshold_steps = InRange(threshold_steps, 1, 100000, "threshold_steps");
+        s.maps = InRange(maps, 0, 1000, "maps");
+        o.out = out;
+        o.command = "mjnav.bench (Python)";
+        o.suite_given = true;
+        o.force = force;
+        std::vector<results::BenchAgentSource> sources;
+        for (auto [key, value] : agents) {
+          const std::string label = py::str(key);
+          py::object policy = py::reinterpret_borrow<py::object>(value);
+          sources.push_back({label, {""}, [policy, label](const std::string&, const benchmark::SplitScenes&) {
+                               return std::unique_ptr<benchmark::Policy>(new PythonPolicy(policy, label));
+                             }});
+        }
+        {
+          py::gil_scoped_release unlocked;
+          results::RunBench(o, sources);
+        }
+        return out;
+      },
+      py::arg("agents"), py::arg("data"), py::arg("split"), py::arg("out"), py::arg("suite") = "cross-scene",
+      py::arg("stop") = "on", py::arg("seed") = 0, py::arg("tasks_per_group") = 1000, py::arg("novel_targets") = 40,
+      py::arg("max_steps") = 100, py::arg("success_distance") = 1.0, py::arg("success_angle") = 90.0,
+      py::arg("goal_heading") = "strict", py::arg("semantic_steps") = 5, py::arg("threshold_steps") = 40,
+      py::arg("maps") = 5, py::arg("scene_dir") = "", py::arg("tasks") = "", py::arg("force") = false,
+      R"doc(
+Scores Python policies as `mjnav bench` scores its agents, and writes the same results folder
+(results.json with every episode, scores.json, table.md/.csv/.html/.tex, curves, maps).
+
+agents: {label: policy}. A policy is a callable taking a batch of queries, a dict of int32 arrays
+of one length B: scene (index into the split's scenes of the suite, in its order), state, target
+(the target view's state), prev_action (-1 at an episode start), goal_label (semantic goals;
+-1 for a target view), episode and step; it returns [B, 7] action probabilities or [B] actions.
+Optional attributes: name (shown in the tables; default the label), stochastic (draw the action
+from the probabilities with the bench's seeded generator instead of taking the most probable),
+semantic_goals, view_goals. The other arguments are `mjnav bench`'s flags, with their defaults.)doc");
+}
+
+}  // namespace mjnav::python

@@ -1,0 +1,18 @@
+#pragma once
+// The pieces of the `mjnav` Python extension (pybind11), one file each: errors, datasets,
+// splits, the bench. The module itself is python/mjnav_module.cpp; the package around it python/mjnav/.
+
+#include <pybind11/pybind11.h>
+
+namespace mjnav::python {
+
+/// mjnav.Error (a RuntimeError) for mjnav's one-line errors, and MemoryError for bad_alloc.
+void BindErrors(pybind11::module_& m);
+/// mjnav.Dataset: a scene's dataset file, its graph and its views as NumPy arrays.
+void BindDataset(pybind11::module_& m);
+/// mjnav.Split: a split.json, its scenes and target views.
+void BindSplit(pybind11::module_& m);
+/// mjnav.bench: Python policies scored by `mjnav bench`'s harness, into its results folder.
+void BindBench(pybind11::module_& m);
+
+}  // namespace mjnav::python

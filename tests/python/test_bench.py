@@ -1,0 +1,120 @@
+#!/usr/bin/env python3
+"""mjnav.bench (python/bench_binding.cpp) against `mjnav bench`: a Python policy that replays
+the CLI oracle's actions, and a Python uniform random walk under the same seed, give results.json
+and table.md byte-identical to the CLI's; a policy's bad answer, its own exception and an
+out-of-range setting raise, and leave no results behind.
+
+Usage: test_bench.py MJNAV_EXECUTABLE BUILD_PYTHON_DIR WORK_DIR"""
+import json
+import os
+import shutil
+import subprocess
+import sys
+
+import numpy as np
+
+mjnav_exe, package_dir, work = sys.argv[1], sys.argv[2], sys.argv[3]
+sys.path.insert(0, package_dir)
+import mjnav  # noqa: E402
+
+
+def run(*args):
+    r = subprocess.run([mjnav_exe, *args], capture_output=True, text=True, timeout=600)
+    assert r.returncode == 0, (args, r.stderr)
+    return r
+
+
+def read(path):
+    with open(path, "rb") as f:
+        return f.read()
+
+
+shutil.rmtree(work, ignore_errors=True)
+os.makedirs(work)
+run("scenes", "generate", "--out", f"{work}/scenes", "--count", "2", "--seed", "5", "--catalog", "primitives",
+    "--style", "flat")
+run("render", f"{work}/scenes", "--out", f"{work}/data", "--size", "16", "--jobs", "2")
+run("split", "make", f"{work}/data", "--train", "1", "--test", "1", "--targets-per-scene", "3", "--seed", "0",
+    "--out", f"{work}/split.json")
+common = dict(data=f"{work}/data", split=f"{work}/split.json", suite="cross-scene", tasks_per_group=15, seed=3,
+              maps=1)
+cli_flags = ["--data", common["data"], "--split", common["split"], "--suite", "cross-scene", "--tasks-per-group", "15",
+             "--seed", "3", "--maps", "1"]
+
+for agent in ("oracle", "random"):
+    run("bench", *cli_flags, "--agent", agent, "--out", f"{work}/cli_{agent}")
+cli = {a: json.load(open(f"{work}/cli_{a}/results.json")) for a in ("oracle", "random")}
+
+
+class Replay:
+    """The CLI oracle's actions, episode by episode (the bench numbers its episodes by task). The
+    bench also runs every task for the distance-threshold curve (stop off, 40 steps, episodes
+    numbered from 0 again; not in results.json): past the recorded actions it turns in place."""
+
+    def __init__(self, results):
+        entry = results["agents"][0]
+        self.name = entry["agent"]
+        self.actions = [e["actions"] for e in entry["episodes"]]
+        self.calls = 0
+
+    def __call__(self, batch):
+        self.calls += 1
+        assert set(batch) == {"scene", "state", "target", "prev_action", "goal_label", "episode", "step"}, batch.keys()
+        assert all(v.dtype == np.int32 and v.shape == batch["state"].shape for v in batch.values())
+        return np.array([self.actions[e][s] if s < len(self.actions[e]) else 4
+                         for e, s in zip(batch["episode"], batch["step"])], dtype=np.int64)
+
+
+replay = Replay(cli["oracle"])
+mjnav.bench({"oracle": replay}, out=f"{work}/py_oracle", **common)
+assert replay.calls > 0
+for name in ("results.json", "table.md", "scores.json"):
+    assert read(f"{work}/py_oracle/{name}") == read(f"{work}/cli_oracle/{name}"), name
+
+
+class Uniform:
+    name = cli["random"]["agents"][0]["agent"]
+    stochastic = True
+    semantic_goals = True
+
+    def __call__(self, batch):
+        return np.full((len(batch["state"]), 7), 1.0 / 7, dtype=np.float32)
+
+
+mjnav.bench({"random": Uniform()}, out=f"{work}/py_random", **common)
+for name in ("results.json", "table.md", "scores.json"):
+    assert read(f"{work}/py_random/{name}") == read(f"{work}/cli_random/{name}"), name
+successes = sum(e["success"] for e in cli["oracle"]["agents"][0]["episodes"])
+assert successes == len(cli["oracle"]["agents"][0]["episodes"]) > 0, successes  # the oracle always arrives
+
+
+def refused(policy, expected, error=mjnav.Error, **settings):
+    out = f"{work}/refused"
+    shutil.rmtree(out, ignore_errors=True)
+    try:
+        mjnav.bench({"bad": policy}, out=out, **dict(common, **settings))
+        raise AssertionError("no error: " + expected)
+    except error as e:
+        assert expected in str(e), (expected, str(e))
+    assert not os.path.exists(f"{out}/results.json"), "a refused bench left results.json"
+
+
+refused(lambda b: np.zeros((len(b["state"]), 3), np.float32), "returned an array of shape")
+refused(lambda b: np.full(len(b["state"]), 9, np.int64), "action 9 for query 0 is not in 0..6")
+refused(lambda b: np.full((len(b["state"]), 7), np.nan, np.float32), "is not a finite non-negative number")
+refused(lambda b: np.zeros((len(b["state"]), 7), np.float32), "are all 0")
+refused(lambda b: "north", "returned an array of shape () for")
+
+
+def raises(batch):
+    raise ValueError("the policy's own error")
+
+
+refused(raises, "the policy's own error", error=ValueError)
+refused(Uniform(), "tasks_per_group: 0 is out of range", tasks_per_group=0)
+refused(Uniform(), "stop: expected on or off", stop="maybe")
+refused(42, "policy 'bad': is not callable")
+refused(Uniform(), "missing", split=f"{work}/missing.json")
+
+shutil.rmtree(work)
+print("python bench: ok")
