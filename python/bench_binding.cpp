@@ -2,6 +2,7 @@
 // writing the same results folder.
 
 #include <cmath>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -24,21 +25,30 @@ T AttributeOr(const py::object& policy, const char* name, T fallback) {
   return py::hasattr(policy, name) ? policy.attr(name).cast<T>() : fallback;
 }
 
+/// A Python object shared by C++ code that runs without the GIL: copying the pointer touches no
+/// Python reference count, and the last owner takes the GIL to release the object.
+using SharedObject = std::shared_ptr<py::object>;
+
+SharedObject Share(py::object o) {
+  return SharedObject(new py::object(std::move(o)), [](py::object* p) {
+    py::gil_scoped_acquire gil;
+    delete p;
+  });
+}
+
 /// A Python callable as a bench policy: called with a batch of queries (a dict of int32 arrays),
-/// it returns [B, 7] action probabilities or [B] actions.
+/// it returns [B, 7] action probabilities or [B] actions. The bench runs without the GIL; every
+/// call into Python takes it.
 class PythonPolicy : public benchmark::Policy {
  public:
-  PythonPolicy(py::object policy, std::string label) : policy_(std::move(policy)), label_(std::move(label)) {
+  PythonPolicy(SharedObject policy, std::string label) : policy_(std::move(policy)), label_(std::move(label)) {
     py::gil_scoped_acquire gil;
-    MJNAV_CHECK(PyCallable_Check(policy_.ptr()), "policy '" << label_ << "': is not callable");
-    name_ = AttributeOr<std::string>(policy_, "name", label_);
-    stochastic_ = AttributeOr<bool>(policy_, "stochastic", false);
-    semantic_ = AttributeOr<bool>(policy_, "semantic_goals", false);
-    view_ = AttributeOr<bool>(policy_, "view_goals", true);
-  }
-  ~PythonPolicy() override {
-    py::gil_scoped_acquire gil;
-    policy_ = py::object();
+    const py::object& p = *policy_;
+    MJNAV_CHECK(PyCallable_Check(p.ptr()), "policy '" << label_ << "': is not callable");
+    name_ = AttributeOr<std::string>(p, "name", label_);
+    stochastic_ = AttributeOr<bool>(p, "stochastic", false);
+    semantic_ = AttributeOr<bool>(p, "semantic_goals", false);
+    view_ = AttributeOr<bool>(p, "view_goals", true);
   }
 
   std::string name() const override { return name_; }
@@ -59,7 +69,7 @@ class PythonPolicy : public benchmark::Policy {
     py::dict batch(py::arg("scene") = scene, py::arg("state") = state, py::arg("target") = target,
                    py::arg("prev_action") = prev, py::arg("goal_label") = label, py::arg("episode") = episode,
                    py::arg("step") = step);
-    py::array answer = py::array::ensure(policy_(batch));
+    py::array answer = py::array::ensure((*policy_)(batch));
     MJNAV_CHECK(answer, "policy '" << label_ << "': returned something that is not an array");
     std::vector<benchmark::ActionProbabilities> out(queries.size());
     const char kind = answer.dtype().kind();
@@ -100,7 +110,7 @@ class PythonPolicy : public benchmark::Policy {
     return s + (a.ndim() == 1 ? ",)" : ")");
   }
 
-  py::object policy_;
+  SharedObject policy_;
   std::string label_, name_;
   bool stochastic_ = false, semantic_ = false, view_ = true;
 };
@@ -153,7 +163,7 @@ void BindBench(py::module_& m) {
         std::vector<results::BenchAgentSource> sources;
         for (auto [key, value] : agents) {
           const std::string label = py::str(key);
-          py::object policy = py::reinterpret_borrow<py::object>(value);
+          const SharedObject policy = Share(py::reinterpret_borrow<py::object>(value));
           sources.push_back({label, {""}, [policy, label](const std::string&, const benchmark::SplitScenes&) {
                                return std::unique_ptr<benchmark::Policy>(new PythonPolicy(policy, label));
                              }});
