@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# mjnav's one entry point: ./run.sh build | test | sanitize | fuzz [SECONDS] | demo
+# mjnav's one entry point: ./run.sh build | test | install | sanitize | fuzz [SECONDS] | demo
 # Works as root on a fresh Debian 12 machine: installs what is missing, then builds.
 set -euo pipefail
 cd "$(dirname "$0")"
@@ -165,6 +165,17 @@ demo() {
   echo "    $out/bench/*/results.json"
 }
 
+# ./run.sh install: build, then the mjnav executable and Python package under /usr/local (or
+# $MJNAV_PREFIX), where `mjnav` and `python3 -c 'import mjnav'` find them.
+install_mjnav() {
+  build
+  local prefix="${MJNAV_PREFIX:-/usr/local}" sudo=""
+  [ "$(id -u)" -eq 0 ] || [ -w "$prefix" ] || sudo=sudo
+  say "Installing into $prefix"
+  $sudo cmake --install build --prefix "$prefix"
+  say "Installed $prefix/bin/mjnav and the Python package mjnav"
+}
+
 # ./run.sh study NAME: studies/NAME.json into results/studies/NAME/, resumable (run it again).
 study() {
   build
@@ -176,13 +187,16 @@ case "${1:-}" in
   build) build ;;
   study) study "${2:-}" ;;
   test) run_tests ;;
+  install) install_mjnav ;;
   sanitize) sanitize ;;
   fuzz) fuzz "${2:-600}" ;;
   demo) demo ;;
   *)
-    echo "usage: ./run.sh build | test | sanitize | fuzz [SECONDS] | demo | study NAME" >&2
+    echo "usage: ./run.sh build | test | install | sanitize | fuzz [SECONDS] | demo | study NAME" >&2
     echo "  build  install missing Debian packages (apt-get), configure and build (Release)" >&2
     echo "  test   build, then run every test through ctest" >&2
+    echo "  install  build, then install the mjnav executable and Python package under /usr/local" >&2
+    echo "         (MJNAV_PREFIX=DIR for another prefix; python3 -c 'import mjnav' finds them there)" >&2
     echo "  sanitize  build with ASan + UBSan (build-asan/), run the corpus and the core, scenes and" >&2
     echo "         dataset tests under it" >&2
     echo "  fuzz [SECONDS]  build the libFuzzer targets with clang (build-fuzz/) and fuzz each reader" >&2

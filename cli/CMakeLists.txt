@@ -30,3 +30,6 @@ add_executable(mjnav
 )
 find_package(OpenSSL REQUIRED)
 target_link_libraries(mjnav PRIVATE OpenSSL::Crypto mjnav::study mjnav::results mjnav::bench mjnav::agent mjnav::benchmark mjnav::renderer mjnav::dataset mjnav::scenes mjnav::core CLI11::CLI11 mujoco::mujoco)
+
+# `cmake --install build` (./run.sh install): the executable into PREFIX/bin (/usr/local/bin).
+install(TARGETS mjnav RUNTIME DESTINATION bin)

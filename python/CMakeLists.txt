@@ -28,3 +28,12 @@ foreach(file ${MJNAV_PYTHON_SOURCES})
   add_custom_command(TARGET mjnav_python POST_BUILD
     COMMAND ${CMAKE_COMMAND} -E copy_if_different ${CMAKE_CURRENT_SOURCE_DIR}/mjnav/${file} ${MJNAV_PYTHON_DIR}/${file})
 endforeach()
+
+# `cmake --install build` (./run.sh install): the package where Debian's Python looks,
+# PREFIX/lib/python3.X/dist-packages (with the default prefix /usr/local, on sys.path).
+set(MJNAV_PYTHON_INSTALL_DIR "lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages"
+    CACHE STRING "where `cmake --install` puts the mjnav Python package, relative to the prefix")
+install(TARGETS mjnav_python LIBRARY DESTINATION ${MJNAV_PYTHON_INSTALL_DIR}/mjnav)
+foreach(file ${MJNAV_PYTHON_SOURCES})
+  install(FILES mjnav/${file} DESTINATION ${MJNAV_PYTHON_INSTALL_DIR}/mjnav)
+endforeach()

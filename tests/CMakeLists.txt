@@ -49,6 +49,10 @@ add_test(NAME python.dataset
 add_test(NAME python.bench
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/python/test_bench.py $<TARGET_FILE:mjnav>
                  ${CMAKE_BINARY_DIR}/python ${CMAKE_BINARY_DIR}/python_test_out/bench)
+# cmake --install (./run.sh install) into a scratch prefix: the installed package imports.
+add_test(NAME python.install
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/python/test_install.py ${CMAKE_BINARY_DIR}
+                 ${CMAKE_BINARY_DIR}/python_test_out/install)
 
 # The command line: bad flags fail with one clear line and a non-zero exit.
 add_subdirectory(cli)
