@@ -117,5 +117,23 @@ except mjnav.Error as e:
 assert issubclass(mjnav.Error, RuntimeError)
 assert mjnav.__version__
 
+# Datasets opened and dropped many times do not leak: resident memory is flat over 1,000 cycles.
+def resident_mb():
+    with open("/proc/self/statm") as f:
+        return int(f.read().split()[1]) * os.sysconf("SC_PAGE_SIZE") / 1e6
+
+
+for _ in range(50):  # the allocator's arenas settle first
+    mjnav.Dataset(path).depth.sum()
+before = resident_mb()
+for k in range(1000):  # every fifth with its views (an array outliving its dataset), the rest metadata
+    if k % 5 == 0:
+        mjnav.Dataset(path).depth.sum()
+    else:
+        mjnav.Dataset(path, views=False).next.sum()
+gc.collect()
+grown = resident_mb() - before
+assert grown < 8, f"resident memory grew {grown:.1f} MB over 1,000 datasets"
+
 shutil.rmtree(work)
-print("python dataset and split: ok")
+print(f"python dataset and split: ok (resident memory {grown:+.1f} MB over 1,000 open/drop cycles)")
