@@ -11,6 +11,7 @@
 
 #include "benchmark/policy.h"
 #include "core/error.h"
+#include "core/json_io.h"
 #include "results/bench_run.h"
 #include "python/bindings.h"
 
@@ -115,13 +116,6 @@ class PythonPolicy : public benchmark::Policy {
   bool stochastic_ = false, semantic_ = false, view_ = true;
 };
 
-/// A number of `what` within [lo, hi], as the CLI's flag checks it.
-template <typename T>
-T InRange(T value, T lo, T hi, const char* what) {
-  MJNAV_CHECK(value >= lo && value <= hi, what << ": " << value << " is out of range [" << lo << ", " << hi << "]");
-  return value;
-}
-
 }  // namespace
 
 void BindBench(py::module_& m) {
@@ -129,33 +123,20 @@ void BindBench(py::module_& m) {
       "bench",
       [](py::dict agents, const std::string& data, const std::string& split, const std::string& out,
          const std::string& suite, const std::string& stop, uint64_t seed, int tasks_per_group, int novel_targets,
-         int max_steps, double success_distance, double success_angle, const std::string& goal_heading,
+         int max_steps, double success_distance, double success_angle_deg, const std::string& goal_heading,
          int semantic_steps, int threshold_steps, int maps, const std::string& scene_dir, const std::string& tasks,
          bool force) {
         MJNAV_CHECK(!agents.empty(), "agents: give at least one, as {\"label\": policy}");
-        MJNAV_CHECK(stop == "on" || stop == "off", "stop: expected on or off, got " << stop);
-        MJNAV_CHECK(goal_heading == "strict" || goal_heading == "inclusive",
-                    "goal_heading: expected strict or inclusive, got " << goal_heading);
+        // The settings as a bench record holds them, read and range-checked by the reader of
+        // records (results/bench_folder.h): the ranges of bench's flags, in one place.
+        const Json record = {{"data", data}, {"split", split}, {"suite", suite}, {"stop", stop}, {"tasks_file", tasks},
+                             {"scene_dir", scene_dir}, {"tasks_per_group", tasks_per_group},
+                             {"novel_targets", novel_targets}, {"max_steps", max_steps},
+                             {"success_distance", success_distance}, {"success_angle_deg", success_angle_deg},
+                             {"goal_heading", goal_heading}, {"semantic_steps", semantic_steps},
+                             {"threshold_steps", threshold_steps}, {"maps", maps}, {"seed", seed}};
         results::BenchRunOptions o;
-        results::BenchSettings& s = o.s;
-        s.data = data;
-        s.split = split;
-        s.suite = suite;
-        s.stop = stop;
-        s.tasks_file = tasks;
-        s.scene_dir = scene_dir;
-        s.goal_heading = goal_heading;
-        s.sampler.seed = seed;
-        s.sampler.tasks_per_group = InRange(tasks_per_group, 1, 1000000, "tasks_per_group");
-        s.sampler.novel_targets = InRange(novel_targets, 5, 100000, "novel_targets");
-        s.sampler.semantic_steps = InRange(semantic_steps, 0, 1000, "semantic_steps");
-        s.episodes.max_steps = InRange(max_steps, 1, 100000, "max_steps");
-        MJNAV_CHECK(std::isfinite(success_distance) && std::isfinite(success_angle),
-                    "success_distance and success_angle must be finite");
-        s.episodes.region.radius_m = InRange(success_distance, 0.0, 100.0, "success_distance");
-        s.episodes.region.angle_deg = InRange(success_angle, 0.0, 180.0, "success_angle");
-        s.threshold_steps = InRange(threshold_steps, 1, 100000, "threshold_steps");
-        s.maps = InRange(maps, 0, 1000, "maps");
+        o.s = results::ReadBenchSettings(JsonField(record, "mjnav.bench"));
         o.out = out;
         o.command = "mjnav.bench (Python)";
         o.suite_given = true;
@@ -176,7 +157,7 @@ void BindBench(py::module_& m) {
       },
       py::arg("agents"), py::arg("data"), py::arg("split"), py::arg("out"), py::arg("suite") = "cross-scene",
       py::arg("stop") = "on", py::arg("seed") = 0, py::arg("tasks_per_group") = 1000, py::arg("novel_targets") = 40,
-      py::arg("max_steps") = 100, py::arg("success_distance") = 1.0, py::arg("success_angle") = 90.0,
+      py::arg("max_steps") = 100, py::arg("success_distance") = 1.0, py::arg("success_angle_deg") = 90.0,
       py::arg("goal_heading") = "strict", py::arg("semantic_steps") = 5, py::arg("threshold_steps") = 40,
       py::arg("maps") = 5, py::arg("scene_dir") = "", py::arg("tasks") = "", py::arg("force") = false,
       R"doc(
@@ -189,7 +170,8 @@ of one length B: scene (index into the split's scenes of the suite, in its order
 -1 for a target view), episode and step; it returns [B, 7] action probabilities or [B] actions.
 Optional attributes: name (shown in the tables; default the label), stochastic (draw the action
 from the probabilities with the bench's seeded generator instead of taking the most probable),
-semantic_goals, view_goals. The other arguments are `mjnav bench`'s flags, with their defaults.)doc");
+semantic_goals, view_goals. The other arguments are `mjnav bench`'s flags, with their defaults and
+ranges (success_angle_deg is --success-angle); a bad one raises mjnav.Error naming it.)doc");
 }
 
 }  // namespace mjnav::python

@@ -6,7 +6,7 @@
 
 namespace mjnav::python {
 
-/// mjnav.Error (a RuntimeError) for mjnav's one-line errors, and MemoryError for bad_alloc.
+/// mjnav.Error (a RuntimeError) for mjnav's one-line errors.
 void BindErrors(pybind11::module_& m);
 /// mjnav.Dataset: a scene's dataset file, its graph and its views as NumPy arrays.
 void BindDataset(pybind11::module_& m);

@@ -72,12 +72,9 @@ file raises mjnav.Error with the message `mjnav` prints.)doc")
       .def_readonly("width", &Dataset::width)
       .def_readonly("height", &Dataset::height)
       .def_property_readonly("modalities",
-                             [](const Dataset& d) {
-                               std::vector<std::string> m;
-                               if (d.modalities.rgb) m.push_back("rgb");
-                               if (d.modalities.depth) m.push_back("depth");
-                               if (d.modalities.semantic) m.push_back("semantic");
-                               return m;
+                             [](const Dataset& d) {  // "rgb,depth,semantic" as a list
+                               const std::string names = d.modalities.ToString();
+                               return names.empty() ? py::list() : py::list(py::str(names).attr("split")(","));
                              })
       .def_property_readonly("positions",
                              [](py::object self) {

@@ -17,11 +17,16 @@
 
 namespace mjnav::scenes {
 
+namespace {
+
+/// Scene k's folder name: KIND_0007.
 std::string SceneName(const std::string& kind, size_t k) {
   char name[64];
   std::snprintf(name, sizeof name, "%s_%04zu", kind.c_str(), k);
   return name;
 }
+
+}  // namespace
 
 void GenerateScenes(const GenerateScenesOptions& opt) {
   const GeneratorParams& params = opt.params;

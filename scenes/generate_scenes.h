@@ -3,7 +3,6 @@
 // folders OUT/KIND_NNNN, scene k seeded by (seed, k) alone, so shards of a set and a --resume of an
 // interrupted run give the same bytes as one straight run.
 
-#include <cstddef>
 #include <cstdint>
 #include <string>
 
@@ -21,9 +20,6 @@ struct GenerateScenesOptions {
   bool resume = false, force = false;
   std::string shard;  ///< "I/N"; "": from a Slurm array, else every scene
 };
-
-/// Scene k's folder name: KIND_0007.
-std::string SceneName(const std::string& kind, size_t k);
 
 /// Checks the parameters and what it would replace before generating any scene.
 void GenerateScenes(const GenerateScenesOptions& options);

@@ -8,20 +8,18 @@ Usage: test_bench.py MJNAV_EXECUTABLE BUILD_PYTHON_DIR WORK_DIR"""
 import json
 import os
 import shutil
-import subprocess
 import sys
 
 import numpy as np
 
+import houses
+
 mjnav_exe, package_dir, work = sys.argv[1], sys.argv[2], sys.argv[3]
-sys.path.insert(0, package_dir)
-import mjnav  # noqa: E402
+mjnav = houses.import_mjnav(package_dir)
 
 
 def run(*args):
-    r = subprocess.run([mjnav_exe, *args], capture_output=True, text=True, timeout=600)
-    assert r.returncode == 0, (args, r.stderr)
-    return r
+    return houses.run(mjnav_exe, *args)
 
 
 def read(path):
@@ -29,13 +27,7 @@ def read(path):
         return f.read()
 
 
-shutil.rmtree(work, ignore_errors=True)
-os.makedirs(work)
-run("scenes", "generate", "--out", f"{work}/scenes", "--count", "2", "--seed", "5", "--catalog", "primitives",
-    "--style", "flat")
-run("render", f"{work}/scenes", "--out", f"{work}/data", "--size", "16", "--jobs", "2")
-run("split", "make", f"{work}/data", "--train", "1", "--test", "1", "--targets-per-scene", "3", "--seed", "0",
-    "--out", f"{work}/split.json")
+houses.make_houses(mjnav_exe, work)
 common = dict(data=f"{work}/data", split=f"{work}/split.json", suite="cross-scene", tasks_per_group=15, seed=3,
               maps=1)
 cli_flags = ["--data", common["data"], "--split", common["split"], "--suite", "cross-scene", "--tasks-per-group", "15",
@@ -84,6 +76,15 @@ class Uniform:
 mjnav.bench({"random": Uniform()}, out=f"{work}/py_random", **common)
 for name in ("results.json", "table.md", "scores.json"):
     assert read(f"{work}/py_random/{name}") == read(f"{work}/cli_random/{name}"), name
+# A policy's name and label reach the tables through their sinks' escaping, as `--agent` text does.
+hostile = Uniform()
+hostile.name = 'evil\nname | <b>"x"</b>'
+mjnav.bench({"lab\nel": hostile}, out=f"{work}/py_hostile", **common)
+table = open(f"{work}/py_hostile/table.md").read()
+html = open(f"{work}/py_hostile/table.html").read()
+assert "evil\nname" not in table and "<b>" not in html, table
+assert json.load(open(f"{work}/py_hostile/results.json"))["agents"][0]["agent"] == hostile.name
+assert json.load(open(f"{work}/py_hostile/results.json"))["agents"][0]["spec"] == "lab\nel"
 successes = sum(e["success"] for e in cli["oracle"]["agents"][0]["episodes"])
 assert successes == len(cli["oracle"]["agents"][0]["episodes"]) > 0, successes  # the oracle always arrives
 
@@ -111,8 +112,9 @@ def raises(batch):
 
 
 refused(raises, "the policy's own error", error=ValueError)
-refused(Uniform(), "tasks_per_group: 0 is out of range", tasks_per_group=0)
-refused(Uniform(), "stop: expected on or off", stop="maybe")
+refused(Uniform(), "mjnav.bench: tasks_per_group: must be an integer in [1, 1000000], got 0", tasks_per_group=0)
+refused(Uniform(), "mjnav.bench: stop: expected on or off, got maybe", stop="maybe")
+refused(Uniform(), "mjnav.bench: success_angle_deg: must be in [0, 180], got 200.0", success_angle_deg=200.0)
 refused(42, "policy 'bad': is not callable")
 refused(Uniform(), "missing", split=f"{work}/missing.json")
 

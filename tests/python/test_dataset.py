@@ -14,24 +14,17 @@ import sys
 import h5py
 import numpy as np
 
+import houses
+
 mjnav_exe, package_dir, work = sys.argv[1], sys.argv[2], sys.argv[3]
-sys.path.insert(0, package_dir)
-import mjnav  # noqa: E402
+mjnav = houses.import_mjnav(package_dir)
 
 
 def run(*args):
-    r = subprocess.run([mjnav_exe, *args], capture_output=True, text=True, timeout=600)
-    assert r.returncode == 0, (args, r.stderr)
-    return r
+    return houses.run(mjnav_exe, *args)
 
 
-shutil.rmtree(work, ignore_errors=True)
-os.makedirs(work)
-run("scenes", "generate", "--out", f"{work}/scenes", "--count", "2", "--seed", "5", "--catalog", "primitives",
-    "--style", "flat")
-run("render", f"{work}/scenes", "--out", f"{work}/data", "--size", "16", "--jobs", "2")
-run("split", "make", f"{work}/data", "--train", "1", "--test", "1", "--targets-per-scene", "3", "--seed", "0",
-    "--out", f"{work}/split.json")
+houses.make_houses(mjnav_exe, work)
 path = f"{work}/data/house_0000.h5"
 
 # The dataset, field by field, against h5py.
