@@ -5,6 +5,8 @@ add_library(mjnav_benchmark
   free_space_geodesic.cpp
   habitat_episodes.cpp
   metrics.cpp
+  nav_env.cpp
+  optimal_moves.cpp
   scene_graph.cpp
   stop_probe.cpp
   split.cpp

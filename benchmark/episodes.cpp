@@ -7,6 +7,7 @@
 #include <tuple>
 
 #include "benchmark/scene_graph.h"
+#include "benchmark/task_goals.h"
 #include "benchmark/task_sampler.h"
 #include "core/error.h"
 
@@ -44,12 +45,6 @@ std::vector<int> PreferenceOrder(const ActionProbabilities& p, bool stochastic, 
 }
 
 namespace {
-
-/// Distances to one goal (a target view, or a semantic goal's region), shared by its tasks.
-struct TargetDistances {
-  std::vector<double> geodesic;  ///< per node, m
-  std::vector<int> actions;      ///< per state
-};
 
 /// The states inside one goal region: of a target view, or of a semantic label (then the same
 /// for every task of that label in the scene, whichever view is nearest its start).
@@ -119,44 +114,29 @@ std::vector<char> SemanticGoalRegion(const dataset::Dataset& d, int label, int s
   return inside;
 }
 
-/// The distances and goal regions of the tasks, computed once however many tasks share them.
-class TaskGoals {
- public:
-  TaskGoals(const std::vector<const dataset::Dataset*>& scenes, const EpisodeSettings& settings)
-      : scenes_(scenes), settings_(settings) {}
+TaskGoals::TaskGoals(const std::vector<const dataset::Dataset*>& scenes, const EpisodeSettings& settings)
+    : scenes_(scenes), settings_(settings) {}
 
-  /// L of the task's SPL: to its target view, or for a semantic goal to the nearest state of
-  /// its goal region (metres to the nearest of the region's locations).
-  const TargetDistances& Distances(const Task& t) {
-    const auto key = Key(t);
-    auto it = distances_.find(key);
-    if (it != distances_.end()) return it->second;
-    const dataset::Dataset& d = *scenes_[size_t(t.scene)];
-    if (t.goal_label < 0)
-      return distances_.emplace(key, TargetDistances{GeodesicTo(d, d.node[t.target]), ActionsTo(d, t.target)}).first->second;
-    const std::vector<char>& inside = Region(t);
-    std::vector<int> states, nodes;
-    for (int s = 0; s < d.num_states(); ++s)
-      if (inside[size_t(s)]) states.push_back(s), nodes.push_back(d.node[s]);
-    return distances_.emplace(key, TargetDistances{GeodesicToAny(d, nodes), ActionsToAny(d, states)}).first->second;
-  }
-  const std::vector<char>& Region(const Task& t) {
-    const auto key = Key(t);
-    auto it = regions_.find(key);
-    if (it == regions_.end()) it = regions_.emplace(key, GoalRegionStates(*scenes_[size_t(t.scene)], t, settings_)).first;
-    return it->second;
-  }
+const TargetDistances& TaskGoals::Distances(const Task& t) {
+  const auto key = Key(t);
+  auto it = distances_.find(key);
+  if (it != distances_.end()) return it->second;
+  const dataset::Dataset& d = *scenes_[size_t(t.scene)];
+  if (t.goal_label < 0)
+    return distances_.emplace(key, TargetDistances{GeodesicTo(d, d.node[t.target]), ActionsTo(d, t.target)}).first->second;
+  const std::vector<char>& inside = Region(t);
+  std::vector<int> states, nodes;
+  for (int s = 0; s < d.num_states(); ++s)
+    if (inside[size_t(s)]) states.push_back(s), nodes.push_back(d.node[s]);
+  return distances_.emplace(key, TargetDistances{GeodesicToAny(d, nodes), ActionsToAny(d, states)}).first->second;
+}
 
- private:
-  // Copies, not references: a ReplayDifference cache outlives the vector and settings of the
-  // call that made it (bench merge builds the scene pointers anew for every shard).
-  using GoalKey = std::tuple<int, int, int>;  // (scene, label, target or -1 for a label)
-  static GoalKey Key(const Task& t) { return {t.scene, t.goal_label, t.goal_label >= 0 ? -1 : t.target}; }
-  std::vector<const dataset::Dataset*> scenes_;
-  EpisodeSettings settings_;
-  std::map<GoalKey, TargetDistances> distances_;
-  std::map<GoalKey, std::vector<char>> regions_;
-};
+const std::vector<char>& TaskGoals::Region(const Task& t) {
+  const auto key = Key(t);
+  auto it = regions_.find(key);
+  if (it == regions_.end()) it = regions_.emplace(key, GoalRegionStates(*scenes_[size_t(t.scene)], t, settings_)).first;
+  return it->second;
+}
 
 std::string ReplayDifference(const std::vector<const dataset::Dataset*>& scenes, const EpisodeResult& recorded,
                              const EpisodeSettings& settings, TaskGoalsCache& cache) {

@@ -17,12 +17,12 @@ const std::vector<std::string>& CrossSceneCategories() {
 }
 
 const std::vector<std::string>& SuiteNames() {
-  static const std::vector<std::string> s = {"cross-scene", "cross-target", "reversed", "semantic"};
+  static const std::vector<std::string> s = {"cross-scene", "cross-target", "reversed", "semantic", "trained"};
   return s;
 }
 
 SplitPart ScenesOfSuite(const std::string& suite) {
-  return suite == "cross-target" ? SplitPart::kTrain : SplitPart::kTest;
+  return suite == "cross-target" || suite == "trained" ? SplitPart::kTrain : SplitPart::kTest;
 }
 
 const std::vector<std::string>& SemanticCategories() {
@@ -187,6 +187,33 @@ std::vector<Task> CrossTargetSuite(const std::vector<const dataset::Dataset*>& s
   return all;
 }
 
+std::vector<Task> TrainedTargetSuite(const std::vector<const dataset::Dataset*>& scenes,
+                                     const std::vector<std::vector<int>>& trained,
+                                     const std::vector<std::vector<std::string>>& categories,
+                                     const SamplerParams& params) {
+  MJNAV_CHECK(scenes.size() == trained.size() && trained.size() == categories.size(),
+              "trained: " << scenes.size() << " training scenes, " << trained.size() << " lists of trained targets, "
+                          << categories.size() << " of their categories");
+  std::map<std::string, std::vector<Goal>> by_category;
+  for (size_t k = 0; k < scenes.size(); ++k) {
+    MJNAV_CHECK(trained[k].size() == categories[k].size(),
+                "trained: " << scenes[k]->scene << ": " << trained[k].size() << " trained targets, "
+                            << categories[k].size() << " categories");
+    for (size_t i = 0; i < trained[k].size(); ++i)
+      by_category[categories[k][i].empty() ? "other" : categories[k][i]].push_back({int(k), {trained[k][i]}, -1});
+  }
+  MJNAV_CHECK(!by_category.empty(), "trained: the split has no trained targets in its " << scenes.size()
+                                                                                          << " training scenes");
+  std::vector<Task> all;
+  uint64_t c = 0;
+  for (const auto& [category, goals] : by_category) {
+    Rng rng = ChildRng(params.seed, 10000 + c++);
+    auto tasks = SampleTasks(scenes, goals, params.tasks_per_group, category, params, rng);
+    all.insert(all.end(), tasks.begin(), tasks.end());
+  }
+  return all;
+}
+
 std::vector<Task> SemanticSuite(const std::vector<const dataset::Dataset*>& scenes, const SamplerParams& params) {
   std::vector<Task> all;
   for (size_t c = 0; c < SemanticCategories().size(); ++c) {
@@ -211,14 +238,17 @@ std::vector<Task> MakeSuite(const std::string& suite, const Split& split, const 
                             const SamplerParams& params) {
   if (suite == "reversed") return ReversedSuite(scenes.pointers(), params);
   if (suite == "semantic") return SemanticSuite(scenes.pointers(), params);
-  if (suite == "cross-target") {
+  if (suite == "cross-target" || suite == "trained") {
     std::vector<std::vector<int>> trained;
+    std::vector<std::vector<std::string>> categories;
     for (const auto& name : scenes.names) {
       trained.emplace_back();
+      categories.emplace_back();
       auto it = split.targets.find(name);
       if (it != split.targets.end())
-        for (const auto& t : it->second) trained.back().push_back(t.state);
+        for (const auto& t : it->second) trained.back().push_back(t.state), categories.back().push_back(t.category);
     }
+    if (suite == "trained") return TrainedTargetSuite(scenes.pointers(), trained, categories, params);
     return CrossTargetSuite(scenes.pointers(), trained, params);
   }
   return CrossSceneSuite(scenes.pointers(), params);

@@ -58,16 +58,26 @@ std::vector<Task> ReversedSuite(const std::vector<const dataset::Dataset*>& test
 std::vector<Task> CrossTargetSuite(const std::vector<const dataset::Dataset*>& train_scenes,
                                    const std::vector<std::vector<int>>& trained, const SamplerParams& params);
 
+/// The trained-target suite, the memorisation case: does an agent reach the very target views
+/// it was trained on? Goals are `trained[k]`, the trained target states of `train_scenes[k]`,
+/// grouped by `categories[k][i]`, the category of trained[k][i] (sorted; "other" when empty);
+/// starts drawn as for cross-scene. Not one of the paper's suites (docs/PROTOCOL.md).
+std::vector<Task> TrainedTargetSuite(const std::vector<const dataset::Dataset*>& train_scenes,
+                                     const std::vector<std::vector<int>>& trained,
+                                     const std::vector<std::vector<std::string>>& categories,
+                                     const SamplerParams& params);
+
 /// Semantic-label goals (paper section 4): for each of SemanticCategories(), tasks in the test
 /// scenes whose goal is any view of an object of that category; starts drawn uniformly from
 /// the states further than `semantic_steps` actions from every view (no easy-share quota: the
 /// nearest of several views is rarely straight ahead).
 std::vector<Task> SemanticSuite(const std::vector<const dataset::Dataset*>& test_scenes, const SamplerParams& params);
 
-/// The suites: cross-scene, cross-target, reversed, semantic.
+/// The suites: cross-scene, cross-target, reversed, semantic, trained.
 const std::vector<std::string>& SuiteNames();
 
-/// The split's scenes a suite runs on: the training scenes for cross-target, else the test ones.
+/// The split's scenes a suite runs on: the training scenes for cross-target and trained, else the
+/// test ones.
 SplitPart ScenesOfSuite(const std::string& suite);
 
 /// The paper's cross-scene categories.
@@ -83,7 +93,7 @@ const std::vector<std::pair<int, int>>& CrossTargetBins();
 std::string BinName(const std::pair<int, int>& bin);
 
 /// The tasks of `suite` (SuiteNames()) on the scenes of `split` it takes (ScenesOfSuite):
-/// cross-target's start from the split's trained targets of each scene.
+/// cross-target's start from the split's trained targets of each scene, trained's are them.
 std::vector<Task> MakeSuite(const std::string& suite, const Split& split, const SplitScenes& scenes,
                             const SamplerParams& params);
 

@@ -74,7 +74,8 @@ void SetupBenchCommand(CLI::App& app) {
   cmd->add_option("--suite", f->s.suite,
                   "cross-scene (target views in the test scenes by category), cross-target (novel target views "
                   "in the training scenes by actions from the nearest trained target), reversed (cross-scene "
-                  "with start and target swapped), semantic (a category label as the goal)")
+                  "with start and target swapped), semantic (a category label as the goal), trained (the split's "
+                  "trained target views in the training scenes: the memorisation case)")
       ->check(CLI::IsMember(benchmark::SuiteNames()))
       ->capture_default_str();
   cmd->add_option("--stop", f->s.stop, "on: success iff stop inside the goal region; off: success on entering it")

@@ -8,7 +8,9 @@ add_library(mjnav_dataset
   image_io.cpp
   mat_file.cpp
   native_format.cpp
+  node_views.cpp
   thor_format.cpp
+  view_gather.cpp
   views.cpp
   visibility.cpp
 )

@@ -16,6 +16,8 @@ pybind11_add_module(mjnav_python
   dataset_binding.cpp
   split_binding.cpp
   bench_binding.cpp
+  env_binding.cpp
+  env_columns.cpp
 )
 set(MJNAV_PYTHON_DIR ${CMAKE_BINARY_DIR}/python/mjnav)
 set_target_properties(mjnav_python PROPERTIES OUTPUT_NAME _mjnav LIBRARY_OUTPUT_DIRECTORY ${MJNAV_PYTHON_DIR})
@@ -23,7 +25,7 @@ target_include_directories(mjnav_python PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(mjnav_python PRIVATE mjnav::results mjnav::benchmark mjnav::dataset mjnav::core)
 
 # The package's Python files next to the extension (copied at build time, so an edit shows up).
-set(MJNAV_PYTHON_SOURCES __init__.py)
+set(MJNAV_PYTHON_SOURCES __init__.py env.py spaces.py)
 foreach(file ${MJNAV_PYTHON_SOURCES})
   add_custom_command(TARGET mjnav_python POST_BUILD
     COMMAND ${CMAKE_COMMAND} -E copy_if_different ${CMAKE_CURRENT_SOURCE_DIR}/mjnav/${file} ${MJNAV_PYTHON_DIR}/${file})

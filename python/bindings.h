@@ -1,6 +1,6 @@
 #pragma once
 // The pieces of the `mjnav` Python extension (pybind11), one file each: errors, datasets,
-// splits, the bench. The module itself is python/mjnav_module.cpp; the package around it python/mjnav/.
+// splits, the bench, the environments. The module itself is python/mjnav_module.cpp; the package around it python/mjnav/.
 
 #include <pybind11/pybind11.h>
 
@@ -14,5 +14,7 @@ void BindDataset(pybind11::module_& m);
 void BindSplit(pybind11::module_& m);
 /// mjnav.bench: Python policies scored by `mjnav bench`'s harness, into its results folder.
 void BindBench(pybind11::module_& m);
+/// The C++ core of mjnav.VectorEnv and mjnav.Env: a suite's episodes stepped in C++.
+void BindEnv(pybind11::module_& m);
 
 }  // namespace mjnav::python

@@ -9,4 +9,5 @@ PYBIND11_MODULE(_mjnav, m) {
   mjnav::python::BindDataset(m);
   mjnav::python::BindSplit(m);
   mjnav::python::BindBench(m);
+  mjnav::python::BindEnv(m);
 }

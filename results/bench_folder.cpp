@@ -114,6 +114,9 @@ std::string SuiteTitle(const std::string& suite, bool detail) {
   if (suite == "cross-target")
     return detail ? "Cross-target (novel targets in training scenes, by actions from the nearest trained target)"
                   : "Cross-target";
+  if (suite == "trained")
+    return detail ? "Trained targets (the training scenes' trained target views: the memorisation case)"
+                  : "Trained targets";
   if (suite == "semantic")
     return detail ? "Semantic goals (a category label; success within the semantic step radius of its views)"
                   : "Semantic goals";

@@ -13,6 +13,23 @@ namespace mjnav::results {
 
 namespace fs = std::filesystem;
 
+BenchSuite LoadBenchSuite(BenchSettings& s, bool suite_given) {
+  s.Resolve();
+  if (!s.tasks_file.empty()) {
+    const std::string suite = benchmark::TasksFileSuite(s.tasks_file);
+    MJNAV_CHECK(!suite_given || s.suite == suite,
+                "--suite " << s.suite << ": " << s.tasks_file << " holds " << suite
+                           << " tasks (--tasks runs the suite it was written for; drop --suite)");
+    s.suite = suite;
+  }
+  BenchSuite out;
+  out.split = benchmark::ReadSplit(s.split);
+  out.scenes = benchmark::LoadSplitScenes(out.split, s.split, s.data, benchmark::ScenesOfSuite(s.suite));
+  out.tasks = !s.tasks_file.empty() ? benchmark::ReadTasksFile(s.tasks_file, out.scenes.names, out.scenes.pointers())
+                                    : benchmark::MakeSuite(s.suite, out.split, out.scenes, s.sampler);
+  return out;
+}
+
 void RunBench(BenchRunOptions o, const std::vector<BenchAgentSource>& sources) {
   const Shard& shard = o.shard;
   const auto started = o.started;
@@ -20,20 +37,9 @@ void RunBench(BenchRunOptions o, const std::vector<BenchAgentSource>& sources) {
   MJNAV_CHECK(o.s.scene_dir.empty() || fs::is_directory(o.s.scene_dir),
               "--scene-dir " << o.s.scene_dir << ": no such folder (the folder of the scene folders the data was rendered from)");
   BenchSettings& s = o.s;
-  s.Resolve();
-  if (!s.tasks_file.empty()) {
-    const std::string suite = benchmark::TasksFileSuite(s.tasks_file);
-    MJNAV_CHECK(!o.suite_given || s.suite == suite,
-                "--suite " << s.suite << ": " << s.tasks_file << " holds " << suite
-                           << " tasks (--tasks runs the suite it was written for; drop --suite)");
-    s.suite = suite;
-  }
-  const benchmark::Split split = benchmark::ReadSplit(s.split);
-  const benchmark::SplitScenes scenes =
-      benchmark::LoadSplitScenes(split, s.split, s.data, benchmark::ScenesOfSuite(s.suite));
-  const std::vector<benchmark::Task> tasks = !s.tasks_file.empty()
-                                                 ? benchmark::ReadTasksFile(s.tasks_file, scenes.names, scenes.pointers())
-                                                 : benchmark::MakeSuite(s.suite, split, scenes, s.sampler);
+  const BenchSuite suite = LoadBenchSuite(s, o.suite_given);
+  const benchmark::SplitScenes& scenes = suite.scenes;
+  const std::vector<benchmark::Task>& tasks = suite.tasks;
   const bool semantic = s.suite == "semantic";
   // Every agent is built (its checkpoints loaded and checked) before anything is written.
   std::vector<std::vector<std::unique_ptr<benchmark::Policy>>> policies;

@@ -37,6 +37,16 @@ struct BenchRunOptions {
   std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now();
 };
 
+/// The episodes a bench runs: the split, the suite's scenes (metadata) and its tasks, from
+/// --tasks or sampled. Resolves `s`; with --tasks the suite is the file's (`suite_given`: --suite
+/// was given too, and must agree).
+struct BenchSuite {
+  benchmark::Split split;
+  benchmark::SplitScenes scenes;
+  std::vector<benchmark::Task> tasks;
+};
+BenchSuite LoadBenchSuite(BenchSettings& s, bool suite_given);
+
 void RunBench(BenchRunOptions options, const std::vector<BenchAgentSource>& agents);
 
 }  // namespace mjnav::results

@@ -270,7 +270,7 @@ std::string TrainingSection(const std::vector<BenchFolder>& folders) {
 }  // namespace
 
 int PaperOrder(const std::string& suite, bool stop) {
-  static const std::vector<std::string> kSuites = {"cross-target", "cross-scene", "reversed", "semantic"};
+  static const std::vector<std::string> kSuites = {"cross-target", "cross-scene", "reversed", "semantic", "trained"};
   const auto it = std::find(kSuites.begin(), kSuites.end(), suite);
   return int(it - kSuites.begin()) * 2 + (stop ? 0 : 1);
 }

@@ -49,6 +49,20 @@ add_test(NAME python.dataset
 add_test(NAME python.bench
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/python/test_bench.py $<TARGET_FILE:mjnav>
                  ${CMAKE_BINARY_DIR}/python ${CMAKE_BINARY_DIR}/python_test_out/bench)
+# mjnav.VectorEnv and mjnav.Env: the Gymnasium contract, the reward by hand, the oracle replayed.
+add_test(NAME python.env
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/python/test_env.py $<TARGET_FILE:mjnav>
+                 ${CMAKE_BINARY_DIR}/python ${CMAKE_BINARY_DIR}/python_test_out/env)
+# The examples in examples/python/: the random walk and the oracle through info; PPO trained on a
+# small house, beating the random walk, its TorchScript export scored by `mjnav bench`.
+add_test(NAME python.example_random_and_oracle
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/examples/python/random_and_oracle.py
+                 --mjnav $<TARGET_FILE:mjnav> --work ${CMAKE_BINARY_DIR}/python_test_out/random_and_oracle)
+set_tests_properties(python.example_random_and_oracle PROPERTIES ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python")
+add_test(NAME python.example_ppo
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/examples/python/ppo.py --mjnav $<TARGET_FILE:mjnav>
+                 --work ${CMAKE_BINARY_DIR}/python_test_out/ppo --check)
+set_tests_properties(python.example_ppo PROPERTIES ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python")
 # cmake --install (./run.sh install) into a scratch prefix: the installed package imports.
 add_test(NAME python.install
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/python/test_install.py ${CMAKE_BINARY_DIR}
@@ -92,6 +106,7 @@ mjnav_add_test_executable(benchmark_tests
   test_main.cpp
   benchmark/episodes_test.cpp
   benchmark/free_space_geodesic_test.cpp
+  benchmark/nav_env_test.cpp
   benchmark/task_sampler_test.cpp
   benchmark/suites_test.cpp
   benchmark/stop_probe_test.cpp

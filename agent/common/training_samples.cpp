@@ -7,45 +7,12 @@
 
 namespace mjnav::agent {
 
-void CheckModelViews(const dataset::Dataset& data, int k, const std::string& where) {
-  MJNAV_CHECK(k >= 1 && data.grid.views % k == 0,
-              where << ": " << data.grid.views << " views per node cannot feed a model of " << k
-                    << " views (K must divide " << data.grid.views << "; train with --views)");
-}
-
-std::vector<int> NodeViews(const dataset::Dataset& data, int state, int k) {
-  CheckModelViews(data, k, data.scene);
-  const int stride = data.grid.views / k;
-  std::vector<int> views = {state};
-  int s = state;
-  for (int i = 1; i < data.grid.views; ++i) {
-    s = data.next[s][kRotateCcw];
-    MJNAV_CHECK(s >= 0 && data.node[s] == data.node[state],
-                data.scene << ": state " << state << ": rotate_ccw does not stay at its node");
-    if (i % stride == 0) views.push_back(s);
-  }
-  return views;
-}
-
 std::vector<int64_t> AllNodeViews(const dataset::Dataset& data, int k, int64_t offset) {
   std::vector<int64_t> all;
   all.reserve(size_t(data.num_states()) * size_t(k));
   for (int s = 0; s < data.num_states(); ++s)
     for (int v : NodeViews(data, s, k)) all.push_back(offset + v);
   return all;
-}
-
-uint8_t MovesCloser(const dataset::Dataset& data, const std::vector<int>& steps, int state,
-                    std::array<int, kNumActions>* next_view) {
-  uint8_t optimal = 0;
-  for (int a = 0; a < kNumMoves; ++a) {
-    const int t = data.next[state][a];
-    if (t >= 0 && steps[t] >= 0 && steps[t] == steps[state] - 1) {
-      optimal |= uint8_t(1u << a);
-      if (next_view) (*next_view)[a] = t;
-    }
-  }
-  return optimal;
 }
 
 uint8_t OptimalActions(const dataset::Dataset& data, const std::vector<int>& steps, int state, int target,

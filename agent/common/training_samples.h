@@ -10,10 +10,12 @@
 #include <cstdint>
 #include <vector>
 
+#include "benchmark/optimal_moves.h"
 #include "benchmark/scene_graph.h"
 #include "core/nav_graph.h"
 #include "core/rng.h"
 #include "dataset/dataset.h"
+#include "dataset/node_views.h"
 
 namespace mjnav::agent {
 
@@ -29,14 +31,11 @@ struct TrainingSample {
   bool IsOptimal(int action) const { return (optimal >> action) & 1; }
 };
 
-/// Fails naming `where` unless a model of `k` views can take the data's views per node: k must
-/// divide them (12 views per AVD location feed K = 1, 2, 3, 4, 6 or 12).
-void CheckModelViews(const dataset::Dataset& data, int k, const std::string& where);
-
-/// The `k` views a model takes at `state`'s node: counter-clockwise from `state` (view 0 = its
-/// heading), every (views per node / k)-th rotate_ccw step, so 360/k degrees apart (AVD's 12
-/// views, 30 degrees apart, give the paper's 6 views 60 degrees apart for k = 6).
-std::vector<int> NodeViews(const dataset::Dataset& data, int state, int k);
+// The K views at a state (dataset/node_views.h) and the moves one action closer to a goal
+// (benchmark/optimal_moves.h), by the names the agents use.
+using dataset::CheckModelViews;
+using dataset::NodeViews;
+using benchmark::MovesCloser;
 
 /// NodeViews of every state, one after another (state s's K views at s * k), each plus `offset`
 /// (the scene's first row in a table of several scenes' states).
@@ -50,11 +49,6 @@ struct SampleOptions {
   bool stop_in_goal_region = true;
   benchmark::GoalRegion stop_region;
 };
-
-/// The moves one action closer by `steps` (fewest actions to a goal per state) at `state`, as
-/// bits; `next_view`, when given, receives their next states (the others untouched).
-uint8_t MovesCloser(const dataset::Dataset& data, const std::vector<int>& steps, int state,
-                    std::array<int, kNumActions>* next_view = nullptr);
 
 /// The multi-hot optimal actions at `state` towards `target`, given `steps` (fewest actions
 /// from every state to `target`, benchmark::ActionsTo): `stop` at the target (with the

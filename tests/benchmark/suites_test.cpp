@@ -1,6 +1,6 @@
 // The suites other than cross-scene: cross-target bins by actions from the nearest trained
-// target, semantic goals (success within 5 actions of any view of the category), and the
-// oracle's perfect score on every suite with and without stop.
+// target, trained (the trained targets themselves), semantic goals (success within 5 actions of
+// any view of the category), and the oracle's perfect score on every suite with and without stop.
 
 #include <catch2/catch.hpp>
 
@@ -77,6 +77,26 @@ TEST_CASE("cross-target: a bin without novel targets is named with the distances
                     Catch::Contains("cross-target: bin [") && Catch::Contains("actions from a trained target"));
 }
 
+TEST_CASE("trained: the trained targets themselves, grouped by category, seeded, starts outside") {
+  dataset::Dataset d = House();
+  const std::vector<int> trained = {0, 1, 37};
+  const std::vector<std::string> categories = {"Table", "", "Table"};
+  SamplerParams params;
+  params.tasks_per_group = 30;
+  const std::vector<Task> tasks = TrainedTargetSuite({&d}, {trained}, {categories}, params);
+  REQUIRE(tasks.size() == 2 * 30);
+  std::map<std::string, std::set<int>> targets_of;
+  for (const auto& t : tasks) {
+    targets_of[t.group].insert(t.target);
+    CHECK(!params.region.Contains(d, t.start, t.target));
+    CHECK(ActionsTo(d, t.target)[t.start] > 0);
+  }
+  CHECK(targets_of == std::map<std::string, std::set<int>>{{"Table", {0, 37}}, {"other", {1}}});
+  const std::vector<Task> again = TrainedTargetSuite({&d}, {trained}, {categories}, params);
+  for (size_t i = 0; i < tasks.size(); ++i) CHECK((again[i].start == tasks[i].start && again[i].target == tasks[i].target));
+  CHECK_THROWS_WITH(TrainedTargetSuite({&d}, {{}}, {{}}, params), Catch::Contains("the split has no trained targets"));
+}
+
 TEST_CASE("semantic: starts lie outside the goal region, success within 5 actions of any view") {
   dataset::Dataset d = House();
   SamplerParams params;
@@ -120,6 +140,7 @@ TEST_CASE("the oracle scores SR 100% and SPL in actions 1.0 on every suite, with
   std::map<std::string, std::vector<Task>> suites = {{"cross-scene", CrossSceneSuite(scenes, params)},
                                                      {"reversed", ReversedSuite(scenes, params)},
                                                      {"cross-target", CrossTargetSuite(scenes, {{0, 1}}, params)},
+                                                     {"trained", TrainedTargetSuite(scenes, {{0, 1}}, {{"a", "b"}}, params)},
                                                      {"semantic", SemanticSuite(scenes, params)}};
   for (const auto& [name, tasks] : suites)
     for (bool stop : {true, false}) {
