@@ -1,6 +1,7 @@
 // mjnav.bench: Python policies scored by the harness `mjnav bench` runs (results/bench_run.h),
 // writing the same results folder.
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <string>
@@ -12,6 +13,8 @@
 #include "benchmark/policy.h"
 #include "core/error.h"
 #include "core/json_io.h"
+#include "dataset/native_format.h"
+#include "dataset/view_gather.h"
 #include "results/bench_run.h"
 #include "python/bindings.h"
 
@@ -42,14 +45,34 @@ SharedObject Share(py::object o) {
 /// call into Python takes it.
 class PythonPolicy : public benchmark::Policy {
  public:
-  PythonPolicy(SharedObject policy, std::string label) : policy_(std::move(policy)), label_(std::move(label)) {
-    py::gil_scoped_acquire gil;
-    const py::object& p = *policy_;
-    MJNAV_CHECK(PyCallable_Check(p.ptr()), "policy '" << label_ << "': is not callable");
-    name_ = AttributeOr<std::string>(p, "name", label_);
-    stochastic_ = AttributeOr<bool>(p, "stochastic", false);
-    semantic_ = AttributeOr<bool>(p, "semantic_goals", false);
-    view_ = AttributeOr<bool>(p, "view_goals", true);
+  /// `scenes`: the bench's scenes, whose views are read when the policy asks for observations.
+  PythonPolicy(SharedObject policy, std::string label, const benchmark::SplitScenes& scenes)
+      : policy_(std::move(policy)), label_(std::move(label)) {
+    std::string observations;
+    int views = 0;
+    {
+      py::gil_scoped_acquire gil;
+      const py::object& p = *policy_;
+      MJNAV_CHECK(PyCallable_Check(p.ptr()), "policy '" << label_ << "': is not callable");
+      name_ = AttributeOr<std::string>(p, "name", label_);
+      stochastic_ = AttributeOr<bool>(p, "stochastic", false);
+      semantic_ = AttributeOr<bool>(p, "semantic_goals", false);
+      view_ = AttributeOr<bool>(p, "view_goals", true);
+      observations = AttributeOr<std::string>(p, "observations", "");
+      views = AttributeOr<int>(p, "views", 0);
+    }
+    if (observations.empty()) return;
+    const dataset::Modalities modalities =
+        dataset::ObservationModalities(observations, "policy '" + label_ + "': observations");
+    std::vector<std::string> files;
+    for (const auto& f : scenes.files) {
+      files.push_back(f.string());
+      data_.push_back(dataset::ReadDataset(f, true));
+    }
+    std::vector<const dataset::Dataset*> pointers;
+    for (const auto& d : data_) pointers.push_back(&d);
+    gather_ = std::make_unique<dataset::ViewGather>(pointers, files, views > 0 ? views : data_.front().grid.views,
+                                                    modalities);
   }
 
   std::string name() const override { return name_; }
@@ -70,6 +93,7 @@ class PythonPolicy : public benchmark::Policy {
     py::dict batch(py::arg("scene") = scene, py::arg("state") = state, py::arg("target") = target,
                    py::arg("prev_action") = prev, py::arg("goal_label") = label, py::arg("episode") = episode,
                    py::arg("step") = step);
+    if (gather_) AddObservations(queries, batch);
     py::array answer = py::array::ensure((*policy_)(batch));
     MJNAV_CHECK(answer, "policy '" << label_ << "': returned something that is not an array");
     std::vector<benchmark::ActionProbabilities> out(queries.size());
@@ -105,6 +129,39 @@ class PythonPolicy : public benchmark::Policy {
   }
 
  private:
+  /// The views of every query as mjnav.VectorEnv observes them: rgb/depth/semantic [B, K, ...],
+  /// and for view goals target_rgb/target_depth/target_semantic [B, ...].
+  void AddObservations(const std::vector<benchmark::PolicyQuery>& queries, py::dict& batch) const {
+    const dataset::ViewGather& g = *gather_;
+    const py::ssize_t n = py::ssize_t(queries.size()), k = g.k(), h = g.height(), w = g.width();
+    const dataset::Modalities& m = g.modalities();
+    const bool targets = std::any_of(queries.begin(), queries.end(), [](const auto& q) { return q.goal_label < 0; });
+    py::array_t<uint8_t> rgb, target_rgb;
+    py::array_t<float> depth, target_depth;
+    py::array_t<int32_t> semantic, target_semantic;
+    if (m.rgb) rgb = py::array_t<uint8_t>({n, k, h, w, py::ssize_t(3)}), target_rgb = py::array_t<uint8_t>({n, h, w, py::ssize_t(3)});
+    if (m.depth) depth = py::array_t<float>({n, k, h, w}), target_depth = py::array_t<float>({n, h, w});
+    if (m.semantic) semantic = py::array_t<int32_t>({n, k, h, w}), target_semantic = py::array_t<int32_t>({n, h, w});
+    const size_t pixels = size_t(h * w);
+    for (size_t i = 0; i < queries.size(); ++i) {
+      const benchmark::PolicyQuery& q = queries[i];
+      g.Node(q.scene, q.state, m.rgb ? rgb.mutable_data() + i * k * pixels * 3 : nullptr,
+             m.depth ? depth.mutable_data() + i * k * pixels : nullptr,
+             m.semantic ? semantic.mutable_data() + i * k * pixels : nullptr);
+      if (targets)
+        g.One(q.scene, q.target, m.rgb ? target_rgb.mutable_data() + i * pixels * 3 : nullptr,
+              m.depth ? target_depth.mutable_data() + i * pixels : nullptr,
+              m.semantic ? target_semantic.mutable_data() + i * pixels : nullptr);
+    }
+    if (m.rgb) batch["rgb"] = rgb;
+    if (m.depth) batch["depth"] = depth;
+    if (m.semantic) batch["semantic"] = semantic;
+    if (!targets) return;  // the semantic suite: goal_label is the goal
+    if (m.rgb) batch["target_rgb"] = target_rgb;
+    if (m.depth) batch["target_depth"] = target_depth;
+    if (m.semantic) batch["target_semantic"] = target_semantic;
+  }
+
   static std::string ShapeText(const py::array& a) {
     std::string s = "(";
     for (py::ssize_t d = 0; d < a.ndim(); ++d) s += (d ? ", " : "") + std::to_string(a.shape(d));
@@ -112,6 +169,8 @@ class PythonPolicy : public benchmark::Policy {
   }
 
   SharedObject policy_;
+  std::vector<dataset::Dataset> data_;  ///< with views, when the policy takes observations
+  std::unique_ptr<dataset::ViewGather> gather_;
   std::string label_, name_;
   bool stochastic_ = false, semantic_ = false, view_ = true;
 };
@@ -145,8 +204,8 @@ void BindBench(py::module_& m) {
         for (auto [key, value] : agents) {
           const std::string label = py::str(key);
           const SharedObject policy = Share(py::reinterpret_borrow<py::object>(value));
-          sources.push_back({label, {""}, [policy, label](const std::string&, const benchmark::SplitScenes&) {
-                               return std::unique_ptr<benchmark::Policy>(new PythonPolicy(policy, label));
+          sources.push_back({label, {""}, [policy, label](const std::string&, const benchmark::SplitScenes& scenes) {
+                               return std::unique_ptr<benchmark::Policy>(new PythonPolicy(policy, label, scenes));
                              }});
         }
         {
@@ -170,7 +229,9 @@ of one length B: scene (index into the split's scenes of the suite, in its order
 -1 for a target view), episode and step; it returns [B, 7] action probabilities or [B] actions.
 Optional attributes: name (shown in the tables; default the label), stochastic (draw the action
 from the probabilities with the bench's seeded generator instead of taking the most probable),
-semantic_goals, view_goals. The other arguments are `mjnav bench`'s flags, with their defaults and
+semantic_goals, view_goals, observations ("depth", "rgb", "rgbd", "semantic": the batch also holds
+the views as mjnav.VectorEnv observes them, depth [B, K, H, W], target_depth [B, H, W], ...) and
+views (K; default the data's views per node). The other arguments are `mjnav bench`'s flags, with their defaults and
 ranges (success_angle_deg is --success-angle); a bad one raises mjnav.Error naming it.)doc");
 }
 

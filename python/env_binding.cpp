@@ -4,7 +4,9 @@
 
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <memory>
+#include <numeric>
 #include <optional>
 #include <string>
 #include <vector>
@@ -83,6 +85,15 @@ class NavEnvCore {
       env_ = std::make_unique<benchmark::NavEnv>(scenes, suite.tasks, env_settings, num_envs);
     }
     columns_ = std::make_unique<StepColumns>(*gather_, label_goals());
+    for (const Column& c : columns_->all()) {  // made once: a step makes ~25 arrays
+      dtypes_.push_back(py::dtype(std::string(1, c.dtype)));
+      keys_.push_back(py::str(c.name));
+      std::vector<py::ssize_t> shape;
+      if (!single_) shape.push_back(num_envs);
+      shape.insert(shape.end(), c.row_shape.begin(), c.row_shape.end());
+      shapes_.push_back(shape);
+    }
+    pools_.resize(columns_->all().size());
   }
 
   bool label_goals() const { return s_.suite == "semantic"; }
@@ -166,6 +177,7 @@ class NavEnvCore {
     data_.clear();
     data_.shrink_to_fit();
     cached_.clear();
+    pools_.clear();
   }
   bool closed() const { return !env_; }
 
@@ -203,18 +215,28 @@ class NavEnvCore {
     return out;
   }
 
+  /// A new array for column `i`, or one of its earlier ones that nobody holds any more (only the
+  /// pool refers to it: no name, no view, no tensor), so its memory is written again instead of
+  /// allocated and faulted in. What a caller was given and still holds is never rewritten.
+  py::array Fresh(size_t i) {
+    std::vector<py::array>& pool = pools_[i];
+    const py::ssize_t bytes = py::ssize_t(columns_->all()[i].ItemBytes()) *
+                              std::accumulate(shapes_[i].begin(), shapes_[i].end(), py::ssize_t(1), std::multiplies<>());
+    for (const py::array& a : pool)
+      if (a.ref_count() == 1 && a.writeable() && a.nbytes() == bytes) return a;
+    py::array a(dtypes_[i], shapes_[i]);
+    if (pool.size() < 3) pool.push_back(a);
+    return a;
+  }
+
   /// (obs, info) after a reset, (obs, reward, terminated, truncated, info) after a step.
   py::tuple Output(bool step) {
-    const py::ssize_t n = env_->size();
     std::vector<py::array> arrays;
     const bool reuse = !copy_ && !cached_.empty();
     for (size_t i = 0; i < columns_->all().size(); ++i) {
       Column& c = columns_->all()[i];
-      std::vector<py::ssize_t> shape;
-      if (!single_) shape.push_back(n);
-      shape.insert(shape.end(), c.row_shape.begin(), c.row_shape.end());
       const bool keep = !copy_ && c.part == Part::kObservation;
-      arrays.push_back(reuse && keep ? cached_[i] : py::array(py::dtype(std::string(1, c.dtype)), shape));
+      arrays.push_back(reuse && keep ? cached_[i] : Fresh(i));
       c.data = arrays.back().mutable_data();
     }
     columns_->Fill(*env_, *gather_);
@@ -226,8 +248,8 @@ class NavEnvCore {
       c.data = nullptr;
       // One environment: its scalars as Python scalars, as gymnasium.Env returns them.
       py::object value = single_ && c.row_shape.empty() ? arrays[i].attr("item")() : py::object(arrays[i]);
-      if (c.part == Part::kObservation) obs[c.name.c_str()] = value;
-      else if (c.part == Part::kInfo) info[c.name.c_str()] = value;
+      if (c.part == Part::kObservation) obs[keys_[i]] = value;
+      else if (c.part == Part::kInfo) info[keys_[i]] = value;
       else if (c.name == "reward") reward = value;
       else if (c.name == "terminated") terminated = value;
       else truncated = value;
@@ -243,6 +265,10 @@ class NavEnvCore {
   std::unique_ptr<benchmark::NavEnv> env_;
   std::unique_ptr<StepColumns> columns_;
   std::vector<py::array> cached_;  ///< copy=False: the observation arrays every step rewrites
+  std::vector<std::vector<py::array>> pools_;  ///< per column: arrays handed out before (Fresh)
+  std::vector<py::dtype> dtypes_;  ///< per column
+  std::vector<py::str> keys_;
+  std::vector<std::vector<py::ssize_t>> shapes_;
   bool single_ = false, copy_ = true, started_ = false;
 };
 

@@ -64,6 +64,34 @@ for name in ("results.json", "table.md", "scores.json"):
     assert read(f"{work}/py_oracle/{name}") == read(f"{work}/cli_oracle/{name}"), name
 
 
+class Seeing(Replay):
+    """The replay again, asking for the views: every query's K depth views from its heading and its
+    target view, as the dataset holds them (rotate_ccw steps: the next state's action 4)."""
+    observations = "depth"
+
+    def __init__(self, results, data):
+        super().__init__(results)
+        self.data = data
+
+    def __call__(self, batch):
+        d = self.data
+        assert set(batch) >= {"depth", "target_depth"} and batch["depth"].shape[1:] == (4, d.height, d.width)
+        for i, (state, target) in enumerate(zip(batch["state"], batch["target"])):
+            views = [int(state)]
+            for _ in range(3):
+                views.append(int(d.next[views[-1]][4]))
+            assert np.array_equal(batch["depth"][i], d.depth[views]), i
+            assert np.array_equal(batch["target_depth"][i], d.depth[int(target)]), i
+        rest = {k: v for k, v in batch.items() if k not in ("depth", "target_depth")}
+        return super().__call__(rest)
+
+
+split = mjnav.Split(common["split"])
+seeing = Seeing(cli["oracle"], mjnav.Dataset(f"{common['data']}/{split.test[0]}.h5"))
+mjnav.bench({"oracle": seeing}, out=f"{work}/py_seeing", **common)
+assert read(f"{work}/py_seeing/results.json") == read(f"{work}/cli_oracle/results.json")
+
+
 class Uniform:
     name = cli["random"]["agents"][0]["agent"]
     stochastic = True
@@ -116,6 +144,9 @@ refused(Uniform(), "mjnav.bench: tasks_per_group: must be an integer in [1, 1000
 refused(Uniform(), "mjnav.bench: stop: expected on or off, got maybe", stop="maybe")
 refused(Uniform(), "mjnav.bench: success_angle_deg: must be in [0, 180], got 200.0", success_angle_deg=200.0)
 refused(42, "policy 'bad': is not callable")
+deaf = Uniform()
+deaf.observations = "sound"
+refused(deaf, "policy 'bad': observations: unknown modality 'sound'")
 refused(Uniform(), "missing", split=f"{work}/missing.json")
 
 shutil.rmtree(work)

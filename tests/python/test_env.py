@@ -185,6 +185,22 @@ a, b, c = rollout(1, 4), rollout(1, 4), rollout(1, 5)
 assert a[0] == b[0] and np.array_equal(a[1], b[1])
 assert a[0][0] != c[0][0]
 
+# Arrays a caller still holds (or a view of, or a tensor over) are never rewritten: a step reuses
+# only the memory of arrays nobody holds any more.
+envs = mjnav.VectorEnv(data_dir, split_file, num_envs=3, tasks_per_group=10)
+obs, info = envs.reset(seed=0)
+held = [obs["depth"], obs["target_depth"], info["state"], info["optimal_actions"]]
+copies = [h.copy() for h in held]
+for t in range(12):
+    later, *_ = envs.step(np.full(3, t % 6))
+    if t == 3:
+        view, view_copy = later["depth"][1], later["depth"][1].copy()
+    distinct = later["depth"]  # only the arrays of the step before the last are free
+assert all(np.array_equal(h, c) for h, c in zip(held, copies))
+assert np.array_equal(view, view_copy)
+assert len({id(a) for a in (held[0], view.base, distinct)}) == 3
+envs.close()
+
 # The CLI oracle's episodes through Env: the same tasks (its tasks.json, in order) and actions
 # give the states, success, path and geodesic the bench recorded.
 houses.run(mjnav_exe, "bench", "--data", data_dir, "--split", split_file, "--agent", "oracle", "--tasks-per-group", "8",
