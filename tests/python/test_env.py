@@ -110,6 +110,25 @@ for observations, keys in [("depth", {"depth", "target_depth"}), ("rgb", {"rgb",
         assert info["optimal_actions"].shape == (n, 7) and info["action_mask"].dtype == np.bool_
     envs.close()
 
+# The semantic suite: the goal is a category label, no target image; the expert gets there.
+envs = mjnav.VectorEnv(data_dir, split_file, num_envs=4, suite="semantic", tasks_per_group=5)
+assert set(envs.single_observation_space.keys()) == {"depth", "goal_label", "prev_action"}
+assert envs.single_observation_space["goal_label"].n == len(envs.goal_labels) == 5
+obs, info = envs.reset(seed=1)
+successes, ended = 0, np.zeros(4, dtype=bool)
+for t in range(200):
+    assert envs.observation_space.contains(obs)
+    for e in range(4):
+        assert obs["goal_label"][e] == envs.task(int(info["task"][e]))["goal_label"] >= 0
+    obs, reward, terminated, truncated, info = envs.step(
+        np.array([np.flatnonzero(o)[0] if o.any() else 0 for o in info["optimal_actions"]]))
+    assert not truncated[~ended].any()
+    successes += int((info["success"] & ~ended).sum())
+    assert (info["success"][~ended] == terminated[~ended]).all()
+    ended = terminated | truncated
+assert successes > 10, successes
+envs.close()
+
 # Fewer views per observation: K = 2 takes views 0 and 2 of the four.
 envs = mjnav.VectorEnv(data_dir, split_file, num_envs=2, views=2, tasks_per_group=10)
 obs, info = envs.reset()
