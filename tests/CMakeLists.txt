@@ -83,6 +83,7 @@ mjnav_add_test_executable(dataset_tests
   test_main.cpp
   dataset/avd_format_test.cpp
   dataset/native_format_test.cpp
+  dataset/view_gather_test.cpp
 )
 target_include_directories(dataset_tests PRIVATE ${HDF5_INCLUDE_DIRS})
 target_link_libraries(dataset_tests PRIVATE mjnav::dataset mjnav::core ${HDF5_CXX_LIBRARIES} ${HDF5_LIBRARIES})
