@@ -1,9 +1,9 @@
 #include "benchmark/nav_env.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numeric>
 
-#include "benchmark/metrics.h"
 #include "benchmark/optimal_moves.h"
 #include "core/error.h"
 
@@ -69,54 +69,92 @@ void NavEnv::Begin(NavEnvSlot& slot) {
   slot.reward = 0;
   slot.terminated = slot.truncated = slot.collided = false;
   slot.began = true;
+  slot.rng = ChildRng(settings_.episodes.seed, (pass_ - 1) * tasks_.size() + size_t(slot.task));
 }
 
 void NavEnv::Step(const int64_t* actions) {
   for (size_t e = 0; e < slots_.size(); ++e)
     MJNAV_CHECK(actions[e] >= 0 && actions[e] < kNumActions,
                 "action " << actions[e] << " for environment " << e << " is not in 0.." << kNumActions - 1);
-  const RewardTerms& terms = settings_.reward;
-  const bool stop_on = settings_.episodes.stop;
+  for (size_t e = 0; e < slots_.size(); ++e) {
+    if (slots_[e].ended()) {
+      Begin(slots_[e]);
+    } else {
+      Take(slots_[e], int(actions[e]), 0);
+    }
+  }
+}
+
+void NavEnv::StepPreferences(const float* probabilities, bool stochastic) {
+  for (size_t e = 0; e < slots_.size(); ++e) {
+    double sum = 0;
+    for (int a = 0; a < kNumActions; ++a) {
+      const float v = probabilities[e * kNumActions + size_t(a)];
+      MJNAV_CHECK(std::isfinite(v) && v >= 0, "probability " << v << " of action " << a << " for environment " << e
+                                                             << " is not a finite non-negative number");
+      sum += v;
+    }
+    MJNAV_CHECK(sum > 0, "the probabilities for environment " << e << " are all 0");
+  }
   for (size_t e = 0; e < slots_.size(); ++e) {
     NavEnvSlot& s = slots_[e];
     if (s.ended()) {
       Begin(s);
       continue;
     }
-    const int a = int(actions[e]);
+    ActionProbabilities p;
+    std::copy(probabilities + e * kNumActions, probabilities + (e + 1) * kNumActions, p.begin());
     const dataset::Dataset& d = *scenes_[size_t(s.episode.task.scene)];
-    const std::vector<char>& inside = *region_[size_t(s.task)];
-    const std::vector<double>& geodesic = DistancesOf(s).geodesic;
-    EpisodeResult& r = s.episode;
-    const int here = s.state();
-    int there = here;
-    s.began = s.collided = false;
-    s.reward = terms.step;
-    r.actions.push_back(a);
-    if (a == kStop) {
-      if (stop_on) {
-        r.stopped = true;
-        r.success = inside[size_t(here)];
-        s.terminated = true;
+    int chosen = kStop, fallbacks = 0;  // as RunEpisodes chooses
+    for (int a : PreferenceOrder(p, stochastic, settings_.episodes.stop, s.rng)) {
+      if (a == kStop) break;
+      if (d.next[s.state()][a] >= 0) {
+        chosen = a;
+        break;
       }
-    } else if (d.next[here][a] < 0) {
-      s.collided = true;
-      ++r.collisions;
-      s.reward += terms.collision;
-    } else {
-      there = d.next[here][a];
-      r.path_m += (d.node_position[d.node[there]] - d.node_position[d.node[here]]).norm();
-      const double before = geodesic[size_t(d.node[here])], after = geodesic[size_t(d.node[there])];
-      if (std::isfinite(before) && std::isfinite(after)) s.reward += terms.progress * (before - after);
-      if (inside[size_t(there)]) r.reached = true;
-      if (!stop_on && inside[size_t(there)]) r.success = s.terminated = true;
+      ++fallbacks;
     }
-    r.states.push_back(there);
-    s.geodesic_m = geodesic[size_t(d.node[there])];
-    s.prev_action = a;
-    if (r.success) s.reward += terms.success;
-    s.truncated = !s.terminated && int(r.actions.size()) >= settings_.episodes.max_steps;
+    Take(s, chosen, fallbacks);
   }
+}
+
+void NavEnv::Take(NavEnvSlot& s, int a, int fallbacks) {
+  const RewardTerms& terms = settings_.reward;
+  const bool stop_on = settings_.episodes.stop;
+  const dataset::Dataset& d = *scenes_[size_t(s.episode.task.scene)];
+  const std::vector<char>& inside = *region_[size_t(s.task)];
+  const std::vector<double>& geodesic = DistancesOf(s).geodesic;
+  EpisodeResult& r = s.episode;
+  const int here = s.state();
+  int there = here;
+  s.began = false;
+  s.collided = fallbacks > 0;
+  r.collisions += fallbacks;
+  s.reward = terms.step + (fallbacks > 0 ? terms.collision : 0.0);
+  r.actions.push_back(a);
+  if (a == kStop) {
+    if (stop_on || fallbacks > 0) {  // with stop off only when every move collides, as in bench
+      r.stopped = true;
+      r.success = inside[size_t(here)];
+      s.terminated = true;
+    }
+  } else if (d.next[here][a] < 0) {
+    s.collided = true;
+    ++r.collisions;
+    s.reward += terms.collision;
+  } else {
+    there = d.next[here][a];
+    r.path_m += (d.node_position[d.node[there]] - d.node_position[d.node[here]]).norm();
+    const double before = geodesic[size_t(d.node[here])], after = geodesic[size_t(d.node[there])];
+    if (std::isfinite(before) && std::isfinite(after)) s.reward += terms.progress * (before - after);
+    if (inside[size_t(there)]) r.reached = true;
+    if (!stop_on && inside[size_t(there)]) r.success = s.terminated = true;
+  }
+  r.states.push_back(there);
+  s.geodesic_m = geodesic[size_t(d.node[there])];
+  s.prev_action = a;
+  if (r.success) s.reward += terms.success;
+  s.truncated = !s.terminated && int(r.actions.size()) >= settings_.episodes.max_steps;
 }
 
 uint8_t NavEnv::OptimalActions(int env) const {

@@ -4,10 +4,11 @@
 // transition table, goal regions and distances (benchmark/task_goals.h), the paper's shaped
 // reward, and Gymnasium's next-step autoreset. No images here (dataset/view_gather.h), no torch.
 //
-// A gym step takes one action, so a move that collides is not replaced by the policy's next
-// preference as in the bench (which sees all seven probabilities): the agent stays where it is,
-// the step counts, and the collision penalty applies, as in the actor-critic training
-// environments. With stop off, `stop` changes nothing (the agent stays, the step counts).
+// A gym step takes one action (Step), so a move that collides is not replaced by the policy's
+// next preference as in the bench: the agent stays where it is, the step counts, and the
+// collision penalty applies, as in the actor-critic training environments. With stop off,
+// `stop` changes nothing (the agent stays, the step counts). StepPreferences takes the seven
+// probabilities instead and applies the bench's rule (the paper's collision detection module).
 
 #include <cstdint>
 #include <vector>
@@ -48,6 +49,7 @@ struct NavEnvSlot {
   bool truncated = false;   ///< max_steps actions without ending
   bool collided = false;
   bool began = false;       ///< this step ignored the action and began the next episode (autoreset)
+  Rng rng;                  ///< StepPreferences' draws: the stream RunEpisodes gives the task (pass 0)
 
   int state() const { return episode.states.back(); }
   int steps() const { return int(episode.actions.size()); }
@@ -80,6 +82,15 @@ class NavEnv {
   /// environment moves.
   void Step(const int64_t* actions);
 
+  /// The bench's rule (RunEpisodes): `probabilities[env * 7 + a]`, finite, non-negative, not all
+  /// 0. Each environment takes the first action of PreferenceOrder (the most probable first, or
+  /// with `stochastic` drawn without replacement from the episode's stream, the one bench uses
+  /// for the task on the first pass) that does not collide. The moves before it that collide
+  /// count as collisions, and the penalty applies once. With stop off, stop is never chosen
+  /// unless every move collides; then the episode ends there as in bench. Fails naming the
+  /// environment on a bad row, before any environment moves. Autoreset as Step.
+  void StepPreferences(const float* probabilities, bool stochastic);
+
   /// The expert's optimal actions at `env` now, as bits: `stop` inside the goal region (stop
   /// on), else every move one action closer to the goal (the target view; a semantic goal's
   /// region), by the bench's fewest actions. 0 where the goal cannot be reached and where the
@@ -93,6 +104,8 @@ class NavEnv {
 
  private:
   void Begin(NavEnvSlot& slot);
+  /// Takes `action` in `slot`; `fallbacks`: preferred moves that collided before it (StepPreferences).
+  void Take(NavEnvSlot& slot, int action, int fallbacks);
   const TargetDistances& DistancesOf(const NavEnvSlot& slot) const { return *distances_[size_t(slot.task)]; }
 
   std::vector<const dataset::Dataset*> scenes_;

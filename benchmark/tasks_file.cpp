@@ -29,7 +29,7 @@ std::string SuiteOf(const JsonField& root) {
   const std::string suite = root["suite"].String();
   const auto& known = SuiteNames();
   if (std::find(known.begin(), known.end(), suite) == known.end())
-    root["suite"].Fail("'" + suite + "' is not a suite (cross-scene, cross-target, reversed, semantic)");
+    root["suite"].Fail("'" + suite + "' is not a suite (cross-scene, cross-target, reversed, semantic, trained)");
   return suite;
 }
 

@@ -65,8 +65,8 @@ Json ToJson(const py::dict& values) {
 class NavEnvCore {
  public:
   NavEnvCore(const py::dict& settings, bool suite_given, int num_envs, const std::string& observations, int views,
-             const py::dict& reward, bool shuffle, bool single, bool copy)
-      : single_(single), copy_(copy) {
+             const py::dict& reward, bool shuffle, bool stochastic, bool single, bool copy)
+      : single_(single), copy_(copy), stochastic_(stochastic) {
     MJNAV_CHECK(!single || num_envs == 1, "Env: one environment, not " << num_envs);
     const Json record = ToJson(settings);
     s_ = results::ReadBenchSettings(JsonField(record, "mjnav.VectorEnv"));
@@ -144,9 +144,18 @@ class NavEnvCore {
   py::tuple Step(const py::object& actions) {
     env();
     MJNAV_CHECK(started_, "step: call reset() first");
-    const std::vector<int64_t> chosen = Actions(actions);
+    const py::array a = py::array::ensure(actions);
+    MJNAV_CHECK(a, "step: actions: not an array of integers");
+    const bool preferences = a.ndim() == (single_ ? 1 : 2) && a.shape(a.ndim() - 1) == kNumActions &&
+                             (single_ || a.shape(0) == env_->size()) && a.dtype().kind() == 'f';
+    const std::vector<int64_t> chosen = preferences ? std::vector<int64_t>() : Actions(a);
     if (single_) MJNAV_CHECK(!env_->slot(0).ended(), "step: the episode has ended; call reset()");
-    env_->Step(chosen.data());
+    if (preferences) {
+      const auto p = a.cast<py::array_t<float, py::array::c_style | py::array::forcecast>>();
+      env_->StepPreferences(p.data(), stochastic_);
+    } else {
+      env_->Step(chosen.data());
+    }
     return Output(true);
   }
 
@@ -182,10 +191,8 @@ class NavEnvCore {
   bool closed() const { return !env_; }
 
  private:
-  /// One action per environment from an array-like: integers, or floats holding integers.
-  std::vector<int64_t> Actions(const py::object& actions) const {
-    const py::array a = py::array::ensure(actions);
-    MJNAV_CHECK(a, "step: actions: not an array of integers");
+  /// One action per environment: integers, or floats holding integers.
+  std::vector<int64_t> Actions(const py::array& a) const {
     const int n = env_->size();
     if (single_) {
       MJNAV_CHECK(a.ndim() == 0 || (a.ndim() == 1 && a.shape(0) == 1),
@@ -269,16 +276,16 @@ class NavEnvCore {
   std::vector<py::dtype> dtypes_;  ///< per column
   std::vector<py::str> keys_;
   std::vector<std::vector<py::ssize_t>> shapes_;
-  bool single_ = false, copy_ = true, started_ = false;
+  bool single_ = false, copy_ = true, stochastic_ = false, started_ = false;
 };
 
 }  // namespace
 
 void BindEnv(py::module_& m) {
   py::class_<NavEnvCore>(m, "_NavEnvCore", "the C++ core of mjnav.VectorEnv and mjnav.Env (python/mjnav/env.py)")
-      .def(py::init<const py::dict&, bool, int, const std::string&, int, const py::dict&, bool, bool, bool>(),
+      .def(py::init<const py::dict&, bool, int, const std::string&, int, const py::dict&, bool, bool, bool, bool>(),
            py::arg("settings"), py::arg("suite_given"), py::arg("num_envs"), py::arg("observations"), py::arg("views"),
-           py::arg("reward"), py::arg("shuffle"), py::arg("single"), py::arg("copy"))
+           py::arg("reward"), py::arg("shuffle"), py::arg("stochastic"), py::arg("single"), py::arg("copy"))
       .def("reset", &NavEnvCore::Reset, py::arg("seed") = py::none(), py::arg("options") = py::none())
       .def("step", &NavEnvCore::Step, py::arg("actions"))
       .def("time_steps", &NavEnvCore::TimeSteps, py::arg("actions"))

@@ -20,7 +20,8 @@ ACTIONS = ("move_forward", "move_back", "move_left", "move_right", "rotate_ccw",
 
 
 def _core(data, split, num_envs, single, copy, suite, tasks, observations, views, stop, max_steps, success_distance,
-          success_angle_deg, goal_heading, semantic_steps, tasks_per_group, novel_targets, seed, reward, shuffle):
+          success_angle_deg, goal_heading, semantic_steps, tasks_per_group, novel_targets, seed, reward, shuffle,
+          stochastic):
     if isinstance(stop, bool):
         stop = "on" if stop else "off"
     if reward is not None and not isinstance(reward, dict):
@@ -33,7 +34,7 @@ def _core(data, split, num_envs, single, copy, suite, tasks, observations, views
     if views is not None and (isinstance(views, bool) or not isinstance(views, int) or views < 1):
         raise _mjnav.Error(f"views: expected a positive number of views per observation, got {views!r}")
     return _mjnav._NavEnvCore(settings, suite is not None, num_envs, observations, views or 0, reward or {}, shuffle,
-                              single, copy)
+                              bool(stochastic), single, copy)
 
 
 def _observation_space(core):
@@ -105,7 +106,12 @@ class VectorEnv(_Common, _VectorBase):
     region, or False, success on entering it. The other settings are `mjnav bench`'s flags with
     its ranges; reward: the shaped reward's terms {progress, step, collision, success}. shuffle:
     tasks in a seeded random order per pass (reset(seed=...) picks it); False: the suite's order.
-    copy=False returns the same observation arrays every step, rewritten (no allocation)."""
+    copy=False returns the same observation arrays every step, rewritten (no allocation).
+
+    step() takes [num_envs] actions (a move that collides: the agent stays, the step counts, the
+    collision penalty), or [num_envs, 7] float probabilities, to which it applies bench's rule
+    (the paper's): the most probable action, or with stochastic=True one drawn without
+    replacement from the episode's seeded stream, the next one when it collides."""
 
     metadata = {"autoreset_mode": _NEXT_STEP, "render_modes": []}
     render_mode = None
@@ -113,11 +119,11 @@ class VectorEnv(_Common, _VectorBase):
     def __init__(self, data, split, num_envs=8, *, suite=None, tasks=None, observations="depth", views=None,
                  stop=True, max_steps=100, success_distance=1.0, success_angle_deg=90.0, goal_heading="strict",
                  semantic_steps=5, tasks_per_group=1000, novel_targets=40, seed=0, reward=None, shuffle=True,
-                 copy=True):
+                 stochastic=False, copy=True):
         self.closed = False
         self._core = _core(data, split, num_envs, False, copy, suite, tasks, observations, views, stop, max_steps,
                            success_distance, success_angle_deg, goal_heading, semantic_steps, tasks_per_group,
-                           novel_targets, seed, reward, shuffle)
+                           novel_targets, seed, reward, shuffle, stochastic)
         self.num_envs = self._core.num_envs
         self.single_observation_space = _observation_space(self._core)
         self.single_action_space = Discrete(len(ACTIONS))
@@ -129,7 +135,8 @@ class VectorEnv(_Common, _VectorBase):
         return self._core.reset(seed, options)
 
     def step(self, actions):
-        """actions: [num_envs] integers in 0..6 -> (obs, reward, terminated, truncated, info)."""
+        """actions: [num_envs] integers in 0..6, or [num_envs, 7] probabilities (bench's rule)
+        -> (obs, reward, terminated, truncated, info)."""
         return self._core.step(actions)
 
     def _time_cpp_steps(self, actions):
@@ -140,19 +147,20 @@ class VectorEnv(_Common, _VectorBase):
 
 class Env(_Common, _EnvBase):
     """One episode at a time (gymnasium.Env): reset() begins the next task, step(action) takes one
-    action in 0..6 and returns (obs, reward, terminated, truncated, info) with Python scalars;
-    stepping an ended episode raises. The settings are VectorEnv's."""
+    action in 0..6 (or 7 float probabilities, bench's rule) and returns (obs, reward, terminated,
+    truncated, info) with Python scalars; stepping an ended episode raises. The settings are
+    VectorEnv's."""
 
     metadata = {"render_modes": []}
     render_mode = None
 
     def __init__(self, data, split, *, suite=None, tasks=None, observations="depth", views=None, stop=True,
                  max_steps=100, success_distance=1.0, success_angle_deg=90.0, goal_heading="strict", semantic_steps=5,
-                 tasks_per_group=1000, novel_targets=40, seed=0, reward=None, shuffle=True):
+                 tasks_per_group=1000, novel_targets=40, seed=0, reward=None, shuffle=True, stochastic=False):
         self.closed = False
         self._core = _core(data, split, 1, True, True, suite, tasks, observations, views, stop, max_steps,
                            success_distance, success_angle_deg, goal_heading, semantic_steps, tasks_per_group,
-                           novel_targets, seed, reward, shuffle)
+                           novel_targets, seed, reward, shuffle, stochastic)
         self.observation_space = _observation_space(self._core)
         self.action_space = Discrete(len(ACTIONS))
 

@@ -1,7 +1,8 @@
 // The stepped environment behind mjnav.VectorEnv (benchmark/nav_env.h): the shaped reward by
 // hand on an open lattice (geodesic = 0.5 m per lattice step), collisions that stay, stop on
 // and off, truncation, next-step autoreset, the seeded task order, the expert's optimal
-// actions, and the oracle's bench episodes replayed through it.
+// actions, the oracle's bench episodes replayed through it, and bench's own rule
+// (StepPreferences) giving RunEpisodes' episodes.
 
 #include <catch2/catch.hpp>
 
@@ -224,6 +225,60 @@ TEST_CASE("NavEnv: the oracle's bench episodes replayed through it give the same
       Act(env, kStop);
     }
   }
+}
+
+/// Prefers move_back, then move_left, then the rest: collides wherever back is blocked.
+class BackFirst : public Policy {
+ public:
+  std::string name() const override { return "back first"; }
+  std::vector<ActionProbabilities> Act(const std::vector<PolicyQuery>& q) override {
+    return std::vector<ActionProbabilities>(q.size(), {0.1f, 0.4f, 0.3f, 0.05f, 0.05f, 0.05f, 0.05f});
+  }
+};
+
+TEST_CASE("NavEnv: StepPreferences is bench's rule, the random walk's draws and collisions included") {
+  const dataset::Dataset d = testing::UShapeDataset();
+  Rng rng(2);
+  SamplerParams p;
+  const std::vector<Task> tasks =
+      SampleTasks({&d}, {{0, {StateAt(d, 8, 0, 1)}, -1}, {0, {StateAt(d, 0, 6, 3)}, -1}}, 20, "g", p, rng);
+  for (bool stop : {true, false})
+    for (bool random : {true, false}) {
+      INFO("stop " << stop << ", random " << random);
+      EpisodeSettings es;
+      es.stop = stop;
+      es.seed = 11;
+      std::unique_ptr<Policy> policy = random ? MakeRandomPolicy() : std::unique_ptr<Policy>(new BackFirst);
+      const std::vector<EpisodeResult> bench = RunEpisodes({&d}, tasks, *policy, es);
+      NavEnvSettings s = Settings(stop);
+      s.episodes.seed = 11;
+      NavEnv env({&d}, tasks, s, 1);
+      int collisions = 0;
+      for (const EpisodeResult& b : bench) {
+        REQUIRE(env.slot(0).began);
+        while (!env.slot(0).ended()) {
+          const ActionProbabilities q = policy->Act({{0, env.slot(0).state(), b.task.target, -1, -1, 0, 0}})[0];
+          env.StepPreferences(q.data(), policy->stochastic());
+        }
+        const EpisodeResult& r = env.slot(0).episode;
+        CHECK(r.actions == b.actions);
+        CHECK(r.states == b.states);
+        CHECK(r.collisions == b.collisions);
+        CHECK(r.success == b.success);
+        CHECK(r.stopped == b.stopped);
+        CHECK(r.path_m == b.path_m);
+        collisions += r.collisions;
+        const int64_t any = kStop;
+        env.Step(&any);  // begins the next task
+      }
+      CHECK(collisions > 0);
+    }
+  NavEnv env({&d}, tasks, Settings(true), 2);
+  const std::vector<float> bad = {1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0};
+  CHECK_THROWS_WITH(env.StepPreferences(bad.data(), false), Catch::Contains("the probabilities for environment 1 are all 0"));
+  const std::vector<float> negative = {1, -1, 0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 0, 0};
+  CHECK_THROWS_WITH(env.StepPreferences(negative.data(), false),
+                    Catch::Contains("probability -1 of action 1 for environment 0 is not a finite non-negative number"));
 }
 
 }  // namespace

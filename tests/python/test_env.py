@@ -3,7 +3,8 @@
 dtypes, the spaces' contains() on every observation, the views against the dataset's own arrays
 (read through mjnav.Dataset, checked against h5py in test_dataset.py), next-step autoreset,
 seeding, the shaped reward summed over every episode against the paper's formula with geodesics
-computed here (Dijkstra), the CLI oracle's episodes replayed through Env, bad actions, a missing
+computed here (Dijkstra), the CLI oracle's episodes replayed through Env, the CLI random walk's
+episodes from VectorEnv with bench's rule (probabilities, seeded draws), bad actions, a missing
 file with the CLI's message, closing twice, and memory over 1,000 create/close cycles.
 
 Usage: test_env.py MJNAV_EXECUTABLE BUILD_PYTHON_DIR WORK_DIR"""
@@ -238,6 +239,30 @@ for i, episode in enumerate(record):
     assert isinstance(reward, float) and isinstance(terminated, bool)
 raises(lambda: env.step(0), "the episode has ended; call reset()")
 
+# The CLI random walk's episodes from VectorEnv with bench's rule: uniform probabilities drawn
+# from each episode's seeded stream, a colliding draw drawn again.
+houses.run(mjnav_exe, "bench", "--data", data_dir, "--split", split_file, "--agent", "random", "--tasks-per-group",
+           "8", "--seed", "3", "--maps", "0", "--out", f"{work}/random")
+record = json.load(open(f"{work}/random/results.json"))["agents"][0]["episodes"]
+walk = mjnav.VectorEnv(data_dir, split_file, num_envs=1, tasks=f"{work}/random/tasks.json", shuffle=False, seed=3,
+                       stochastic=True)
+obs, info = walk.reset()
+uniform = np.full((1, 7), 1 / 7, dtype=np.float32)
+for i, episode in enumerate(record):
+    actions, states, collisions = [], [int(info["state"][0])], 0
+    while True:
+        obs, reward, terminated, truncated, info = walk.step(uniform)
+        actions.append(int(obs["prev_action"][0]))
+        states.append(int(info["state"][0]))
+        if terminated[0] or truncated[0]:
+            break
+    assert (actions, states) == (episode["actions"], episode["states"]), i
+    assert info["collisions"][0] == episode["collisions"] and info["success"][0] == episode["success"], i
+    assert abs(info["path_m"][0] - episode["path_m"]) < 1e-12
+    obs, _, _, _, info = walk.step(uniform)  # the autoreset step
+assert sum(e["collisions"] for e in record) > 0
+walk.close()
+
 # Bad actions: out of range, wrong shape, NaN, not integers.
 envs = mjnav.VectorEnv(data_dir, split_file, num_envs=3, tasks_per_group=10)
 raises(lambda: envs.step(np.zeros(3, int)), "call reset() first")
@@ -249,6 +274,8 @@ raises(lambda: envs.step(np.zeros((3, 1), int)), "expected an array of shape (3,
 raises(lambda: envs.step(np.array([0.0, math.nan, 1.0])), "action nan for environment 1 is not an integer")
 raises(lambda: envs.step(np.array([0.5, 0, 1])), "action 0.5 for environment 0")
 raises(lambda: envs.step(["a", "b", "c"]), "expected integers")
+raises(lambda: envs.step(np.zeros((3, 7), np.float32)), "the probabilities for environment 0 are all 0")
+raises(lambda: envs.step(np.full((3, 7), np.nan, np.float32)), "probability nan of action 0 for environment 0")
 raises(lambda: envs.reset(options={"x": 1}), "options")
 obs, *_ = envs.step(np.array([0.0, 1.0, 2.0]))  # floats holding integers are taken
 env.reset()
