@@ -82,8 +82,9 @@ class _Common:
 
     def close(self, **kwargs):
         """Frees the datasets; closing again does nothing."""
-        if not self._core.closed:
-            self._core.close()
+        core = getattr(self, "_core", None)  # None when __init__ failed (gymnasium's __del__ closes)
+        if core is not None and not core.closed:
+            core.close()
         self.closed = True
 
     def __enter__(self):
