@@ -1,6 +1,7 @@
 #include "benchmark/episodes.h"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <memory>
 #include <numeric>
@@ -12,6 +13,16 @@
 #include "core/error.h"
 
 namespace mjnav::benchmark {
+
+void CheckActionProbabilities(const float* p, const std::string& who, const std::string& which) {
+  double sum = 0;
+  for (int a = 0; a < kNumActions; ++a) {
+    MJNAV_CHECK(std::isfinite(p[a]) && p[a] >= 0, who << "probability " << p[a] << " of action " << a << " for "
+                                                      << which << " is not a finite non-negative number");
+    sum += p[a];
+  }
+  MJNAV_CHECK(sum > 0, who << "the probabilities for " << which << " are all 0");
+}
 
 std::vector<int> PreferenceOrder(const ActionProbabilities& p, bool stochastic, bool allow_stop, Rng& rng) {
   std::vector<int> order;

@@ -71,6 +71,11 @@ std::string ReplayDifference(const std::vector<const dataset::Dataset*>& scenes,
 /// category SemanticCategories()[label].
 std::vector<char> SemanticGoalRegion(const dataset::Dataset& data, int label, int semantic_steps);
 
+/// Fails unless `p` (7 values) are finite, non-negative and not all 0, as a policy's answer must
+/// be: "<who>probability v of action a for <which> is not a finite non-negative number" or
+/// "<who>the probabilities for <which> are all 0" (`who` e.g. "policy 'x': ", `which` "query 3").
+void CheckActionProbabilities(const float* p, const std::string& who, const std::string& which);
+
 /// Preference order of the 7 actions from a policy's probabilities: most probable first for a
 /// deterministic policy; for a stochastic one, a draw without replacement weighted by them.
 /// With stop off, `stop` is never chosen.

@@ -86,16 +86,8 @@ void NavEnv::Step(const int64_t* actions) {
 }
 
 void NavEnv::StepPreferences(const float* probabilities, bool stochastic) {
-  for (size_t e = 0; e < slots_.size(); ++e) {
-    double sum = 0;
-    for (int a = 0; a < kNumActions; ++a) {
-      const float v = probabilities[e * kNumActions + size_t(a)];
-      MJNAV_CHECK(std::isfinite(v) && v >= 0, "probability " << v << " of action " << a << " for environment " << e
-                                                             << " is not a finite non-negative number");
-      sum += v;
-    }
-    MJNAV_CHECK(sum > 0, "the probabilities for environment " << e << " are all 0");
-  }
+  for (size_t e = 0; e < slots_.size(); ++e)
+    CheckActionProbabilities(probabilities + e * kNumActions, "", "environment " + std::to_string(e));
   for (size_t e = 0; e < slots_.size(); ++e) {
     NavEnvSlot& s = slots_[e];
     if (s.ended()) {

@@ -2,7 +2,6 @@
 // writing the same results folder.
 
 #include <algorithm>
-#include <cmath>
 #include <memory>
 #include <string>
 #include <vector>
@@ -10,6 +9,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include "benchmark/episodes.h"
 #include "benchmark/policy.h"
 #include "core/error.h"
 #include "core/json_io.h"
@@ -114,16 +114,8 @@ class PythonPolicy : public benchmark::Policy {
                            << " queries; expected [" << n << ", 7] action probabilities or [" << n << "] actions");
     auto p = answer.cast<py::array_t<float, py::array::c_style | py::array::forcecast>>();
     for (py::ssize_t i = 0; i < n; ++i) {
-      double sum = 0;
-      for (int a = 0; a < kNumActions; ++a) {
-        const float v = p.at(i, a);
-        MJNAV_CHECK(std::isfinite(v) && v >= 0,
-                    "policy '" << label_ << "': probability " << v << " of action " << a << " for query " << i
-                               << " is not a finite non-negative number");
-        out[size_t(i)][size_t(a)] = v;
-        sum += v;
-      }
-      MJNAV_CHECK(sum > 0, "policy '" << label_ << "': the probabilities for query " << i << " are all 0");
+      benchmark::CheckActionProbabilities(p.data(i, 0), "policy '" + label_ + "': ", "query " + std::to_string(i));
+      std::copy(p.data(i, 0), p.data(i, 0) + kNumActions, out[size_t(i)].begin());
     }
     return out;
   }
