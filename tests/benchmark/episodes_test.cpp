@@ -2,7 +2,6 @@
 // agent against an independent Monte-Carlo estimate, collision fallback, stop semantics.
 
 #include <cmath>
-#include <cstring>
 
 #include <catch2/catch.hpp>
 
@@ -15,6 +14,7 @@
 #include "benchmark/scene_graph.h"
 #include "benchmark/task_sampler.h"
 #include "core/rng.h"
+#include "support/episode_checks.h"
 #include "support/lattice_dataset.h"
 
 namespace mjnav::benchmark {
@@ -378,18 +378,7 @@ TEST_CASE("a shard's episodes are the unsharded run's, and their records read ba
     size_t index = 0;
     const EpisodeResult back = ReadEpisodeRecord(JsonField(text, "record"), tasks, {&d}, &index);
     CHECK(index == numbers[i]);
-    CHECK(back.task.start == w.task.start);
-    CHECK(back.task.target == w.task.target);
-    CHECK(back.task.group == w.task.group);
-    CHECK(back.actions == w.actions);
-    CHECK(back.states == w.states);
-    CHECK(back.success == w.success);
-    CHECK(back.stopped == w.stopped);
-    CHECK(back.reached == w.reached);
-    CHECK(back.collisions == w.collisions);
-    CHECK(std::memcmp(&back.path_m, &w.path_m, sizeof(double)) == 0);
-    CHECK(std::memcmp(&back.geodesic_m, &w.geodesic_m, sizeof(double)) == 0);
-    CHECK(back.shortest_actions == w.shortest_actions);
+    testing::CheckSameEpisode(back, w);
   }
   // A record naming a state the scene does not have, or a task past the suite, is refused.
   Json bad = EpisodeRecord(part[0], numbers[0]);

@@ -12,6 +12,7 @@
 #include "benchmark/nav_env.h"
 #include "benchmark/scene_graph.h"
 #include "benchmark/task_sampler.h"
+#include "support/episode_checks.h"
 #include "support/lattice_dataset.h"
 
 namespace mjnav::benchmark {
@@ -30,6 +31,13 @@ NavEnvSettings Settings(bool stop) {
   s.episodes.stop = stop;
   s.shuffle = false;
   return s;
+}
+
+/// `count` tasks on the U-shaped corridor towards two target views at its far ends, seeded.
+std::vector<Task> TwoGoalTasks(const dataset::Dataset& u, int count, uint64_t seed) {
+  Rng rng(seed);
+  return SampleTasks({&u}, {{0, {StateAt(u, 8, 0, 1)}, -1}, {0, {StateAt(u, 0, 6, 3)}, -1}}, count, "g",
+                     SamplerParams{}, rng);
 }
 
 /// Steps environment 0 of a one-environment NavEnv; returns its reward.
@@ -172,10 +180,7 @@ TEST_CASE("NavEnv: a bad action is refused naming the environment, before any mo
 
 TEST_CASE("NavEnv: following the expert's optimal actions succeeds within the fewest actions") {
   const dataset::Dataset d = testing::UShapeDataset();
-  SamplerParams p;
-  Rng rng(5);
-  std::vector<Task> all = SampleTasks({&d}, {{0, {StateAt(d, 8, 0, 1)}, -1}, {0, {StateAt(d, 0, 6, 3)}, -1}}, 30, "g",
-                                      p, rng);
+  const std::vector<Task> all = TwoGoalTasks(d, 30, 5);
   for (bool stop : {true, false}) {
     NavEnv env({&d}, all, Settings(stop), 1);
     Rng pick(1);
@@ -200,10 +205,7 @@ TEST_CASE("NavEnv: following the expert's optimal actions succeeds within the fe
 
 TEST_CASE("NavEnv: the oracle's bench episodes replayed through it give the same records") {
   const dataset::Dataset d = testing::UShapeDataset();
-  Rng rng(9);
-  SamplerParams p;
-  const std::vector<Task> tasks =
-      SampleTasks({&d}, {{0, {StateAt(d, 8, 0, 1)}, -1}, {0, {StateAt(d, 0, 6, 3)}, -1}}, 25, "g", p, rng);
+  const std::vector<Task> tasks = TwoGoalTasks(d, 25, 9);
   for (bool stop : {true, false}) {
     EpisodeSettings es;
     es.stop = stop;
@@ -213,15 +215,8 @@ TEST_CASE("NavEnv: the oracle's bench episodes replayed through it give the same
     NavEnv env({&d}, tasks, s, 1);
     for (const EpisodeResult& b : bench) {
       for (int a : b.actions) Act(env, a);
-      const EpisodeResult& r = env.slot(0).episode;
       CHECK(env.slot(0).ended());
-      CHECK(r.states == b.states);
-      CHECK(r.success == b.success);
-      CHECK(r.stopped == b.stopped);
-      CHECK(r.reached == b.reached);
-      CHECK(r.path_m == b.path_m);
-      CHECK(r.geodesic_m == b.geodesic_m);
-      CHECK(r.shortest_actions == b.shortest_actions);
+      testing::CheckSameEpisode(env.slot(0).episode, b);
       Act(env, kStop);
     }
   }
@@ -238,10 +233,7 @@ class BackFirst : public Policy {
 
 TEST_CASE("NavEnv: StepPreferences is bench's rule, the random walk's draws and collisions included") {
   const dataset::Dataset d = testing::UShapeDataset();
-  Rng rng(2);
-  SamplerParams p;
-  const std::vector<Task> tasks =
-      SampleTasks({&d}, {{0, {StateAt(d, 8, 0, 1)}, -1}, {0, {StateAt(d, 0, 6, 3)}, -1}}, 20, "g", p, rng);
+  const std::vector<Task> tasks = TwoGoalTasks(d, 20, 2);
   for (bool stop : {true, false})
     for (bool random : {true, false}) {
       INFO("stop " << stop << ", random " << random);
@@ -260,14 +252,8 @@ TEST_CASE("NavEnv: StepPreferences is bench's rule, the random walk's draws and 
           const ActionProbabilities q = policy->Act({{0, env.slot(0).state(), b.task.target, -1, -1, 0, 0}})[0];
           env.StepPreferences(q.data(), policy->stochastic());
         }
-        const EpisodeResult& r = env.slot(0).episode;
-        CHECK(r.actions == b.actions);
-        CHECK(r.states == b.states);
-        CHECK(r.collisions == b.collisions);
-        CHECK(r.success == b.success);
-        CHECK(r.stopped == b.stopped);
-        CHECK(r.path_m == b.path_m);
-        collisions += r.collisions;
+        testing::CheckSameEpisode(env.slot(0).episode, b);
+        collisions += env.slot(0).episode.collisions;
         const int64_t any = kStop;
         env.Step(&any);  // begins the next task
       }
