@@ -206,7 +206,7 @@ std::vector<const dataset::Dataset*> SplitScenes::pointers() const {
 }
 
 SplitScenes LoadSplitScenes(const Split& split, const std::string& split_file, const fs::path& data_dir,
-                            SplitPart part) {
+                            SplitPart part, bool with_views) {
   auto files = dataset::ListDatasetFiles(data_dir);
   const std::vector<std::string>& wanted = part == SplitPart::kTrain ? split.train : split.test;
   const std::vector<std::string>& other = part == SplitPart::kTrain ? split.test : split.train;
@@ -221,7 +221,7 @@ SplitScenes LoadSplitScenes(const Split& split, const std::string& split_file, c
   for (const auto& scene : wanted) {
     t.names.push_back(scene);
     t.files.push_back(files[scene]);
-    t.data.push_back(dataset::ReadDataset(files[scene], false));
+    t.data.push_back(dataset::ReadDataset(files[scene], with_views));
     CheckScene(split, split_file, data_dir, scene, t.data.back());
   }
   return t;

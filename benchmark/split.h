@@ -61,7 +61,7 @@ Split MakeSplit(const std::filesystem::path& data_dir, const SplitParams& params
 void CheckSplit(const Split& split, const std::string& split_file,
                 const std::filesystem::path& data_dir);
 
-/// The metadata (no views) of a split's training or test scenes, in split order.
+/// The metadata (and, when asked, the views) of a split's training or test scenes, in split order.
 struct SplitScenes {
   std::vector<std::string> names;
   std::vector<std::filesystem::path> files;
@@ -71,9 +71,10 @@ struct SplitScenes {
 
 enum class SplitPart { kTrain, kTest };
 
-/// CheckSplit, then reads the scenes of `part`; fails naming the split when it has none.
+/// CheckSplit, then reads the scenes of `part` (with their views when `with_views`); fails naming
+/// the split when it has none.
 SplitScenes LoadSplitScenes(const Split& split, const std::string& split_file,
-                            const std::filesystem::path& data_dir, SplitPart part);
+                            const std::filesystem::path& data_dir, SplitPart part, bool with_views = false);
 SplitScenes LoadTestScenes(const Split& split, const std::string& split_file,
                            const std::filesystem::path& data_dir);
 

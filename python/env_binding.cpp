@@ -18,7 +18,6 @@
 #include "benchmark/task_sampler.h"
 #include "core/error.h"
 #include "core/json_io.h"
-#include "dataset/native_format.h"
 #include "dataset/view_gather.h"
 #include "python/bindings.h"
 #include "python/env_columns.h"
@@ -74,10 +73,10 @@ class NavEnvCore {
     const dataset::Modalities modalities = dataset::ObservationModalities(observations, "observations");
     {
       py::gil_scoped_release unlocked;
-      results::BenchSuite suite = results::LoadBenchSuite(s_, suite_given);
+      results::BenchSuite suite = results::LoadBenchSuite(s_, suite_given, true);
       names_ = suite.scenes.names;
       for (const auto& f : suite.scenes.files) files_.push_back(f.string());
-      for (const auto& f : suite.scenes.files) data_.push_back(dataset::ReadDataset(f, true));
+      data_ = std::move(suite.scenes.data);  // the tasks name scenes by index, not by pointer
       std::vector<const dataset::Dataset*> scenes;
       for (const auto& d : data_) scenes.push_back(&d);
       const int k = views > 0 ? views : data_.front().grid.views;

@@ -13,7 +13,7 @@ namespace mjnav::results {
 
 namespace fs = std::filesystem;
 
-BenchSuite LoadBenchSuite(BenchSettings& s, bool suite_given) {
+BenchSuite LoadBenchSuite(BenchSettings& s, bool suite_given, bool with_views) {
   s.Resolve();
   if (!s.tasks_file.empty()) {
     const std::string suite = benchmark::TasksFileSuite(s.tasks_file);
@@ -24,7 +24,7 @@ BenchSuite LoadBenchSuite(BenchSettings& s, bool suite_given) {
   }
   BenchSuite out;
   out.split = benchmark::ReadSplit(s.split);
-  out.scenes = benchmark::LoadSplitScenes(out.split, s.split, s.data, benchmark::ScenesOfSuite(s.suite));
+  out.scenes = benchmark::LoadSplitScenes(out.split, s.split, s.data, benchmark::ScenesOfSuite(s.suite), with_views);
   out.tasks = !s.tasks_file.empty() ? benchmark::ReadTasksFile(s.tasks_file, out.scenes.names, out.scenes.pointers())
                                     : benchmark::MakeSuite(s.suite, out.split, out.scenes, s.sampler);
   return out;

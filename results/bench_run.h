@@ -37,15 +37,15 @@ struct BenchRunOptions {
   std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now();
 };
 
-/// The episodes a bench runs: the split, the suite's scenes (metadata) and its tasks, from
-/// --tasks or sampled. Resolves `s`; with --tasks the suite is the file's (`suite_given`: --suite
-/// was given too, and must agree).
+/// The episodes a bench runs: the split, the suite's scenes (metadata, and the views when
+/// `with_views`) and its tasks, from --tasks or sampled. Resolves `s`; with --tasks the suite is
+/// the file's (`suite_given`: --suite was given too, and must agree).
 struct BenchSuite {
   benchmark::Split split;
   benchmark::SplitScenes scenes;
   std::vector<benchmark::Task> tasks;
 };
-BenchSuite LoadBenchSuite(BenchSettings& s, bool suite_given);
+BenchSuite LoadBenchSuite(BenchSettings& s, bool suite_given, bool with_views = false);
 
 void RunBench(BenchRunOptions options, const std::vector<BenchAgentSource>& agents);
 
