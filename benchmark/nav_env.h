@@ -68,7 +68,6 @@ class NavEnv {
 
   int size() const { return int(slots_.size()); }
   const std::vector<Task>& tasks() const { return tasks_; }
-  const NavEnvSettings& settings() const { return settings_; }
   const NavEnvSlot& slot(int env) const { return slots_[size_t(env)]; }
 
   /// A new task order from `seed` (a seeded permutation per pass when shuffling); every
